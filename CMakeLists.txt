@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.20)
+project(fragsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FRAGSIM_WERROR "Treat warnings as errors" OFF)
+option(FRAGSIM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(FRAGSIM_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(FRAGSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(Threads REQUIRED)
+
+# ---- sim: the simulator core. Depends on Eigen and CGAL only (CGAL in lattice.cpp only).
+add_library(fragsim_sim STATIC
+  sim/polygon.cpp
+  sim/clip.cpp
+  sim/lattice.cpp
+  sim/model.cpp
+  sim/contact.cpp
+  sim/broad_phase.cpp
+  sim/world.cpp
+  sim/scene.cpp
+  sim/wave.cpp
+)
+target_include_directories(fragsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fragsim_sim PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL)
+# CGAL's interval arithmetic needs strict rounding; keep it to the one CGAL file.
+set_source_files_properties(sim/lattice.cpp PROPERTIES COMPILE_OPTIONS "-frounding-math")
+
+# ---- app: configs, outputs and the command-line tool.
+find_path(TOMLPLUSPLUS_INCLUDE toml++/toml.h REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(fragsim_app STATIC
+  app/config.cpp
+  app/run.cpp
+  app/output.cpp
+)
+target_include_directories(fragsim_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${TOMLPLUSPLUS_INCLUDE})
+target_link_libraries(fragsim_app PUBLIC fragsim_sim nlohmann_json::nlohmann_json)
+target_compile_definitions(fragsim_app PUBLIC
+  FRAGSIM_VERSION="${PROJECT_VERSION}"
+  FRAGSIM_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
+
+add_executable(fragsim app/main.cpp)
+target_link_libraries(fragsim PRIVATE fragsim_app CLI11::CLI11)
+
+# ---- tests and benchmarks (own option: CGAL's package config resets BUILD_TESTING)
+option(FRAGSIM_BUILD_TESTS "Build the tests and benchmarks" ON)
+if(FRAGSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

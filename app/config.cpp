@@ -1,0 +1,378 @@
+// Sections: value type and key table | parsing a file | overrides | resolved output.
+#include "app/config.h"
+
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <optional>
+#include <sstream>
+#include <variant>
+
+#include <toml++/toml.h>
+
+namespace fragsim {
+namespace {
+
+// ---------------------------------------------------------------- value type and key table
+
+using Value = std::variant<bool, int64_t, double, std::string>;
+enum class Type { kBool, kInt, kNumber, kString };
+
+const char* type_name(Type t) {
+  switch (t) {
+    case Type::kBool: return "bool";
+    case Type::kInt: return "integer";
+    case Type::kNumber: return "number";
+    case Type::kString: return "string";
+  }
+  return "?";
+}
+
+std::string format_number(double v) {
+  std::ostringstream s;
+  s << std::setprecision(17) << v;
+  std::string text = s.str();
+  // Keep a TOML float a float.
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+  return text;
+}
+
+std::string format_value(const Value& v) {
+  if (auto b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  if (auto i = std::get_if<int64_t>(&v)) return std::to_string(*i);
+  if (auto d = std::get_if<double>(&v)) return format_number(*d);
+  return "\"" + std::get<std::string>(v) + "\"";
+}
+
+struct Key {
+  const char* name;
+  Type type;
+  const char* unit;
+  const char* description;
+  // Checks and stores the value; returns "" or what is wrong with it ("must be > 0").
+  std::function<std::string(SceneDef&, const Value&)> set;
+  std::function<Value(const SceneDef&)> get;
+};
+
+std::string positive(double v) { return v > 0 && std::isfinite(v) ? "" : "must be a finite number > 0"; }
+std::string non_negative(double v) { return v >= 0 && std::isfinite(v) ? "" : "must be a finite number >= 0"; }
+
+template <typename Field>
+Key number_key(const char* name, const char* unit, const char* description, Field field,
+               std::string (*check)(double) = positive) {
+  return {name, Type::kNumber, unit, description,
+          [field, check](SceneDef& d, const Value& v) {
+            const double x = std::get<double>(v);
+            std::string problem = check(x);
+            if (problem.empty()) field(d) = x;
+            return problem;
+          },
+          [field](const SceneDef& d) { return Value(field(const_cast<SceneDef&>(d))); }};
+}
+
+template <typename Field>
+Key bool_key(const char* name, const char* description, Field field) {
+  return {name, Type::kBool, "", description,
+          [field](SceneDef& d, const Value& v) {
+            field(d) = std::get<bool>(v);
+            return std::string();
+          },
+          [field](const SceneDef& d) { return Value(field(const_cast<SceneDef&>(d))); }};
+}
+
+template <typename Field>
+Key int_key(const char* name, const char* unit, const char* description, Field field, int64_t minimum) {
+  return {name, Type::kInt, unit, description,
+          [field, minimum](SceneDef& d, const Value& v) {
+            const int64_t x = std::get<int64_t>(v);
+            if (x < minimum) return "must be an integer >= " + std::to_string(minimum);
+            field(d) = static_cast<std::decay_t<decltype(field(d))>>(x);
+            return std::string();
+          },
+          [field](const SceneDef& d) { return Value(static_cast<int64_t>(field(const_cast<SceneDef&>(d)))); }};
+}
+
+const std::vector<Key>& keys() {
+  static const std::vector<Key> table = {
+      {"scene.kind", Type::kString, "", "initial condition: \"explosion\" (disc blown from inside) or \"impact\" (block hit from below)",
+       [](SceneDef& d, const Value& v) {
+         const auto& s = std::get<std::string>(v);
+         if (s == "explosion") d.kind = SceneKind::kExplosion;
+         else if (s == "impact") d.kind = SceneKind::kImpact;
+         else return std::string("must be \"explosion\" or \"impact\"");
+         return std::string();
+       },
+       [](const SceneDef& d) { return Value(std::string(d.kind == SceneKind::kExplosion ? "explosion" : "impact")); }},
+      {"solid.shape", Type::kString, "", "\"disc\" (default for explosion) or \"block\" (default for impact)",
+       [](SceneDef& d, const Value& v) {
+         const auto& s = std::get<std::string>(v);
+         if (s == "disc") d.lattice.shape = SolidShape::kDisc;
+         else if (s == "block") d.lattice.shape = SolidShape::kBlock;
+         else return std::string("must be \"disc\" or \"block\"");
+         return std::string();
+       },
+       [](const SceneDef& d) { return Value(std::string(d.lattice.shape == SolidShape::kDisc ? "disc" : "block")); }},
+      int_key("solid.seed", "", "random seed of the Voronoi lattice", [](SceneDef& d) -> uint64_t& { return d.lattice.seed; }, 0),
+      number_key("solid.cell", "cm", "side of the lattice grid cell (one polygon per cell)", [](SceneDef& d) -> double& { return d.lattice.cell; }),
+      number_key("solid.disorder", "", "seed disorder a in (0, 1]: seeds uniform in a centred square of side a*cell",
+                 [](SceneDef& d) -> double& { return d.lattice.disorder; },
+                 [](double v) { return v > 0 && v <= 1 ? std::string() : std::string("must be in (0, 1]"); }),
+      number_key("solid.diameter", "cm", "disc diameter", [](SceneDef& d) -> double& { return d.lattice.diameter; }),
+      number_key("solid.width", "cm", "block width (x)", [](SceneDef& d) -> double& { return d.lattice.width; }),
+      number_key("solid.height", "cm", "block height (y)", [](SceneDef& d) -> double& { return d.lattice.height; }),
+      number_key("material.density", "g/cm^3", "polygon density rho", [](SceneDef& d) -> double& { return d.material.density; }),
+      number_key("material.E", "dyn/cm^2", "beam Young modulus E (G = E/2)", [](SceneDef& d) -> double& { return d.material.E; }),
+      number_key("material.Y", "dyn/cm^2", "grain bulk Young modulus Y of the overlap repulsion", [](SceneDef& d) -> double& { return d.material.Y; }),
+      bool_key("beams.enabled", "elastic beams between neighbouring polygons", [](SceneDef& d) -> bool& { return d.physics.beams_enabled; }),
+      bool_key("contacts.enabled", "overlap repulsion between polygons", [](SceneDef& d) -> bool& { return d.physics.contacts_enabled; }),
+      bool_key("breaking.enabled", "beams break by the von Mises-like rule", [](SceneDef& d) -> bool& { return d.physics.breaking_enabled; }),
+      {"breaking.mode", Type::kString, "", "\"stretch\" (only beams with eps > 0 break) or \"all\"",
+       [](SceneDef& d, const Value& v) {
+         const auto& s = std::get<std::string>(v);
+         if (s == "stretch") d.physics.break_mode = BreakMode::kStretch;
+         else if (s == "all") d.physics.break_mode = BreakMode::kAll;
+         else return std::string("must be \"stretch\" or \"all\"");
+         return std::string();
+       },
+       [](const SceneDef& d) { return Value(std::string(d.physics.break_mode == BreakMode::kStretch ? "stretch" : "all")); }},
+      number_key("breaking.t_eps", "", "stretching threshold t_eps (fraction: 0.03 is 3 %)", [](SceneDef& d) -> double& { return d.physics.t_eps; }),
+      {"breaking.t_theta_deg", Type::kNumber, "deg", "bending threshold t_theta",
+       [](SceneDef& d, const Value& v) {
+         const double x = std::get<double>(v);
+         std::string problem = positive(x);
+         if (problem.empty()) d.physics.t_theta = x * M_PI / 180.0;
+         return problem;
+       },
+       [](const SceneDef& d) { return Value(d.physics.t_theta * 180.0 / M_PI); }},
+      bool_key("damping.enabled", "velocity-dependent damping (quasi-static runs); off in the paper's runs", [](SceneDef& d) -> bool& { return d.physics.damping_enabled; }),
+      number_key("damping.contact_ratio", "", "overlap damping as a fraction of critical", [](SceneDef& d) -> double& { return d.physics.contact_damping_ratio; }, non_negative),
+      number_key("damping.beam_ratio", "", "beam stretch damping as a fraction of critical", [](SceneDef& d) -> double& { return d.physics.beam_damping_ratio; }, non_negative),
+      number_key("explosion.energy", "erg", "explosion energy E0 given to the explosive's neighbours", [](SceneDef& d) -> double& { return d.explosion_energy; }),
+      number_key("impact.speed", "cm/s", "speed of the projectile polygon (4e4 cm/s = 400 m/s)", [](SceneDef& d) -> double& { return d.impact_speed; }),
+      number_key("run.dt", "s", "time step", [](SceneDef& d) -> double& { return d.physics.dt; }),
+      number_key("run.t_max", "s", "safety stop: the run ends at this time at the latest", [](SceneDef& d) -> double& { return d.t_max; }),
+      int_key("run.quiet_steps", "steps", "stop rule: end after this many successive steps without a break (breaking on)", [](SceneDef& d) -> int& { return d.quiet_steps; }, 1),
+      int_key("run.series_every", "steps", "steps between rows of series.csv", [](SceneDef& d) -> int& { return d.series_every; }, 1),
+  };
+  return table;
+}
+
+const Key* find_key(const std::string& name) {
+  for (const Key& k : keys())
+    if (name == k.name) return &k;
+  return nullptr;
+}
+
+SceneDef defaults_for(SceneKind kind) {
+  SceneDef d;
+  d.kind = kind;
+  if (kind == SceneKind::kImpact) {
+    d.name = "impact";
+    d.lattice.shape = SolidShape::kBlock;
+  }
+  return d;
+}
+
+// Converts a TOML node to the key's type; nullopt when the type is wrong.
+std::optional<Value> to_value(const toml::node& node, Type type) {
+  switch (type) {
+    case Type::kBool:
+      if (auto v = node.as_boolean()) return Value(v->get());
+      break;
+    case Type::kInt:
+      if (auto v = node.as_integer()) return Value(static_cast<int64_t>(v->get()));
+      break;
+    case Type::kNumber:
+      if (auto v = node.as_floating_point()) return Value(v->get());
+      if (auto v = node.as_integer()) return Value(static_cast<double>(v->get()));
+      break;
+    case Type::kString:
+      if (auto v = node.as_string()) return Value(v->get());
+      break;
+  }
+  return std::nullopt;
+}
+
+std::string node_text(const toml::node& node) {
+  std::ostringstream s;
+  if (node.is_string()) s << '"' << node.as_string()->get() << '"';
+  else if (node.is_table()) s << "(a table)";
+  else if (node.is_array()) s << "(an array)";
+  else node.visit([&s](auto&& n) { s << n; });
+  return s.str();
+}
+
+std::string where(const std::string& source, const toml::source_region& region) {
+  std::string w = source;
+  if (region.begin.line > 0) w += ":" + std::to_string(region.begin.line);
+  return w;
+}
+
+// Checks that hold across keys; throws ConfigError naming `source`.
+void validate(const SceneDef& d, const std::string& source) {
+  auto fail = [&source](const std::string& what) { throw ConfigError(source + ": " + what); };
+  const double extent_x = d.lattice.shape == SolidShape::kDisc ? d.lattice.diameter : d.lattice.width;
+  const double extent_y = d.lattice.shape == SolidShape::kDisc ? d.lattice.diameter : d.lattice.height;
+  if (extent_x < 2 * d.lattice.cell || extent_y < 2 * d.lattice.cell)
+    fail("solid.cell = " + format_number(d.lattice.cell) + " cm is too large for the solid (" + format_number(extent_x) +
+         " x " + format_number(extent_y) + " cm): it would hold no more than a few polygons");
+  const double cells = (extent_x / d.lattice.cell) * (extent_y / d.lattice.cell);
+  if (cells > 5e7) fail("solid.cell = " + format_number(d.lattice.cell) + " cm gives about " + format_number(cells) +
+                        " polygons; the limit is 5e7");
+  if (d.t_max < d.physics.dt)
+    fail("run.t_max = " + format_number(d.t_max) + " s is shorter than run.dt = " + format_number(d.physics.dt) + " s");
+  if (!d.physics.beams_enabled && !d.physics.contacts_enabled)
+    fail("beams.enabled and contacts.enabled are both false: the polygons would not interact");
+}
+
+// ---------------------------------------------------------------- parsing a file
+
+void apply(SceneDef& d, const Key& key, const Value& v, const std::string& at) {
+  const std::string problem = key.set(d, v);
+  if (!problem.empty())
+    throw ConfigError(at + ": " + key.name + " = " + format_value(v) + " " + problem +
+                      (key.unit[0] ? std::string(" (") + key.unit + ")" : std::string()));
+}
+
+Config build(const toml::table& table, const std::string& source, const std::vector<std::string>& overrides);
+
+Config parse_table_text(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+  toml::table table;
+  try {
+    table = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::string description(e.description());
+    throw ConfigError(where(source, e.source()) + ": TOML syntax error: " + description);
+  }
+  return build(table, source, overrides);
+}
+
+// Splits "section.key=value"; the value is parsed as a TOML value, or taken as a bare string.
+std::pair<const Key*, Value> parse_override(const std::string& text) {
+  const std::string at = "--set " + text;
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos) throw ConfigError(at + ": expected section.key=value");
+  const std::string name = text.substr(0, eq);
+  const std::string raw = text.substr(eq + 1);
+  const Key* key = find_key(name);
+  if (!key) throw ConfigError(at + ": unknown key '" + name + "' (`fragsim keys` lists them)");
+  std::optional<Value> value;
+  try {
+    const toml::table t = toml::parse("v = " + raw);
+    if (const toml::node* node = t.get("v")) value = to_value(*node, key->type);
+  } catch (const toml::parse_error&) {
+    if (key->type == Type::kString) value = Value(raw);
+  }
+  if (!value && key->type == Type::kString) value = Value(raw);
+  if (!value) throw ConfigError(at + ": " + name + " needs a " + type_name(key->type) + ", got '" + raw + "'");
+  return {key, *value};
+}
+
+Config build(const toml::table& table, const std::string& source, const std::vector<std::string>& overrides) {
+  // scene.kind decides the defaults (the shape), so it is read first; an override wins.
+  SceneKind kind = SceneKind::kExplosion;
+  std::vector<std::pair<const Key*, Value>> parsed_overrides;
+  for (const std::string& o : overrides) parsed_overrides.push_back(parse_override(o));
+  {
+    SceneDef probe;
+    if (const toml::node* node = table.at_path("scene.kind").node()) {
+      if (auto v = to_value(*node, Type::kString)) {
+        apply(probe, *find_key("scene.kind"), *v, where(source, node->source()));
+        kind = probe.kind;
+      }
+    }
+    for (const auto& [key, v] : parsed_overrides)
+      if (std::string(key->name) == "scene.kind") {
+        apply(probe, *key, v, "--set scene.kind");
+        kind = probe.kind;
+      }
+  }
+  Config config;
+  config.source = source;
+  config.scene = defaults_for(kind);
+
+  for (const auto& [section_key, section_node] : table) {
+    const std::string section(section_key.str());
+    const auto* section_table = section_node.as_table();
+    if (!section_table)
+      throw ConfigError(where(source, section_key.source()) + ": '" + section +
+                        "' must be a [section]; keys are written section.key (`fragsim keys` lists them)");
+    for (const auto& [k, node] : *section_table) {
+      const std::string name = section + "." + std::string(k.str());
+      const std::string at = where(source, k.source());
+      const Key* key = find_key(name);
+      if (!key) throw ConfigError(at + ": unknown key '" + name + "' (`fragsim keys` lists them)");
+      const auto value = to_value(node, key->type);
+      if (!value)
+        throw ConfigError(at + ": " + name + " = " + node_text(node) + " must be a " + type_name(key->type));
+      apply(config.scene, *key, *value, at);
+    }
+  }
+  for (size_t k = 0; k < parsed_overrides.size(); ++k)
+    apply(config.scene, *parsed_overrides[k].first, parsed_overrides[k].second, "--set " + overrides[k]);
+  validate(config.scene, source);
+  // The scene's name is the file's stem.
+  std::string stem = source;
+  if (const size_t slash = stem.find_last_of('/'); slash != std::string::npos) stem = stem.substr(slash + 1);
+  if (const size_t dot = stem.rfind(".toml"); dot != std::string::npos && dot + 5 == stem.size()) stem = stem.substr(0, dot);
+  if (!stem.empty()) config.scene.name = stem;
+  return config;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- public entry points
+
+std::string resolve_scene_path(const std::string& name) {
+  if (name.find('/') != std::string::npos || name.find(".toml") != std::string::npos) return name;
+  return std::string(FRAGSIM_ASSETS_DIR) + "/scenes/" + name + ".toml";
+}
+
+Config parse_config(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+  return parse_table_text(text, source, overrides);
+}
+
+Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot open the config file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parse_table_text(buffer.str(), path, overrides);
+}
+
+std::string resolved_config_toml(const SceneDef& def) {
+  std::ostringstream out;
+  std::string section;
+  for (const Key& key : keys()) {
+    const std::string name = key.name;
+    const std::string s = name.substr(0, name.find('.'));
+    if (s != section) {
+      out << (section.empty() ? "" : "\n") << "[" << s << "]\n";
+      section = s;
+    }
+    out << name.substr(name.find('.') + 1) << " = " << format_value(key.get(def)) << "\n";
+  }
+  return out.str();
+}
+
+std::string config_hash(const SceneDef& def) {
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : resolved_config_toml(def)) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  std::ostringstream s;
+  s << std::hex << std::setw(16) << std::setfill('0') << h;
+  return s.str();
+}
+
+std::vector<KeyDoc> config_keys() {
+  const SceneDef d = defaults_for(SceneKind::kExplosion);
+  std::vector<KeyDoc> docs;
+  for (const Key& k : keys()) docs.push_back({k.name, type_name(k.type), k.unit, format_value(k.get(d)), k.description});
+  return docs;
+}
+
+}  // namespace fragsim

@@ -1,0 +1,47 @@
+// Scene configs: TOML files (assets/scenes/*.toml) with the paper's parameters as defaults,
+// plus "--set section.key=value" overrides. Every key is declared once in config.cpp's table,
+// with its unit, default and check; that table also writes the resolved config and the README's
+// key list (`fragsim keys`).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/scene.h"
+
+namespace fragsim {
+
+// A config problem: the message names the file (or "--set"), the line when known, the key and
+// the value, on one line.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Config {
+  SceneDef scene;
+  std::string source;  // file the config came from
+};
+
+// Resolves a scene name ("explosion") to assets/scenes/explosion.toml, or returns the path.
+std::string resolve_scene_path(const std::string& name_or_path);
+
+// Parses a TOML config file, then applies the overrides ("section.key=value") in order.
+Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
+// Same from a string (tests); `source` names it in errors.
+Config parse_config(const std::string& text, const std::string& source,
+                    const std::vector<std::string>& overrides = {});
+
+// Every key with its resolved value, as TOML that load_config accepts and that reproduces the run.
+std::string resolved_config_toml(const SceneDef& def);
+// 64-bit FNV-1a hash of resolved_config_toml, as 16 hex digits.
+std::string config_hash(const SceneDef& def);
+
+struct KeyDoc {
+  std::string name, type, unit, default_value, description;
+};
+// Every key with the defaults of the explosion scene (solid.shape's default depends on scene.kind).
+std::vector<KeyDoc> config_keys();
+
+}  // namespace fragsim

@@ -1,0 +1,85 @@
+// fragsim: the command-line tool. Subcommands: run, keys.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include "app/config.h"
+#include "app/output.h"
+#include "app/run.h"
+
+namespace {
+
+int run_command(const std::string& config_name, const std::vector<std::string>& sets, std::string out_dir,
+                bool quiet) {
+  using namespace fragsim;
+  const Config config = load_config(resolve_scene_path(config_name), sets);
+  if (out_dir.empty()) out_dir = "out/" + config.scene.name;
+  RunOptions options;
+  options.out_dir = out_dir;
+  options.progress = !quiet && isatty(STDERR_FILENO);
+  const RunResult r = run_headless(config, options);
+  std::printf("%s: %lld steps, t = %.6g s, %.2f s wall, stopped by %s\n", config.scene.name.c_str(),
+              static_cast<long long>(r.steps), r.sim_time_s, r.wall_s, r.stop_reason.c_str());
+  if (r.wave_measured) {
+    if (r.wave.valid)
+      std::printf("wave: compression front reaches the boundary (r = %.2f cm) at %.4g s, front speed %.1f m/s\n",
+                  r.wave.boundary_radius, r.wave.front_arrival_s, r.wave.front_speed / 100);
+    else
+      std::printf("wave: the compression front did not reach the boundary before the run ended\n");
+  }
+  std::printf("outputs in %s/ (summary.json, series.csv, breaks.csv, config.toml)\n", out_dir.c_str());
+  return 0;
+}
+
+void print_keys() {
+  std::printf("| key | type | unit | default | meaning |\n|---|---|---|---|---|\n");
+  for (const auto& k : fragsim::config_keys())
+    std::printf("| `%s` | %s | %s | `%s` | %s |\n", k.name.c_str(), k.type.c_str(), k.unit.c_str(),
+                k.default_value.c_str(), k.description.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fragsim: fragmentation of brittle solids, the discrete element model of Kun & Herrmann (1996)"};
+  app.set_version_flag("--version", std::string("fragsim ") + FRAGSIM_VERSION);
+  app.require_subcommand(1);
+
+  std::string config_name, out_dir;
+  std::vector<std::string> sets;
+  bool quiet = false;
+  CLI::App* run = app.add_subcommand("run", "run a scene headless and write its outputs");
+  run->add_option("config", config_name, "scene config file, or a scene name from assets/scenes (explosion, impact)")
+      ->required();
+  run->add_option("--set", sets, "override a key: section.key=value (repeatable)");
+  run->add_option("--out", out_dir, "output folder (default: out/<scene name>)");
+  run->add_flag("--quiet", quiet, "no progress bar");
+
+  app.add_subcommand("keys", "list every config key with its unit and default (markdown)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (app.got_subcommand("run")) return run_command(config_name, sets, out_dir, quiet);
+    if (app.got_subcommand("keys")) {
+      print_keys();
+      return 0;
+    }
+  } catch (const fragsim::ConfigError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,177 @@
+#include "app/run.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/output.h"
+
+namespace fragsim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+const char* kSeriesHeader =
+    "step,time_s,kinetic_erg,translational_erg,rotational_erg,beam_erg,contact_work_erg,broken_erg,total_erg,"
+    "intact_beams,broken_beams,contacts,max_breaking_ratio\n";
+
+void append_series_row(std::string* out, const World& world) {
+  const Energies e = world.energies();
+  double max_ratio = 0;
+  const auto& ratio = world.beam_ratio();
+  const auto& intact = world.state().beam_intact;
+  for (size_t b = 0; b < ratio.size(); ++b)
+    if (intact[b]) max_ratio = std::max(max_ratio, ratio[b]);
+  const int beams = world.model().beam_count;
+  std::ostringstream row;
+  row << world.state().step << ',' << format_exact(world.state().time) << ',' << format_exact(e.kinetic()) << ','
+      << format_exact(e.translational) << ',' << format_exact(e.rotational) << ',' << format_exact(e.beam) << ','
+      << format_exact(e.contact_work) << ',' << format_exact(e.broken) << ',' << format_exact(e.total()) << ','
+      << world.intact_beam_count() << ',' << beams - world.intact_beam_count() << ',' << world.contact_count() << ','
+      << format_exact(max_ratio) << '\n';
+  *out += row.str();
+}
+
+void print_progress(double fraction, double elapsed, double sim_time) {
+  const int width = 30;
+  const int filled = static_cast<int>(fraction * width);
+  const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
+  std::fprintf(stderr, "\r[%-*.*s] %5.1f%%  t = %.3e s  elapsed %.1f s  ETA %.1f s ", width, filled,
+               "##############################", 100 * fraction, sim_time, elapsed, eta);
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+void check_stability(const World& world, const std::string& source) {
+  const Stability s = world.stability();
+  if (s.lower_omega_dt() > kGearStableOmegaDt) {
+    std::ostringstream m;
+    m << source << ": run.dt = " << s.dt << " s is unstable: the stiffest beam or contact has omega*dt = "
+      << s.lower_omega_dt() << " (at least), and the Gear integrator diverges above " << kGearStableOmegaDt
+      << "; use run.dt <= " << 0.2 * s.dt / s.upper_omega_dt() << " s";
+    throw StabilityError(m.str());
+  }
+}
+
+RunResult run_headless(const Config& config, const RunOptions& options) {
+  const SceneDef& def = config.scene;
+  prepare_output_dir(options.out_dir);
+  remove_output(options.out_dir, "summary.json");
+
+  const auto build_start = Clock::now();
+  Scene scene = build_scene(def);
+  World& world = *scene.world;
+  const double build_s = std::chrono::duration<double>(Clock::now() - build_start).count();
+  check_stability(world, config.source);
+  const Stability stability = world.stability();
+  if (stability.upper_omega_dt() > kGearStableOmegaDt)
+    std::fprintf(stderr, "warning: omega*dt may reach %.3g (bound), above the Gear limit %.2g\n",
+                 stability.upper_omega_dt(), kGearStableOmegaDt);
+
+  const bool measure_wave = def.kind == SceneKind::kExplosion;
+  WaveMonitor wave(world.model(), scene.source, 2 * def.lattice.cell, 3 * def.lattice.cell);
+
+  std::string series = kSeriesHeader;
+  std::string breaks = "step,time_s,beam,i,j,strain,theta_i_rad,theta_j_rad,stretch_term,bend_term,x_cm,y_cm\n";
+  append_series_row(&series, world);
+  if (measure_wave) wave.record(world);
+
+  RunResult result;
+  const auto start = Clock::now();
+  auto last_print = start;
+  int64_t quiet = 0;
+  bool any_break = false;
+  const int64_t max_steps = static_cast<int64_t>(std::ceil(def.t_max / def.physics.dt - 1e-9));
+  result.stop_reason = "t_max";
+  while (world.state().step < max_steps) {
+    world.step();
+    for (const BreakEvent& b : world.last_breaks()) {
+      std::ostringstream row;
+      row << b.step << ',' << format_exact(b.time) << ',' << b.beam << ',' << world.model().beam_i[b.beam] << ','
+          << world.model().beam_j[b.beam] << ',' << format_exact(b.strain) << ',' << format_exact(b.theta_i) << ','
+          << format_exact(b.theta_j) << ',' << format_exact(b.stretch_term) << ',' << format_exact(b.bend_term) << ','
+          << format_exact(b.position.x()) << ',' << format_exact(b.position.y()) << '\n';
+      breaks += row.str();
+    }
+    if (measure_wave) wave.record(world);
+    if (world.state().step % def.series_every == 0) append_series_row(&series, world);
+    if (!world.last_breaks().empty()) {
+      any_break = true;
+      quiet = 0;
+    } else if (++quiet >= def.quiet_steps && any_break && def.physics.breaking_enabled) {
+      result.stop_reason = "quiet_steps";
+      break;
+    }
+    if (options.progress && (world.state().step & 63) == 0) {
+      const auto now = Clock::now();
+      if (std::chrono::duration<double>(now - last_print).count() > 0.2) {
+        last_print = now;
+        print_progress(static_cast<double>(world.state().step) / max_steps,
+                       std::chrono::duration<double>(now - start).count(), world.state().time);
+      }
+    }
+  }
+  if (world.state().step % def.series_every != 0) append_series_row(&series, world);
+  result.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  result.steps = world.state().step;
+  result.sim_time_s = world.state().time;
+  if (options.progress) {
+    print_progress(1.0, result.wall_s, result.sim_time_s);
+    std::fprintf(stderr, "\n");
+  }
+
+  const Model& model = world.model();
+  const Energies energies = world.energies();
+  nlohmann::ordered_json summary;
+  summary["complete"] = true;
+  summary["scene"] = def.name;
+  summary["config_hash"] = config_hash(def);
+  summary["seed"] = def.lattice.seed;
+  summary["polygons"] = model.polygon_count;
+  summary["beams"] = model.beam_count;
+  summary["intact_beams"] = world.intact_beam_count();
+  summary["broken_beams"] = model.beam_count - world.intact_beam_count();
+  summary["steps"] = result.steps;
+  summary["dt_s"] = def.physics.dt;
+  summary["sim_time_s"] = result.sim_time_s;
+  summary["stop_reason"] = result.stop_reason;
+  summary["wall_s"] = result.wall_s;
+  summary["build_s"] = build_s;
+  summary["polygon_steps_per_s"] = result.wall_s > 0 ? model.polygon_count * result.steps / result.wall_s : 0.0;
+  summary["total_mass_g"] = model.total_mass();
+  summary["input_energy_erg"] = scene.input_energy;
+  summary["energy"] = {{"kinetic_erg", energies.kinetic()}, {"beam_erg", energies.beam},
+                       {"contact_work_erg", energies.contact_work}, {"broken_erg", energies.broken},
+                       {"total_erg", energies.total()}};
+  summary["stability"] = {{"omega_dt_lower", stability.lower_omega_dt()},
+                          {"omega_dt_upper", stability.upper_omega_dt()},
+                          {"gear_limit", kGearStableOmegaDt}};
+  const StepProfile& p = world.profile();
+  summary["profile_s"] = {{"predict", p.predict},   {"geometry", p.geometry}, {"broad_phase", p.broad_phase},
+                          {"contacts", p.contacts}, {"beams", p.beams},       {"correct", p.correct}};
+  if (measure_wave) {
+    result.wave = wave.analyse();
+    result.wave_measured = true;
+    nlohmann::ordered_json w;
+    w["front_arrival_s"] = result.wave.valid ? nlohmann::json(result.wave.front_arrival_s) : nlohmann::json(nullptr);
+    w["front_speed_m_per_s"] = result.wave.valid ? nlohmann::json(result.wave.front_speed / 100) : nlohmann::json(nullptr);
+    w["boundary_radius_cm"] = result.wave.boundary_radius;
+    w["lattice_estimate_m_per_s"] = lattice_wave_speed_estimate(def.material.E, def.material.density) / 100;
+    w["method"] = "first time each ring's mean radial velocity reaches 10% of its peak; slope of radius vs time over the outer half";
+    w["ring_radius_cm"] = result.wave.ring_radius;
+    w["ring_arrival_s"] = result.wave.ring_arrival;
+    summary["wave"] = w;
+  }
+
+  write_file_atomic(options.out_dir, "config.toml", resolved_config_toml(def));
+  write_file_atomic(options.out_dir, "series.csv", series);
+  write_file_atomic(options.out_dir, "breaks.csv", breaks);
+  write_file_atomic(options.out_dir, "summary.json", summary.dump(2) + "\n");
+  return result;
+}
+
+}  // namespace fragsim

@@ -1,0 +1,37 @@
+// Headless runs: build a scene from a config, step it to the stop rule, write the outputs.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "app/config.h"
+#include "sim/wave.h"
+
+namespace fragsim {
+
+struct RunOptions {
+  std::string out_dir;     // where the outputs go (created)
+  bool progress = false;   // progress bar with ETA on stderr
+};
+
+struct RunResult {
+  int64_t steps = 0;
+  double sim_time_s = 0;
+  double wall_s = 0;
+  std::string stop_reason;  // "quiet_steps" or "t_max"
+  WaveResult wave;
+  bool wave_measured = false;
+};
+
+// Raised when the time step is clearly unstable; the message gives the estimate.
+class StabilityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Checks run.dt against the stability estimate of the built world.
+void check_stability(const World& world, const std::string& source);
+
+RunResult run_headless(const Config& config, const RunOptions& options);
+
+}  // namespace fragsim

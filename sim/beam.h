@@ -1,0 +1,67 @@
+// The co-rotational elastic beam between two polygon centroids (MODEL.md section 2) and its
+// breaking ratio. One inline function, shared by the step, the energy diagnostics and the tests.
+//
+// Energy, with theta_i = wrap(phi_i - (psi - psi0)), theta_j likewise, l the current length:
+//   U = 1/2 alpha (l - l0)^2 + 1/2 beta (l0/2)^2 (theta_i + theta_j)^2 + l0^2/(2c) (theta_j - theta_i)^2
+// Forces and torques are its exact negative gradient. Departure from the paper: the paper's
+// torque has "+ l Theta^j", which is not the gradient of any energy and breaks angular momentum
+// balance; the gradient gives M^i = beta l/2 (u_y^j - u_y^i - l Theta^j) + delta l^2 (Theta^j - Theta^i)
+// when linearised (delta = beta (b/c + 1/3) = beta/4 + 1/c).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/model.h"
+#include "sim/vec2.h"
+
+namespace fragsim {
+
+enum class BreakMode { kStretch, kAll };
+
+// Wraps an angle to [-pi, pi].
+inline double wrap_angle(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+struct BeamEvaluation {
+  double strain = 0;     // eps = (l - l0)/l0
+  double theta_i = 0;    // rad, bending angle at end i
+  double theta_j = 0;    // rad, bending angle at end j
+  double energy = 0;     // erg
+  Vec2 force_j = Vec2::Zero();  // dyn, force on j (the force on i is its negative)
+  double torque_i = 0;   // dyn cm
+  double torque_j = 0;   // dyn cm
+};
+
+// d = x_j - x_i (cm), phi_i, phi_j (rad), initial direction psi0 as its unit vector u0.
+inline BeamEvaluation evaluate_beam(const BeamConstants& k, double l0, const Vec2& u0, const Vec2& d,
+                                    double phi_i, double phi_j) {
+  BeamEvaluation b;
+  const double l = d.norm();
+  const Vec2 e = d / l;
+  const double turn = std::atan2(cross(u0, e), u0.dot(e));  // psi - psi0 in (-pi, pi]
+  b.theta_i = wrap_angle(phi_i - turn);
+  b.theta_j = wrap_angle(phi_j - turn);
+  b.strain = (l - l0) / l0;
+  const double sum = b.theta_i + b.theta_j, diff = b.theta_j - b.theta_i;
+  const double shear = k.beta * 0.25 * l0 * l0;  // beta (l0/2)^2, dyn cm
+  const double flex = l0 * l0 / k.c;             // l0^2 / c, dyn cm
+  const double stretch = l - l0;
+  b.energy = 0.5 * k.alpha * stretch * stretch + 0.5 * shear * sum * sum + 0.5 * flex * diff * diff;
+  b.force_j = -k.alpha * stretch * e + (2.0 * shear * sum / l) * perp(e);
+  b.torque_i = -shear * sum + flex * diff;
+  b.torque_j = -shear * sum - flex * diff;
+  return b;
+}
+
+// Left-hand side of the paper's von Mises-like rule: (eps/t_eps)^2 + max(|theta_i|,|theta_j|)/t_theta.
+// The beam breaks when it is >= 1 (in kStretch mode only while eps > 0). t_theta in radians.
+inline double breaking_ratio(double strain, double theta_i, double theta_j, double t_eps, double t_theta) {
+  const double s = strain / t_eps;
+  return s * s + std::max(std::abs(theta_i), std::abs(theta_j)) / t_theta;
+}
+
+inline bool breaks(double ratio, double strain, BreakMode mode) {
+  return ratio >= 1.0 && (mode == BreakMode::kAll || strain > 0);
+}
+
+}  // namespace fragsim

@@ -1,0 +1,39 @@
+// Exact intersection of two convex polygons, with the boundary crossings the contact force needs.
+// MODEL.md section 3.
+//
+// Sutherland-Hodgman clipping of A by the edge lines of B, where every output vertex carries a
+// tag saying which polygon's boundary the segment starting at it lies on. A "crossing" is a
+// vertex where the boundary of the overlap switches from A's boundary to B's or back; two
+// crossings P1, P2 give the paper's contact line.
+#pragma once
+
+#include "sim/vec2.h"
+
+namespace fragsim {
+
+// Largest polygon the clipper accepts (vertices). Voronoi cells of the lattice have <= ~12.
+inline constexpr int kMaxPolygonVertices = 32;
+
+struct ConvexOverlap {
+  double area = 0;                 // cm^2, area of A intersect B (0 when they only touch)
+  Vec2 centroid = Vec2::Zero();    // cm, centroid of the overlap (valid when area > 0)
+  int crossing_count = 0;          // boundary switches between A and B around the overlap
+  Vec2 first_crossing = Vec2::Zero();   // P1: start of the first A-portion of the boundary
+  Vec2 second_crossing = Vec2::Zero();  // P2: its end (with 2 crossings: the contact line P1P2)
+  Vec2 chord_sum = Vec2::Zero();   // sum over A-portions of (end - start), counter-clockwise
+};
+
+// Intersects convex counter-clockwise polygons a (na vertices) and b (nb vertices).
+// Returns false (and area 0) when they do not overlap with positive area: disjoint, or touching
+// along a side or at a point. Overlaps with area <= area_tolerance are treated as touching.
+bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap* out,
+                    double area_tolerance = 0);
+
+// Area of the intersection only (same algorithm), for tests and tools.
+double convex_overlap_area(const Vec2* a, int na, const Vec2* b, int nb);
+
+// Intersection polygon itself, counter-clockwise, written to out (capacity kMaxPolygonVertices*2+2).
+// Returns the number of vertices (0 when empty). Used for clipping cells to a boundary.
+int convex_intersection(const Vec2* a, int na, const Vec2* b, int nb, Vec2* out);
+
+}  // namespace fragsim

@@ -1,0 +1,50 @@
+// Gear 6-value (5th order) predictor-corrector, MODEL.md section 4, on scaled derivatives
+// r_k = dt^k/k! d^k r/dt^k, k = 0..5, stored as 6 arrays of one coordinate for all bodies.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace fragsim {
+
+using GearArrays = std::array<std::vector<double>, 6>;
+
+// Corrector coefficients c_k; c0 is 3/20 when forces depend on positions only (the default)
+// and 3/16 when damping makes them depend on velocities.
+inline constexpr double kGearCorrector[6] = {3.0 / 20.0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0, 1.0 / 60.0};
+inline constexpr double kGearCorrectorVelocityDependent0 = 3.0 / 16.0;
+
+// Predictor: the Pascal triangle (Taylor expansion of the scaled derivatives).
+inline void gear_predict(GearArrays& r) {
+  const size_t n = r[0].size();
+  double* r0 = r[0].data();
+  double* r1 = r[1].data();
+  double* r2 = r[2].data();
+  double* r3 = r[3].data();
+  double* r4 = r[4].data();
+  const double* r5 = r[5].data();
+  for (size_t k = 0; k < n; ++k) {
+    r0[k] += r1[k] + r2[k] + r3[k] + r4[k] + r5[k];
+    r1[k] += 2 * r2[k] + 3 * r3[k] + 4 * r4[k] + 5 * r5[k];
+    r2[k] += 3 * r3[k] + 6 * r4[k] + 10 * r5[k];
+    r3[k] += 4 * r4[k] + 10 * r5[k];
+    r4[k] += 5 * r5[k];
+  }
+}
+
+// Corrector: Delta = dt^2/2 * force/mass - r2 (predicted); r_k += c_k Delta.
+inline void gear_correct(GearArrays& r, const double* force, const double* mass, double half_dt2, double c0) {
+  const size_t n = r[0].size();
+  for (size_t k = 0; k < n; ++k) {
+    const double delta = half_dt2 * force[k] / mass[k] - r[2][k];
+    r[0][k] += c0 * delta;
+    r[1][k] += kGearCorrector[1] * delta;
+    r[2][k] += delta;
+    r[3][k] += kGearCorrector[3] * delta;
+    r[4][k] += kGearCorrector[4] * delta;
+    r[5][k] += kGearCorrector[5] * delta;
+  }
+}
+
+}  // namespace fragsim

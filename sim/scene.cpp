@@ -1,0 +1,111 @@
+#include "sim/scene.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace fragsim {
+namespace {
+
+// Removes cell `removed` from the tessellation; returns the sides it had (renumbered others).
+std::vector<Tessellation::Side> remove_cell(Tessellation* t, int removed) {
+  std::vector<Tessellation::Side> lost;
+  std::vector<Tessellation::Side> kept;
+  auto renumber = [removed](int k) { return k > removed ? k - 1 : k; };
+  for (const auto& s : t->sides) {
+    if (s.i == removed || s.j == removed) {
+      lost.push_back(s);
+      continue;
+    }
+    kept.push_back({renumber(s.i), renumber(s.j), s.p, s.q});
+  }
+  t->sides = std::move(kept);
+  t->cells.erase(t->cells.begin() + removed);
+  t->cell_x.erase(t->cell_x.begin() + removed);
+  t->cell_y.erase(t->cell_y.begin() + removed);
+  t->on_boundary.erase(t->on_boundary.begin() + removed);
+  for (auto& s : lost) {
+    const int other = s.i == removed ? s.j : s.i;
+    s.i = removed;
+    s.j = renumber(other);
+  }
+  return lost;
+}
+
+Vec2 cell_centroid(const std::vector<Vec2>& cell) {
+  Vec2 c = Vec2::Zero();
+  double twice = 0;
+  for (size_t k = 0; k < cell.size(); ++k) {
+    const double w = cross(cell[k], cell[(k + 1) % cell.size()]);
+    twice += w;
+    c += w * (cell[k] + cell[(k + 1) % cell.size()]);
+  }
+  return c / (3 * twice);
+}
+
+}  // namespace
+
+Scene build_scene(const SceneDef& def) {
+  Tessellation t = build_lattice(def.lattice);
+  if (t.cells.size() < 2) throw std::invalid_argument("the solid has fewer than 2 polygons");
+  Scene scene;
+  std::vector<Tessellation::Side> explosive_sides;
+  Vec2 explosive_centre = Vec2::Zero();
+  if (def.kind == SceneKind::kExplosion) {
+    // The polygon nearest the disc centre is the explosive: removed with its beams.
+    int nearest = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < t.cells.size(); ++k) {
+      const double d = cell_centroid(t.cells[k]).norm();
+      if (d < best) best = d, nearest = static_cast<int>(k);
+    }
+    explosive_centre = cell_centroid(t.cells[nearest]);
+    explosive_sides = remove_cell(&t, nearest);
+    scene.source = explosive_centre;
+  }
+  Model model = build_model(t, def.material.density, def.material.E, def.material.Y, def.lattice.cell);
+  scene.world = std::make_unique<World>(std::move(model), def.physics);
+  World& world = *scene.world;
+  const Model& m = world.model();
+
+  if (def.kind == SceneKind::kExplosion) {
+    // v_k = C S_k / m_k along the outward normal of the common side; sum 1/2 m v^2 = E0.
+    if (explosive_sides.empty()) throw std::invalid_argument("the explosive polygon has no neighbours");
+    double sum = 0;
+    for (const auto& s : explosive_sides) {
+      const double S = (s.q - s.p).norm();
+      sum += S * S / m.mass[s.j];
+    }
+    const double C = std::sqrt(2 * def.explosion_energy / sum);
+    for (const auto& s : explosive_sides) {
+      const double S = (s.q - s.p).norm();
+      Vec2 normal = perp(s.q - s.p).normalized();
+      if (normal.dot(0.5 * (s.p + s.q) - explosive_centre) < 0) normal = -normal;
+      world.set_velocity(s.j, C * S / m.mass[s.j] * normal, 0);
+      scene.kicked.push_back(s.j);
+    }
+    scene.input_energy = def.explosion_energy;
+  } else {
+    // The boundary polygon nearest the middle of the lower side moves into the block.
+    const double half_height =
+        def.lattice.shape == SolidShape::kDisc ? 0.5 * def.lattice.diameter : 0.5 * def.lattice.height;
+    const Vec2 target(0, -half_height);
+    int best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < m.polygon_count; ++k) {
+      if (!m.on_boundary[k]) continue;
+      const double d = (m.initial_position[k] - target).norm();
+      if (d < best_d) best_d = d, best = k;
+    }
+    if (best < 0) throw std::invalid_argument("the block has no boundary polygon");
+    world.set_velocity(best, Vec2(0, def.impact_speed), 0);
+    scene.driven_polygon = best;
+    scene.kicked.push_back(best);
+    scene.source = m.initial_position[best];
+    scene.input_energy = 0.5 * m.mass[best] * def.impact_speed * def.impact_speed;
+  }
+  world.initialize();
+  return scene;
+}
+
+}  // namespace fragsim

@@ -1,0 +1,48 @@
+// Scenes: a lattice, a material, the physics switches and an initial condition, as one
+// definition (filled from a config file by app/config.cpp, or by code with the defaults below,
+// which are the paper's parameters, Table "parameter values").
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/lattice.h"
+#include "sim/world.h"
+
+namespace fragsim {
+
+enum class SceneKind { kExplosion, kImpact };
+
+struct MaterialDef {
+  double density = 5.0;  // g/cm^3, rho
+  double E = 5e9;        // dyn/cm^2, beam Young modulus
+  double Y = 1e10;       // dyn/cm^2, grain bulk Young modulus
+};
+
+struct SceneDef {
+  std::string name = "explosion";
+  SceneKind kind = SceneKind::kExplosion;
+  LatticeDef lattice;
+  MaterialDef material;
+  PhysicsDef physics;
+  double explosion_energy = 5e9;  // erg, E0 given to the neighbours of the explosive polygon
+  double impact_speed = 4e4;      // cm/s, speed of the projectile polygon (400 m/s)
+  double t_max = 0.02;            // s, safety stop
+  int quiet_steps = 300;          // stop after this many successive steps without a break
+  int series_every = 10;          // steps between rows of series.csv
+};
+
+struct Scene {
+  std::unique_ptr<World> world;
+  Vec2 source = Vec2::Zero();   // cm, explosion centre or impact point
+  int driven_polygon = -1;      // the projectile (impact); -1 for the explosion
+  std::vector<int> kicked;      // polygons given the initial velocity
+  double input_energy = 0;      // erg, kinetic energy given at t = 0
+};
+
+// Builds the lattice, removes the explosive polygon (explosion), sets the initial velocities
+// and evaluates the initial forces. Throws std::invalid_argument on an impossible definition.
+Scene build_scene(const SceneDef& def);
+
+}  // namespace fragsim

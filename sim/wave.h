@@ -1,0 +1,45 @@
+// Measures the compression front of an elastic wave from a point source (MODEL.md section 5:
+// measured, not assumed). Polygons are grouped in rings by their initial distance from the
+// source; each sample stores every ring's mean radial velocity. A ring's arrival time is the
+// first time its mean radial velocity exceeds `fraction` of that ring's peak. The front speed
+// is the least-squares slope of ring radius against arrival time over the outer rings, which
+// removes the delay at the source; the arrival at the free boundary is the outermost ring's.
+#pragma once
+
+#include <vector>
+
+#include "sim/world.h"
+
+namespace fragsim {
+
+struct WaveResult {
+  bool valid = false;              // false if no ring saw the front before the run ended
+  double front_arrival_s = 0;      // s, arrival at the outermost ring (the free boundary)
+  double front_speed = 0;          // cm/s, slope of radius against arrival time
+  double boundary_radius = 0;      // cm, mean initial radius of the outermost ring
+  std::vector<double> ring_radius;   // cm, per ring used
+  std::vector<double> ring_arrival;  // s, per ring used (negative: not reached)
+};
+
+class WaveMonitor {
+ public:
+  // ring_width (cm); rings start at inner_radius (cm) from the source.
+  WaveMonitor(const Model& model, const Vec2& source, double ring_width, double inner_radius);
+  void record(const World& world);
+  // fraction of each ring's peak radial velocity that marks the front (0 < fraction < 1).
+  WaveResult analyse(double fraction = 0.1) const;
+  int ring_count() const { return static_cast<int>(ring_members_.size()); }
+
+ private:
+  Vec2 source_;
+  std::vector<std::vector<int>> ring_members_;
+  std::vector<double> ring_radius_;
+  std::vector<double> time_;
+  std::vector<std::vector<double>> radial_velocity_;  // [sample][ring], cm/s
+};
+
+// Speed of a tension wave in the hexagonal beam lattice, MODEL.md section 5:
+// c_L ~ 0.894 sqrt(E/rho) (cm/s for E in dyn/cm^2 and rho in g/cm^3).
+inline double lattice_wave_speed_estimate(double E, double density) { return 0.894 * std::sqrt(E / density); }
+
+}  // namespace fragsim

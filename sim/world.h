@@ -1,0 +1,156 @@
+// The simulator: a constant Model, the changing State, and one step() made of named phases.
+//
+// step() phases, what each reads and writes:
+//   predict     reads/writes the Gear derivatives (Pascal-triangle predictor)
+//   geometry    reads predicted x, y, phi; writes world-frame vertices of every polygon
+//   broad phase reads centroids and bounding radii; writes candidate pairs
+//   contacts    reads vertices and candidate pairs; adds overlap forces/torques; counts contacts
+//   beams       reads predicted x, y, phi and beam_intact; adds beam forces/torques; writes the
+//               per-beam strain, angles and breaking ratio; breaks beams (if enabled)
+//   correct     reads forces; writes the Gear derivatives (corrector)
+// Each phase is timed into `profile()`.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/beam.h"
+#include "sim/broad_phase.h"
+#include "sim/gear.h"
+#include "sim/model.h"
+
+namespace fragsim {
+
+// Switches and parameters of the dynamics (b2-style definition with the paper's defaults).
+struct PhysicsDef {
+  double dt = 1e-6;                  // s, time step
+  bool beams_enabled = true;
+  bool contacts_enabled = true;
+  bool breaking_enabled = true;
+  BreakMode break_mode = BreakMode::kStretch;
+  double t_eps = 0.03;               // stretching threshold (fraction)
+  double t_theta = 4.0 * M_PI / 180; // bending threshold (rad)
+  bool damping_enabled = false;
+  double contact_damping_ratio = 0.0;  // fraction of critical damping of the overlap spring
+  double beam_damping_ratio = 0.0;     // fraction of critical damping of the beam's stretch
+};
+
+// Changing state. Gear scaled derivatives r_k = dt^k/k! d^k r/dt^k, k = 0..5.
+struct State {
+  double dt = 0;         // s, the step the scaled derivatives refer to
+  double time = 0;       // s
+  int64_t step = 0;
+  GearArrays x, y, phi;  // [6][polygon_count]: cm, cm, rad (scaled)
+  std::vector<uint8_t> beam_intact;              // [beam_count]: 1 intact, 0 broken
+};
+
+struct Energies {
+  double translational = 0;  // erg, sum 1/2 m v^2
+  double rotational = 0;     // erg, sum 1/2 I omega^2
+  double beam = 0;           // erg, elastic energy of intact beams
+  double contact_work = 0;   // erg, work done against overlap forces since the start
+  double broken = 0;         // erg, elastic energy of beams at the step they broke
+  double kinetic() const { return translational + rotational; }
+  double total() const { return translational + rotational + beam + contact_work + broken; }
+};
+
+struct BreakEvent {
+  int64_t step;
+  double time;           // s
+  int beam;
+  double strain, theta_i, theta_j;  // at breaking (rad)
+  double stretch_term, bend_term;   // (eps/t_eps)^2 and max|theta|/t_theta
+  Vec2 position;         // cm, midpoint of the two centroids
+};
+
+// Per-phase wall time, seconds, accumulated over steps.
+struct StepProfile {
+  double predict = 0, geometry = 0, broad_phase = 0, contacts = 0, beams = 0, correct = 0;
+  double total() const { return predict + geometry + broad_phase + contacts + beams + correct; }
+};
+
+// Stability estimate (MODEL.md section 4): omega*dt of the stiffest mode.
+struct Stability {
+  double omega_lower = 0;  // 1/s, largest single-element frequency: a lower bound of the true max
+  double omega_upper = 0;  // 1/s, node-sum bound: an upper bound of the true max
+  double dt = 0;
+  double lower_omega_dt() const { return omega_lower * dt; }
+  double upper_omega_dt() const { return omega_upper * dt; }
+};
+// Largest omega*dt accepted. The 6-value Gear corrector with c0 = 3/20 amplifies an oscillator
+// by rho > 1 per step; at 0.3 the amplitude grows < 5 % over 10^4 steps, at 0.45 it e-folds
+// within 10^4 steps (tests/test_gear.cpp: Gear.StabilityLimit).
+inline constexpr double kGearStableOmegaDt = 0.3;
+
+class World {
+ public:
+  World(Model model, const PhysicsDef& def);
+
+  // Positions from the model, zero velocities, all beams intact.
+  void reset();
+  void set_velocity(int polygon, const Vec2& v, double omega);
+  // Evaluates forces at the current state and sets the Gear acceleration terms. Call after
+  // setting initial velocities and before the first step.
+  void initialize();
+  void step();
+
+  const Model& model() const { return model_; }
+  const PhysicsDef& physics() const { return def_; }
+  const State& state() const { return state_; }
+  State& mutable_state() { return state_; }
+  void set_physics(const PhysicsDef& def);
+
+  Vec2 position(int k) const { return Vec2(state_.x[0][k], state_.y[0][k]); }
+  double angle(int k) const { return state_.phi[0][k]; }
+  Vec2 velocity(int k) const { return Vec2(state_.x[1][k], state_.y[1][k]) / state_.dt; }
+  double angular_velocity(int k) const { return state_.phi[1][k] / state_.dt; }
+
+  // From the last force evaluation, [beam_count]:
+  const std::vector<double>& beam_strain() const { return beam_strain_; }
+  const std::vector<double>& beam_theta_i() const { return beam_theta_i_; }
+  const std::vector<double>& beam_theta_j() const { return beam_theta_j_; }
+  const std::vector<double>& beam_ratio() const { return beam_ratio_; }
+  int intact_beam_count() const { return intact_beams_; }
+  int contact_count() const { return contact_count_; }
+  // Breaks of the last step.
+  const std::vector<BreakEvent>& last_breaks() const { return last_breaks_; }
+
+  // Energies of the current (corrected) state.
+  Energies energies() const;
+  Stability stability() const;
+  const StepProfile& profile() const { return profile_; }
+
+  // World-frame vertices of polygon k at the current positions (out has vertex_count(k) room).
+  void world_vertices(int k, Vec2* out) const;
+
+ private:
+  void update_geometry();
+  void accumulate_contacts();
+  void accumulate_beams();
+  void predict();
+  void correct();
+  void evaluate_forces();
+
+  Model model_;
+  PhysicsDef def_;
+  State state_;
+  StepProfile profile_;
+  BroadPhase broad_phase_;
+
+  // Scratch of the step, reused.
+  std::vector<Vec2> vertices_;              // world-frame vertices, laid out as model_.local_vertices
+  std::vector<CandidatePair> pairs_;
+  std::vector<double> force_x_, force_y_, torque_;  // [polygon_count] dyn, dyn, dyn cm
+  std::vector<double> beam_strain_, beam_theta_i_, beam_theta_j_, beam_ratio_;
+  std::vector<Vec2> beam_direction0_;       // unit vector of psi0
+  std::vector<BreakEvent> last_breaks_;
+  int intact_beams_ = 0;
+  int contact_count_ = 0;
+  double contact_power_ = 0;                // erg/s, power of overlap forces at the last evaluation
+  double contact_work_ = 0;                 // erg
+  double broken_energy_ = 0;                // erg
+};
+
+}  // namespace fragsim

@@ -1,0 +1,38 @@
+find_package(GTest REQUIRED)
+
+# Unit and physics tests, one file per file under test (STYLE.md).
+add_executable(fragsim_tests
+  test_polygon.cpp
+  test_clip.cpp
+  test_lattice.cpp
+  test_contact.cpp
+  test_beam.cpp
+  test_gear.cpp
+  test_world.cpp
+  test_wave.cpp
+  test_scene.cpp
+  test_config.cpp
+)
+target_link_libraries(fragsim_tests PRIVATE fragsim_app GTest::gtest_main)
+target_compile_definitions(fragsim_tests PRIVATE FRAGSIM_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# The CGAL cross-check of the clipper lives in its own executable (CGAL is slow to compile).
+add_executable(fragsim_tests_cgal test_clip_cgal.cpp)
+target_link_libraries(fragsim_tests_cgal PRIVATE fragsim_sim CGAL::CGAL GTest::gtest_main)
+set_source_files_properties(test_clip_cgal.cpp PROPERTIES COMPILE_OPTIONS "-frounding-math")
+
+include(GoogleTest)
+gtest_discover_tests(fragsim_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(fragsim_tests_cgal DISCOVERY_TIMEOUT 60)
+
+# End-to-end tests of the command-line tool.
+add_test(NAME cli.version COMMAND fragsim --version)
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "fragsim [0-9]+\\.[0-9]+")
+add_test(NAME cli.run_small COMMAND ${CMAKE_COMMAND}
+  -DFRAGSIM=$<TARGET_FILE:fragsim> -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_run
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_run.cmake)
+add_test(NAME cli.bad_config COMMAND ${CMAKE_COMMAND}
+  -DFRAGSIM=$<TARGET_FILE:fragsim> -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_bad
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_config.cmake)
+
+add_subdirectory(bench)

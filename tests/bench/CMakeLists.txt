@@ -1,0 +1,2 @@
+add_executable(fragsim_bench bench_step.cpp)
+target_link_libraries(fragsim_bench PRIVATE fragsim_sim)

@@ -1,0 +1,46 @@
+# End to end: a small explosion run twice gives bit-identical series.csv; summary.json has the
+# keys the README promises; the wave run reports the front.
+file(REMOVE_RECURSE ${WORK})
+foreach(k a b)
+  execute_process(COMMAND ${FRAGSIM} run ${SOURCE_DIR}/assets/scenes/explosion.toml
+      --set solid.diameter=16 --set run.t_max=2e-4 --quiet --out ${WORK}/${k}
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "fragsim run failed (${rc}): ${out} ${err}")
+  endif()
+endforeach()
+file(READ ${WORK}/a/series.csv series_a)
+file(READ ${WORK}/b/series.csv series_b)
+if(NOT series_a STREQUAL series_b)
+  message(FATAL_ERROR "series.csv differs between two runs of the same config and seed")
+endif()
+string(LENGTH "${series_a}" n)
+if(n LESS 200)
+  message(FATAL_ERROR "series.csv is too short: ${series_a}")
+endif()
+file(READ ${WORK}/a/summary.json summary)
+foreach(key complete polygons beams steps sim_time_s wall_s polygon_steps_per_s stop_reason)
+  string(JSON value ERROR_VARIABLE missing GET "${summary}" ${key})
+  if(missing)
+    message(FATAL_ERROR "summary.json lacks ${key}: ${summary}")
+  endif()
+endforeach()
+string(JSON complete GET "${summary}" complete)
+if(NOT complete)
+  message(FATAL_ERROR "summary.json says complete = ${complete}")
+endif()
+
+# Wave propagation with breaking off, as in the core issue's acceptance (smaller disc).
+execute_process(COMMAND ${FRAGSIM} run explosion --set breaking.enabled=false --set solid.diameter=24
+    --set run.t_max=6e-4 --quiet --out ${WORK}/wave
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "wave run failed (${rc}): ${out} ${err}")
+endif()
+file(READ ${WORK}/wave/summary.json summary)
+string(JSON speed GET "${summary}" wave front_speed_m_per_s)
+string(JSON arrival GET "${summary}" wave front_arrival_s)
+if(speed STREQUAL "null" OR arrival STREQUAL "null")
+  message(FATAL_ERROR "no wave front reported: ${summary}")
+endif()
+message(STATUS "wave front ${speed} m/s, arrival ${arrival} s")

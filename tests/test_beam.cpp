@@ -1,0 +1,143 @@
+// The co-rotational beam (sim/beam.h): forces are the exact gradient of its energy, momentum
+// balance holds per beam, the linearised torque is MODEL.md's energy-consistent form, and the
+// breaking rule fires exactly at the thresholds.
+#include "sim/beam.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+
+#include "sim/random.h"
+
+namespace fragsim {
+namespace {
+
+// Paper-like beam: E = 5e9 dyn/cm^2, l0 = 1.07 cm, S = 0.6 cm.
+constexpr double kE = 5e9, kL0 = 1.07, kS = 0.6;
+
+struct Config6 {
+  std::array<double, 6> q;  // x_i, y_i, phi_i, x_j, y_j, phi_j
+};
+
+double energy_at(const BeamConstants& k, const Vec2& u0, const Config6& c) {
+  const Vec2 d(c.q[3] - c.q[0], c.q[4] - c.q[1]);
+  return evaluate_beam(k, kL0, u0, d, c.q[2], c.q[5]).energy;
+}
+
+// Central finite differences of U against the analytic force/torque, 1e-6 relative to the
+// largest generalised force (acceptance of the core issue).
+TEST(Beam, ForcesAreFiniteDifferenceGradient) {
+  const BeamConstants k = beam_constants(kE, kL0, kS);
+  Random rng(7);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double psi0 = 2 * M_PI * rng.uniform();
+    const Vec2 u0(std::cos(psi0), std::sin(psi0));
+    // Displacements up to ~5 % of l0 and rotations up to ~6 degrees: beyond breaking.
+    Config6 c;
+    const double turn = 0.1 * (rng.uniform() - 0.5);
+    const double l = kL0 * (1 + 0.1 * (rng.uniform() - 0.5));
+    c.q = {0.3, -0.2, 0.2 * (rng.uniform() - 0.5), 0, 0, 0.2 * (rng.uniform() - 0.5)};
+    c.q[3] = c.q[0] + l * std::cos(psi0 + turn);
+    c.q[4] = c.q[1] + l * std::sin(psi0 + turn);
+    const Vec2 d(c.q[3] - c.q[0], c.q[4] - c.q[1]);
+    const BeamEvaluation e = evaluate_beam(k, kL0, u0, d, c.q[2], c.q[5]);
+    const std::array<double, 6> analytic = {-e.force_j.x(), -e.force_j.y(), e.torque_i,
+                                            e.force_j.x(),  e.force_j.y(),  e.torque_j};
+    double scale = 0;
+    for (int a = 0; a < 6; ++a) scale = std::max(scale, std::abs(analytic[a]) * (a % 3 == 2 ? 1 / kL0 : 1));
+    for (int a = 0; a < 6; ++a) {
+      const double h = a % 3 == 2 ? 1e-6 : 1e-6 * kL0;
+      Config6 plus = c, minus = c;
+      plus.q[a] += h;
+      minus.q[a] -= h;
+      const double numeric = -(energy_at(k, u0, plus) - energy_at(k, u0, minus)) / (2 * h);
+      const double unit = a % 3 == 2 ? kL0 : 1;  // compare torques as forces (divide by l0)
+      EXPECT_NEAR(analytic[a] / unit, numeric / unit, 1e-6 * scale) << "trial " << trial << " coordinate " << a;
+    }
+  }
+}
+
+// Total force zero and total torque about the origin zero (angular momentum balance), exactly
+// up to round-off, at arbitrary large rotations.
+TEST(Beam, MomentumBalance) {
+  const BeamConstants k = beam_constants(kE, kL0, kS);
+  Random rng(3);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Vec2 u0(1, 0);
+    const Vec2 xi(rng.uniform(), rng.uniform());
+    const Vec2 d(kL0 * (1 + 0.05 * rng.uniform()), 0.3 * rng.uniform());
+    const BeamEvaluation e = evaluate_beam(k, kL0, u0, d, 2 * rng.uniform() - 1, 2 * rng.uniform() - 1);
+    const Vec2 xj = xi + d;
+    const double torque = cross(xi, -e.force_j) + cross(xj, e.force_j) + e.torque_i + e.torque_j;
+    const double scale = e.force_j.norm() * (xi.norm() + xj.norm()) + std::abs(e.torque_i) + std::abs(e.torque_j);
+    EXPECT_NEAR(torque, 0.0, 1e-13 * scale);
+  }
+}
+
+// Linearised, the torque is MODEL.md's corrected paper formula
+// M^i = beta l/2 (u_y^j - u_y^i - l Theta^j) + delta l^2 (Theta^j - Theta^i), beam along x.
+TEST(Beam, LinearTorqueMatchesCorrectedPaperFormula) {
+  const BeamConstants k = beam_constants(kE, kL0, kS);
+  EXPECT_NEAR(k.delta, k.beta / 4 + 1 / k.c, 1e-12 * k.delta);  // delta = beta(b/c + 1/3)
+  const double s = 1e-7;  // small displacements: second-order terms ~1e-7 relative
+  const double uy_i = 0.3 * s * kL0, uy_j = -0.5 * s * kL0, th_i = 0.7 * s, th_j = -0.2 * s;
+  const BeamEvaluation e = evaluate_beam(k, kL0, Vec2(1, 0), Vec2(kL0, uy_j - uy_i), th_i, th_j);
+  const double paper_i = k.beta * kL0 / 2 * (uy_j - uy_i - kL0 * th_j) + k.delta * kL0 * kL0 * (th_j - th_i);
+  EXPECT_NEAR(e.torque_i, paper_i, 1e-5 * std::abs(paper_i));
+  // Shear force on i, paper eq. (shear): F_y^i = beta (u_y^j - u_y^i) - beta l/2 (Theta^i + Theta^j).
+  const double shear_i = k.beta * (uy_j - uy_i) - k.beta * kL0 / 2 * (th_i + th_j);
+  EXPECT_NEAR(-e.force_j.y(), shear_i, 1e-5 * std::abs(shear_i));
+  // The paper as printed (+ l Theta^j) differs: it is not what we compute.
+  const double printed_i = k.beta * kL0 / 2 * (uy_j - uy_i + kL0 * th_j) + k.delta * kL0 * kL0 * (th_j - th_i);
+  EXPECT_GT(std::abs(e.torque_i - printed_i), 0.1 * std::abs(paper_i));
+}
+
+// Pure stretching: the ratio is (eps/t_eps)^2, so it reaches 1 exactly at eps = t_eps.
+TEST(Beam, BreaksExactlyAtStretchThreshold) {
+  const double t_eps = 0.03, t_theta = 4 * M_PI / 180;
+  EXPECT_DOUBLE_EQ(breaking_ratio(t_eps, 0, 0, t_eps, t_theta), 1.0);
+  EXPECT_TRUE(breaks(breaking_ratio(t_eps, 0, 0, t_eps, t_theta), t_eps, BreakMode::kStretch));
+  EXPECT_FALSE(breaks(breaking_ratio(0.999 * t_eps, 0, 0, t_eps, t_theta), 0.999 * t_eps, BreakMode::kStretch));
+  // The beam itself: stretched by exactly t_eps along its axis gives strain t_eps.
+  const BeamConstants k = beam_constants(kE, kL0, kS);
+  const BeamEvaluation e = evaluate_beam(k, kL0, Vec2(1, 0), Vec2(kL0 * (1 + t_eps), 0), 0, 0);
+  EXPECT_NEAR(e.strain, t_eps, 1e-15);
+  EXPECT_NEAR(breaking_ratio(e.strain, e.theta_i, e.theta_j, t_eps, t_theta), 1.0, 1e-12);
+}
+
+// Pure bending: |theta| / t_theta reaches 1 at theta = t_theta, whichever end bends.
+TEST(Beam, BreaksExactlyAtBendThreshold) {
+  const double t_eps = 0.03, t_theta = 4 * M_PI / 180;
+  const BeamConstants k = beam_constants(kE, kL0, kS);
+  const BeamEvaluation e = evaluate_beam(k, kL0, Vec2(1, 0), Vec2(kL0, 0), 0, -t_theta);
+  EXPECT_DOUBLE_EQ(e.theta_j, -t_theta);
+  EXPECT_DOUBLE_EQ(breaking_ratio(e.strain, e.theta_i, e.theta_j, t_eps, t_theta), 1.0);
+  // Pure bending has eps = 0: only mode "all" may break it (stretch mode needs eps > 0).
+  EXPECT_TRUE(breaks(1.0, 0.0, BreakMode::kAll));
+  EXPECT_FALSE(breaks(1.0, 0.0, BreakMode::kStretch));
+  EXPECT_TRUE(breaks(1.0, 1e-9, BreakMode::kStretch));
+  EXPECT_FALSE(breaks(0.999999, 0.0, BreakMode::kAll));
+}
+
+// In stretch mode a compressed beam never breaks, however large its ratio.
+TEST(Beam, CompressedBeamNeverBreaksInStretchMode) {
+  const double t_eps = 0.03, t_theta = 4 * M_PI / 180;
+  for (double strain : {-0.01, -0.05, -0.3}) {
+    const double ratio = breaking_ratio(strain, 0.5, 0.5, t_eps, t_theta);
+    EXPECT_GT(ratio, 1.0);
+    EXPECT_FALSE(breaks(ratio, strain, BreakMode::kStretch));
+    EXPECT_TRUE(breaks(ratio, strain, BreakMode::kAll));
+  }
+}
+
+// Angles are wrapped: a polygon that spun by a full turn has theta = 0.
+TEST(Beam, AnglesAreWrapped) {
+  const BeamConstants k = beam_constants(kE, kL0, kS);
+  const BeamEvaluation e = evaluate_beam(k, kL0, Vec2(1, 0), Vec2(kL0, 0), 2 * M_PI + 0.01, -4 * M_PI);
+  EXPECT_NEAR(e.theta_i, 0.01, 1e-12);
+  EXPECT_NEAR(e.theta_j, 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace fragsim

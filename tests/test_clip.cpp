@@ -1,0 +1,343 @@
+// Tests of sim/clip.h: intersection of convex CCW polygons, with the boundary crossings that the
+// contact force uses (MODEL.md section 3). Every expected number is computed by hand from the
+// axis-aligned or symmetric configurations described next to it. The exact-arithmetic
+// comparison on random pairs is test_clip_cgal.cpp.
+#include "sim/clip.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "sim/polygon.h"
+
+namespace fragsim {
+namespace {
+
+using Polygon = std::vector<Vec2>;
+
+Polygon rectangle(double x0, double y0, double x1, double y1) {
+  return {Vec2(x0, y0), Vec2(x1, y0), Vec2(x1, y1), Vec2(x0, y1)};
+}
+
+bool overlap(const Polygon& a, const Polygon& b, ConvexOverlap* out, double tolerance = 0) {
+  return convex_overlap(a.data(), static_cast<int>(a.size()), b.data(), static_cast<int>(b.size()), out,
+                        tolerance);
+}
+
+double area_of(const Polygon& a, const Polygon& b) {
+  return convex_overlap_area(a.data(), static_cast<int>(a.size()), b.data(), static_cast<int>(b.size()));
+}
+
+Polygon intersection(const Polygon& a, const Polygon& b) {
+  Vec2 buffer[2 * kMaxPolygonVertices + 2];
+  const int n = convex_intersection(a.data(), static_cast<int>(a.size()), b.data(), static_cast<int>(b.size()),
+                                    buffer);
+  return Polygon(buffer, buffer + n);
+}
+
+void expect_vec_near(const Vec2& actual, const Vec2& expected, double tolerance, const char* what) {
+  EXPECT_NEAR(actual.x(), expected.x(), tolerance) << what;
+  EXPECT_NEAR(actual.y(), expected.y(), tolerance) << what;
+}
+
+bool all_finite(const ConvexOverlap& o) {
+  return std::isfinite(o.area) && o.centroid.allFinite() && o.first_crossing.allFinite() &&
+         o.second_crossing.allFinite() && o.chord_sum.allFinite();
+}
+
+// A "touching" result: no overlap, zero area, nothing NaN.
+void expect_touching(const Polygon& a, const Polygon& b) {
+  ConvexOverlap o;
+  EXPECT_FALSE(overlap(a, b, &o));
+  EXPECT_EQ(o.area, 0.0);
+  EXPECT_EQ(o.crossing_count, 0);
+  EXPECT_TRUE(all_finite(o));
+  EXPECT_EQ(area_of(a, b), 0.0);
+  EXPECT_EQ(area_of(b, a), 0.0);
+  ConvexOverlap reverse;
+  EXPECT_FALSE(overlap(b, a, &reverse));
+  EXPECT_TRUE(all_finite(reverse));
+}
+
+TEST(Clip, OverlappingSquares) {
+  // A = [0,2]^2, B = [1,3]^2: the overlap is the unit square [1,2]^2, area 1, centroid (1.5, 1.5).
+  // Its boundary (CCW): (1,1)-(2,1) on B, (2,1)-(2,2)-(1,2) on A, (1,2)-(1,1) on B, so the A
+  // portion runs from P1 = (2,1) to P2 = (1,2): two crossings, chord (-1, 1).
+  const Polygon a = rectangle(0, 0, 2, 2), b = rectangle(1, 1, 3, 3);
+  ConvexOverlap o;
+  ASSERT_TRUE(overlap(a, b, &o));
+  EXPECT_NEAR(o.area, 1.0, 1e-15);
+  expect_vec_near(o.centroid, Vec2(1.5, 1.5), 1e-15, "centroid");
+  EXPECT_EQ(o.crossing_count, 2);
+  expect_vec_near(o.first_crossing, Vec2(2, 1), 1e-15, "P1");
+  expect_vec_near(o.second_crossing, Vec2(1, 2), 1e-15, "P2");
+  expect_vec_near(o.chord_sum, Vec2(-1, 1), 1e-15, "chord = P2 - P1");
+
+  // With the roles swapped the A portion is B's boundary inside A: (1,2)-(1,1)-(2,1).
+  ConvexOverlap r;
+  ASSERT_TRUE(overlap(b, a, &r));
+  EXPECT_NEAR(r.area, 1.0, 1e-15);
+  EXPECT_EQ(r.crossing_count, 2);
+  expect_vec_near(r.first_crossing, Vec2(1, 2), 1e-15, "P1 (swapped)");
+  expect_vec_near(r.second_crossing, Vec2(2, 1), 1e-15, "P2 (swapped)");
+}
+
+TEST(Clip, OverlappingRectanglesOffCentre) {
+  // A = [0,2]^2, B = [1,4]x[0.5,2.5]: overlap [1,2]x[0.5,2], area 1.5, centroid (1.5, 1.25);
+  // A's boundary inside B runs from (2,0.5) up the right side and along the top to (1,2).
+  const Polygon a = rectangle(0, 0, 2, 2), b = rectangle(1, 0.5, 4, 2.5);
+  ConvexOverlap o;
+  ASSERT_TRUE(overlap(a, b, &o));
+  EXPECT_NEAR(o.area, 1.5, 1e-15);
+  expect_vec_near(o.centroid, Vec2(1.5, 1.25), 1e-15, "centroid");
+  EXPECT_EQ(o.crossing_count, 2);
+  expect_vec_near(o.first_crossing, Vec2(2, 0.5), 1e-15, "P1");
+  expect_vec_near(o.second_crossing, Vec2(1, 2), 1e-15, "P2");
+  expect_vec_near(o.chord_sum, Vec2(-1, 1.5), 1e-15, "chord");
+}
+
+TEST(Clip, IntersectionPolygonOfOverlappingSquares) {
+  // The same overlap as a polygon: the 4 corners of [1,2]^2, counter-clockwise.
+  const Polygon v = intersection(rectangle(0, 0, 2, 2), rectangle(1, 1, 3, 3));
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_NEAR(polygon_signed_area(v.data(), 4), 1.0, 1e-15) << "CCW, area 1";
+  for (const Vec2& p : v) {
+    EXPECT_TRUE(p.x() == 1.0 || p.x() == 2.0) << p.transpose();
+    EXPECT_TRUE(p.y() == 1.0 || p.y() == 2.0) << p.transpose();
+  }
+}
+
+TEST(Clip, SquaresSharingAWholeSideTouch) {
+  // [0,1]^2 and [1,2]x[0,1] share the side x = 1 exactly: area 0, no overlap, no NaN.
+  expect_touching(rectangle(0, 0, 1, 1), rectangle(1, 0, 2, 1));
+  // The same on the other sides.
+  expect_touching(rectangle(0, 0, 1, 1), rectangle(0, 1, 1, 2));
+  expect_touching(rectangle(0, 0, 1, 1), rectangle(-1, 0, 0, 1));
+  expect_touching(rectangle(0, 0, 1, 1), rectangle(0, -1, 1, 0));
+  EXPECT_TRUE(intersection(rectangle(0, 0, 1, 1), rectangle(1, 0, 2, 1)).empty());
+}
+
+TEST(Clip, SlantedSharedSideTouches) {
+  // Two triangles sharing the slanted side (1.3, 0.1)-(0.7, 1.9), as Voronoi neighbours do:
+  // the shared vertices are the same doubles, so the exact overlap is 0.
+  const Polygon a = {Vec2(0, 0), Vec2(1.3, 0.1), Vec2(0.7, 1.9)};
+  const Polygon b = {Vec2(1.3, 0.1), Vec2(2.5, 1.2), Vec2(0.7, 1.9)};
+  expect_touching(a, b);
+}
+
+TEST(Clip, SharedSidesOfRandomNeighboursTouch) {
+  // Random convex quadrilaterals on either side of a random shared segment (p, q): the exact
+  // overlap is 0, so the clipper must report no overlap at all (MODEL.md: "no spurious area").
+  std::mt19937_64 engine(12345);
+  auto uniform = [&engine]() { return static_cast<double>(engine() >> 11) * 0x1.0p-53; };
+  int spurious = 0;
+  double worst = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Vec2 p(uniform() * 4 - 2, uniform() * 4 - 2);
+    const double angle = uniform() * 2 * M_PI;
+    const Vec2 d = (0.3 + uniform()) * Vec2(std::cos(angle), std::sin(angle));
+    const Vec2 q = p + d;
+    const Vec2 n = perp(d);  // left of p -> q
+    // Left polygon (CCW): p, q, then two points on the left; right polygon: q, p, two on the right.
+    const Polygon left = {p, q, q + (0.3 + uniform()) * n + 0.2 * d, p + (0.3 + uniform()) * n - 0.2 * d};
+    const Polygon right = {q, p, p - (0.3 + uniform()) * n - 0.2 * d, q - (0.3 + uniform()) * n + 0.2 * d};
+    ConvexOverlap o;
+    if (overlap(left, right, &o)) {
+      ++spurious;
+      worst = std::max(worst, o.area);
+    }
+    if (overlap(right, left, &o)) {
+      ++spurious;
+      worst = std::max(worst, o.area);
+    }
+    EXPECT_TRUE(all_finite(o));
+  }
+  EXPECT_EQ(spurious, 0) << "largest spurious area " << worst;
+}
+
+TEST(Clip, SharingASideOffsetAlongItTouches) {
+  // [0,1]^2 and [1,2]x[0.5,1.5]: contact along the segment x = 1, 0.5 <= y <= 1, area 0.
+  expect_touching(rectangle(0, 0, 1, 1), rectangle(1, 0.5, 2, 1.5));
+}
+
+TEST(Clip, TouchingAtAVertex) {
+  // [0,1]^2 and [1,2]^2 meet only at (1,1).
+  expect_touching(rectangle(0, 0, 1, 1), rectangle(1, 1, 2, 2));
+  // A vertex of a diamond on the middle of the square's right side, the diamond outside.
+  const Polygon diamond = {Vec2(1, 0.5), Vec2(1.5, 0), Vec2(2, 0.5), Vec2(1.5, 1)};
+  expect_touching(rectangle(0, 0, 1, 1), diamond);
+}
+
+TEST(Clip, Disjoint) {
+  expect_touching(rectangle(0, 0, 1, 1), rectangle(2, 0, 3, 1));
+  // Bounding boxes overlap but a diagonal separates them: the triangle lies below x + y = 1,
+  // the square [0.6,1]^2 above x + y = 1.2.
+  const Polygon triangle = {Vec2(0, 0), Vec2(1, 0), Vec2(0, 1)};
+  expect_touching(triangle, rectangle(0.6, 0.6, 1, 1));
+  EXPECT_TRUE(intersection(triangle, rectangle(0.6, 0.6, 1, 1)).empty());
+}
+
+TEST(Clip, IdenticalPolygons) {
+  // A n B = A: area of the pentagon (shoelace), centroid its centroid.
+  const Polygon pentagon = {Vec2(0.1, -0.3), Vec2(2.2, 0.05), Vec2(2.9, 1.4), Vec2(1.1, 2.6), Vec2(-0.6, 1.2)};
+  const PolygonProperties p = polygon_properties(pentagon, 1, 1);
+  ConvexOverlap o;
+  ASSERT_TRUE(overlap(pentagon, pentagon, &o));
+  EXPECT_NEAR(o.area, p.area, 1e-14 * p.area);
+  expect_vec_near(o.centroid, p.centroid, 1e-14, "centroid");
+  // Coincident edges count as inside, so the whole boundary is attributed to A: no crossing.
+  EXPECT_EQ(o.crossing_count, 0);
+  EXPECT_EQ(intersection(pentagon, pentagon).size(), pentagon.size());
+}
+
+TEST(Clip, ContainedPolygon) {
+  // B = [1,2]x[1,3] inside A = [0,4]^2: A n B = B, area 2, centroid (1.5, 2), no crossing.
+  const Polygon a = rectangle(0, 0, 4, 4), b = rectangle(1, 1, 2, 3);
+  for (int order = 0; order < 2; ++order) {
+    ConvexOverlap o;
+    ASSERT_TRUE(order == 0 ? overlap(a, b, &o) : overlap(b, a, &o));
+    EXPECT_NEAR(o.area, 2.0, 1e-15) << "order " << order;
+    expect_vec_near(o.centroid, Vec2(1.5, 2), 1e-15, "centroid");
+    EXPECT_EQ(o.crossing_count, 0) << "order " << order;
+  }
+}
+
+TEST(Clip, RotatedSquaresFormAnOctagon) {
+  // [-1,1]^2 and the same square turned by 45 degrees (vertices at distance sqrt(2) on the axes):
+  // the overlap is the regular octagon of inradius 1, area 8 tan(pi/8) = 8 (sqrt(2) - 1), with
+  // 8 crossings; by symmetry the centroid is 0 and the A chords (the four middle parts of the
+  // square's sides) cancel.
+  const double r = std::sqrt(2.0);
+  const Polygon square = rectangle(-1, -1, 1, 1);
+  const Polygon diamond = {Vec2(r, 0), Vec2(0, r), Vec2(-r, 0), Vec2(0, -r)};
+  ConvexOverlap o;
+  ASSERT_TRUE(overlap(square, diamond, &o));
+  EXPECT_NEAR(o.area, 8.0 * (r - 1.0), 1e-14);
+  expect_vec_near(o.centroid, Vec2(0, 0), 1e-14, "centroid");
+  EXPECT_EQ(o.crossing_count, 8);
+  EXPECT_NEAR(o.chord_sum.norm(), 0.0, 1e-14);
+  EXPECT_EQ(intersection(square, diamond).size(), 8u);
+}
+
+TEST(Clip, TrapezoidAcrossASquareHasFourCrossings) {
+  // A = [0,2]^2; B = trapezoid (-1,0.5), (3,0.25), (3,1.75), (-1,1.5) crosses it from left to
+  // right. Its lower side y = 0.5 - (x+1)/16 and upper side y = 1.5 + (x+1)/16 meet x = 0 at
+  // 0.4375 and 1.5625, and x = 2 at 0.3125 and 1.6875. The overlap is the trapezoid between
+  // x = 0 (height 1.125) and x = 2 (height 1.375): area 2 * (1.125 + 1.375)/2 = 2.5, centroid
+  // x = h (a + 2b) / (3 (a + b)) = 2 (1.125 + 2.75) / 7.5 = 31/30 and y = 1 (both sides are
+  // symmetric about y = 1). A's boundary inside B: the right side going up, (2,0.3125) to
+  // (2,1.6875), and the left side going down, (0,1.5625) to (0,0.4375): chord sum
+  // (0, 1.375) + (0, -1.125) = (0, 0.25).
+  const Polygon a = rectangle(0, 0, 2, 2);
+  const Polygon b = {Vec2(-1, 0.5), Vec2(3, 0.25), Vec2(3, 1.75), Vec2(-1, 1.5)};
+  ConvexOverlap o;
+  ASSERT_TRUE(overlap(a, b, &o));
+  EXPECT_NEAR(o.area, 2.5, 1e-14);
+  expect_vec_near(o.centroid, Vec2(31.0 / 30.0, 1.0), 1e-14, "centroid");
+  EXPECT_EQ(o.crossing_count, 4);
+  expect_vec_near(o.chord_sum, Vec2(0, 0.25), 1e-14, "chord sum");
+  // P1P2 is one of the two A portions.
+  const bool right = (o.first_crossing - Vec2(2, 0.3125)).norm() < 1e-14 &&
+                     (o.second_crossing - Vec2(2, 1.6875)).norm() < 1e-14;
+  const bool left = (o.first_crossing - Vec2(0, 1.5625)).norm() < 1e-14 &&
+                    (o.second_crossing - Vec2(0, 0.4375)).norm() < 1e-14;
+  EXPECT_TRUE(right || left) << o.first_crossing.transpose() << " -> " << o.second_crossing.transpose();
+
+  // Swapped, the A portions are B's lower side (0,0.4375)->(2,0.3125) and upper side
+  // (2,1.6875)->(0,1.5625): chord sum (2,-0.125) + (-2,-0.125) = (0,-0.25).
+  ConvexOverlap r;
+  ASSERT_TRUE(overlap(b, a, &r));
+  EXPECT_NEAR(r.area, 2.5, 1e-14);
+  EXPECT_EQ(r.crossing_count, 4);
+  expect_vec_near(r.chord_sum, Vec2(0, -0.25), 1e-14, "chord sum (swapped)");
+}
+
+TEST(Clip, VertexOnEdge) {
+  // Diamond (2,0.5), (2.5,1), (2,1.5), (1.5,1): two of its vertices lie exactly on the right side
+  // x = 2 of A = [0,2]^2. The overlap is its left half, the triangle (2,0.5), (2,1.5), (1.5,1):
+  // area 1 * 0.5 / 2 = 0.25, centroid (5.5/3, 1). A's boundary inside the diamond is the segment
+  // (2,0.5) -> (2,1.5): P1, P2.
+  const Polygon a = rectangle(0, 0, 2, 2);
+  const Polygon diamond = {Vec2(2, 0.5), Vec2(2.5, 1), Vec2(2, 1.5), Vec2(1.5, 1)};
+  ConvexOverlap o;
+  ASSERT_TRUE(overlap(a, diamond, &o));
+  EXPECT_NEAR(o.area, 0.25, 1e-15);
+  expect_vec_near(o.centroid, Vec2(5.5 / 3.0, 1.0), 1e-15, "centroid");
+  EXPECT_EQ(o.crossing_count, 2);
+  expect_vec_near(o.first_crossing, Vec2(2, 0.5), 1e-15, "P1");
+  expect_vec_near(o.second_crossing, Vec2(2, 1.5), 1e-15, "P2");
+
+  // Swapped: the diamond's boundary inside A is (2,1.5) -> (1.5,1) -> (2,0.5).
+  ConvexOverlap r;
+  ASSERT_TRUE(overlap(diamond, a, &r));
+  EXPECT_NEAR(r.area, 0.25, 1e-15);
+  EXPECT_EQ(r.crossing_count, 2);
+  expect_vec_near(r.first_crossing, Vec2(2, 1.5), 1e-15, "P1 (swapped)");
+  expect_vec_near(r.second_crossing, Vec2(2, 0.5), 1e-15, "P2 (swapped)");
+}
+
+TEST(Clip, InscribedTriangleTouchingTheBoundaryAtOneVertex) {
+  // Triangle (1,0), (1.5,1), (0.5,1) inside A = [0,2]^2 with its vertex (1,0) on A's lower side:
+  // A n B = B, area 0.5, centroid (1, 2/3), the same in both orders.
+  const Polygon a = rectangle(0, 0, 2, 2);
+  const Polygon b = {Vec2(1, 0), Vec2(1.5, 1), Vec2(0.5, 1)};
+  for (int order = 0; order < 2; ++order) {
+    ConvexOverlap o;
+    ASSERT_TRUE(order == 0 ? overlap(a, b, &o) : overlap(b, a, &o));
+    EXPECT_NEAR(o.area, 0.5, 1e-15) << "order " << order;
+    expect_vec_near(o.centroid, Vec2(1, 2.0 / 3.0), 1e-15, "centroid");
+    EXPECT_TRUE(all_finite(o));
+  }
+}
+
+TEST(Clip, AreaToleranceTreatsSliversAsTouching) {
+  // [0,1]^2 and [1-e,2]x[0,1] overlap in a 1 x e sliver.
+  const Polygon a = rectangle(0, 0, 1, 1);
+  const Polygon b = rectangle(1 - 1e-6, 0, 2, 1);
+  ConvexOverlap o;
+  ASSERT_TRUE(overlap(a, b, &o));
+  EXPECT_NEAR(o.area, 1e-6, 1e-16);  // 1 * (1 - (1 - 1e-6)), to the rounding of 1 - 1e-6
+  EXPECT_FALSE(overlap(a, b, &o, 2e-6)) << "area below the tolerance";
+  EXPECT_EQ(o.area, 0.0);
+}
+
+TEST(Clip, AreaIsSymmetric) {
+  // area(A, B) == area(B, A) to 1e-12 of the smaller area, on random convex pairs (points on
+  // random ellipses) that overlap, touch or miss.
+  std::mt19937_64 engine(2024);
+  auto uniform = [&engine]() { return static_cast<double>(engine() >> 11) * 0x1.0p-53; };
+  auto random_polygon = [&]() {
+    const int n = 3 + static_cast<int>(uniform() * 10);
+    const Vec2 centre(uniform() * 2 - 1, uniform() * 2 - 1);
+    const double rx = 0.3 + uniform(), ry = 0.3 + uniform(), tilt = uniform() * M_PI;
+    // Angles: n gaps of at least 0.2 * 2 pi / n, keeping the polygon clearly convex.
+    std::vector<double> gaps(n);
+    double total = 0;
+    for (double& g : gaps) total += (g = 0.2 + uniform());
+    Polygon p;
+    double angle = uniform() * 2 * M_PI;
+    for (int k = 0; k < n; ++k) {
+      p.push_back(centre + rotate(Vec2(rx * std::cos(angle), ry * std::sin(angle)), std::cos(tilt), std::sin(tilt)));
+      angle += 2 * M_PI * gaps[k] / total;
+    }
+    return p;
+  };
+  int overlapping = 0;
+  for (int trial = 0; trial < 5000; ++trial) {
+    const Polygon a = random_polygon(), b = random_polygon();
+    const double ab = area_of(a, b), ba = area_of(b, a);
+    const double smaller = std::min(polygon_properties(a, 1, 1).area, polygon_properties(b, 1, 1).area);
+    ASSERT_NEAR(ab, ba, 1e-12 * smaller) << "trial " << trial;
+    overlapping += ab > 0;
+  }
+  // The generator is meant to produce both cases; check that it does (seeded, so exact count is
+  // fixed, but only its order of magnitude matters).
+  EXPECT_GT(overlapping, 1000);
+  EXPECT_LT(overlapping, 4900);
+}
+
+}  // namespace
+}  // namespace fragsim

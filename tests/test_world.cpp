@@ -1,0 +1,167 @@
+// The step (sim/world.h): conservation on a beam-only lattice, determinism, stability estimate.
+#include "sim/world.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/lattice.h"
+#include "sim/random.h"
+
+namespace fragsim {
+namespace {
+
+Model small_disc_model(double diameter, uint64_t seed) {
+  LatticeDef lattice;
+  lattice.diameter = diameter;
+  lattice.seed = seed;
+  return build_model(build_lattice(lattice), 5.0, 5e9, 1e10, lattice.cell);
+}
+
+// Random velocities of ~1 m/s and spins of ~100 rad/s (strains ~1e-4: linear regime).
+void kick_randomly(World& world, uint64_t seed) {
+  Random rng(seed);
+  for (int k = 0; k < world.model().polygon_count; ++k)
+    world.set_velocity(k, Vec2(200 * (rng.uniform() - 0.5), 200 * (rng.uniform() - 0.5)), 200 * (rng.uniform() - 0.5));
+  world.initialize();
+}
+
+struct Momenta {
+  Vec2 linear = Vec2::Zero();
+  double angular = 0;
+  double linear_scale = 0, angular_scale = 0;  // sum of magnitudes, for relative errors
+};
+
+Momenta momenta(const World& w) {
+  Momenta m;
+  const Model& model = w.model();
+  for (int k = 0; k < model.polygon_count; ++k) {
+    const Vec2 p = model.mass[k] * w.velocity(k);
+    const Vec2 r = w.position(k);
+    m.linear += p;
+    m.linear_scale += p.norm();
+    m.angular += cross(r, p) + model.inertia[k] * w.angular_velocity(k);
+    m.angular_scale += r.norm() * p.norm() + model.inertia[k] * std::abs(w.angular_velocity(k));
+  }
+  return m;
+}
+
+PhysicsDef beams_only(double dt) {
+  PhysicsDef def;
+  def.dt = dt;
+  def.contacts_enabled = false;
+  def.breaking_enabled = false;
+  return def;
+}
+
+// Returns the largest relative deviation of the total energy over `steps` steps.
+double energy_drift(double dt, int steps) {
+  World world(small_disc_model(16, 5), beams_only(dt));
+  kick_randomly(world, 11);
+  const double e0 = world.energies().total();
+  double worst = 0;
+  for (int s = 0; s < steps; ++s) {
+    world.step();
+    if (s % 50 == 49) {
+      const double e = world.energies().total();
+      worst = std::max(worst, std::abs(e - e0) / e0);
+      if (!std::isfinite(e)) return INFINITY;
+    }
+  }
+  return worst;
+}
+
+// Core issue acceptance: 10^4 steps on a beam-only lattice keep linear and angular momentum
+// within 1e-10 relative (forces are applied in equal and opposite pairs; torques balance).
+TEST(World, BeamLatticeConservesMomentum) {
+  World world(small_disc_model(16, 5), beams_only(1e-6));
+  kick_randomly(world, 11);
+  const Momenta m0 = momenta(world);
+  for (int s = 0; s < 10000; ++s) world.step();
+  const Momenta m1 = momenta(world);
+  std::printf("linear %.3e angular %.3e (relative change)\n", (m1.linear - m0.linear).norm() / m0.linear_scale,
+              std::abs(m1.angular - m0.angular) / m0.angular_scale);
+  EXPECT_LT((m1.linear - m0.linear).norm() / m0.linear_scale, 1e-10);
+  EXPECT_LT(std::abs(m1.angular - m0.angular) / m0.angular_scale, 1e-10);
+}
+
+// Energy drifts by < 1e-6 relative at the paper's dt = 1e-6 s (measured: 5.4e-7; the Gear
+// start-up from Taylor derivatives matters: with r3..r5 = 0 it is 3.6e-4), 5th order in dt
+// (half the step: 1.7e-8), and clearly more at 10x dt, beyond the Gear stability limit
+// (omega*dt ~ 0.8): there it grows without bound.
+TEST(World, BeamLatticeEnergyDriftShrinksWithStep) {
+  const double drift = energy_drift(1e-6, 10000);
+  const double drift_half = energy_drift(5e-7, 20000);
+  const double drift_large = energy_drift(1e-5, 1000);
+  std::printf("energy drift: %.3e at dt = 1e-6 s, %.3e at 5e-7 s, %.3e at 1e-5 s\n", drift, drift_half, drift_large);
+  EXPECT_LT(drift, 1e-6);
+  EXPECT_LT(drift_half, drift / 8);  // at least 3rd order; 5th order gives 1/32
+  EXPECT_FALSE(drift_large < 100 * drift);  // also true when it overflows to inf
+}
+
+// The same model and initial state give bit-identical states.
+TEST(World, Deterministic) {
+  PhysicsDef def;
+  World a(small_disc_model(16, 2), def), b(small_disc_model(16, 2), def);
+  kick_randomly(a, 4);
+  kick_randomly(b, 4);
+  for (int s = 0; s < 300; ++s) {
+    a.step();
+    b.step();
+  }
+  EXPECT_EQ(a.state().x[0], b.state().x[0]);
+  EXPECT_EQ(a.state().y[0], b.state().y[0]);
+  EXPECT_EQ(a.state().phi[0], b.state().phi[0]);
+  EXPECT_EQ(a.state().beam_intact, b.state().beam_intact);
+}
+
+// A lattice at rest stays at rest: touching neighbours give no force (no spurious overlap).
+TEST(World, SolidAtRestStaysAtRest) {
+  World world(small_disc_model(16, 3), PhysicsDef{});
+  world.initialize();
+  for (int s = 0; s < 100; ++s) world.step();
+  // Round-off of l - l0 (~1e-16 cm) leaves ~1e-20 erg; the explosion puts in 5e9 erg.
+  EXPECT_LT(world.energies().total(), 1e-12);
+  EXPECT_EQ(world.contact_count(), 0);
+  EXPECT_EQ(world.intact_beam_count(), world.model().beam_count);
+}
+
+// The stability estimate is at least the stiffest beam's longitudinal two-body frequency, its
+// upper bound is above its lower one, and it separates the paper's dt from 10x that dt.
+TEST(World, StabilityEstimateBracketsLongitudinalMode) {
+  Model model = small_disc_model(16, 3);
+  World world(model, beams_only(1e-6));
+  const Stability s = world.stability();
+  EXPECT_GT(s.omega_lower, 0);
+  EXPECT_GE(s.omega_upper, s.omega_lower);
+  // Longitudinal mode of the stiffest beam is a lower bound of the element maximum:
+  // omega^2 = alpha (1/m_i + 1/m_j).
+  double longitudinal = 0;
+  for (int b = 0; b < model.beam_count; ++b)
+    longitudinal = std::max(longitudinal, std::sqrt(model.beam[b].alpha * (1 / model.mass[model.beam_i[b]] +
+                                                                             1 / model.mass[model.beam_j[b]])));
+  EXPECT_GE(s.omega_lower, longitudinal * (1 - 1e-12));
+  // The paper's dt is inside the Gear limit; 10x dt is not.
+  EXPECT_LT(s.upper_omega_dt(), kGearStableOmegaDt);
+  world.set_physics(beams_only(1e-5));
+  EXPECT_GT(world.stability().lower_omega_dt(), kGearStableOmegaDt);
+}
+
+// With no interactions, polygons move with constant velocity and spin, exactly (Gear is exact
+// for polynomials up to 5th order in t).
+TEST(World, FreeMotionIsExact) {
+  PhysicsDef def;
+  def.beams_enabled = false;
+  def.contacts_enabled = false;
+  World world(small_disc_model(16, 3), def);
+  world.set_velocity(0, Vec2(-3000, 250), 10);
+  world.initialize();
+  const Vec2 x0 = world.position(0);
+  for (int s = 0; s < 1000; ++s) world.step();
+  EXPECT_NEAR(world.position(0).x(), x0.x() - 3000 * 1e-3, 1e-11);
+  EXPECT_NEAR(world.position(0).y(), x0.y() + 250 * 1e-3, 1e-11);
+  EXPECT_NEAR(world.angle(0), 10 * 1e-3, 1e-13);
+}
+
+}  // namespace
+}  // namespace fragsim
