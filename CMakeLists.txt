@@ -36,6 +36,8 @@ add_library(fragsim_sim STATIC
   sim/world.cpp
   sim/scene.cpp
   sim/wave.cpp
+  sim/fragments.cpp
+  sim/sim_thread.cpp
 )
 target_include_directories(fragsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fragsim_sim PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL)
@@ -51,6 +53,8 @@ add_library(fragsim_app STATIC
   app/config.cpp
   app/run.cpp
   app/output.cpp
+  app/statistics.cpp
+  app/sweep.cpp
 )
 target_include_directories(fragsim_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${TOMLPLUSPLUS_INCLUDE})
 target_link_libraries(fragsim_app PUBLIC fragsim_sim nlohmann_json::nlohmann_json)
@@ -58,8 +62,11 @@ target_compile_definitions(fragsim_app PUBLIC
   FRAGSIM_VERSION="${PROJECT_VERSION}"
   FRAGSIM_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
-add_executable(fragsim app/main.cpp)
-target_link_libraries(fragsim PRIVATE fragsim_app CLI11::CLI11)
+# ---- render: snapshot drawing (OpenGL), offscreen OSMesa context, PNG sequences.
+add_subdirectory(render)
+
+add_executable(fragsim app/main.cpp app/render_command.cpp)
+target_link_libraries(fragsim PRIVATE fragsim_app fragsim_render CLI11::CLI11)
 
 # ---- tests and benchmarks (own option: CGAL's package config resets BUILD_TESTING)
 option(FRAGSIM_BUILD_TESTS "Build the tests and benchmarks" ON)

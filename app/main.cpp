@@ -1,4 +1,4 @@
-// fragsim: the command-line tool. Subcommands: run, keys.
+// fragsim: the command-line tool. Subcommands: run, render, figures, keys.
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -11,6 +11,7 @@
 
 #include "app/config.h"
 #include "app/output.h"
+#include "app/render_command.h"
 #include "app/run.h"
 
 namespace {
@@ -61,6 +62,25 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "output folder (default: out/<scene name>)");
   run->add_flag("--quiet", quiet, "no progress bar");
 
+  fragsim::RenderArgs render_args;
+  CLI::App* render = app.add_subcommand("render", "run a scene and write a numbered PNG frame sequence (offscreen)");
+  render->add_option("config", render_args.config, "scene config file or scene name")->required();
+  render->add_option("--set", render_args.sets, "override a key: section.key=value (repeatable)");
+  render->add_option("--out", render_args.out_dir, "output folder (default: out/<scene name>-frames)");
+  render->add_option("--every", render_args.every, "a frame every N steps");
+  render->add_option("--fps", render_args.fps, "frames per second of simulated time (5e4: one every 20 us)");
+  render->add_option("--size", render_args.size, "frame size WxH in pixels")->capture_default_str();
+  render->add_option("--mode", render_args.mode, "colouring: ratio | strain | fragments | speed | plain")
+      ->capture_default_str();
+  render->add_flag("--mp4", render_args.mp4, "also encode frames.mp4 (needs ffmpeg on the PATH)");
+  render->add_flag("--quiet", render_args.quiet, "no progress bar");
+
+  fragsim::FiguresArgs figures_args;
+  CLI::App* figures = app.add_subcommand("figures", "render the paper's figures (Figs. 6, 7, 8, 15) and plots");
+  figures->add_option("--out", figures_args.out_dir, "output folder (default: out/figures)");
+  figures->add_option("--size", figures_args.size, "frame size WxH in pixels")->capture_default_str();
+  figures->add_flag("--quiet", figures_args.quiet, "no progress bar");
+
   app.add_subcommand("keys", "list every config key with its unit and default (markdown)");
 
   try {
@@ -70,6 +90,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (app.got_subcommand("run")) return run_command(config_name, sets, out_dir, quiet);
+    if (app.got_subcommand("render")) return fragsim::render_command(render_args);
+    if (app.got_subcommand("figures")) return fragsim::figures_command(figures_args);
     if (app.got_subcommand("keys")) {
       print_keys();
       return 0;

@@ -57,7 +57,7 @@ void check_stability(const World& world, const std::string& source) {
   }
 }
 
-RunResult run_headless(const Config& config, const RunOptions& options) {
+RunResult run_headless(const Config& config, const RunOptions& options, const RunHooks& hooks) {
   const SceneDef& def = config.scene;
   prepare_output_dir(options.out_dir);
   remove_output(options.out_dir, "summary.json");
@@ -79,6 +79,8 @@ RunResult run_headless(const Config& config, const RunOptions& options) {
   std::string breaks = "step,time_s,beam,i,j,strain,theta_i_rad,theta_j_rad,stretch_term,bend_term,x_cm,y_cm\n";
   append_series_row(&series, world);
   if (measure_wave) wave.record(world);
+  const bool frames = hooks.every > 0 && hooks.on_frame;
+  if (frames) hooks.on_frame(world);
 
   RunResult result;
   const auto start = Clock::now();
@@ -99,6 +101,7 @@ RunResult run_headless(const Config& config, const RunOptions& options) {
     }
     if (measure_wave) wave.record(world);
     if (world.state().step % def.series_every == 0) append_series_row(&series, world);
+    if (frames && world.state().step % hooks.every == 0) hooks.on_frame(world);
     if (!world.last_breaks().empty()) {
       any_break = true;
       quiet = 0;
@@ -116,6 +119,7 @@ RunResult run_headless(const Config& config, const RunOptions& options) {
     }
   }
   if (world.state().step % def.series_every != 0) append_series_row(&series, world);
+  if (frames && world.state().step % hooks.every != 0) hooks.on_frame(world);
   result.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   result.steps = world.state().step;
   result.sim_time_s = world.state().time;

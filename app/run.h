@@ -32,6 +32,13 @@ class StabilityError : public std::runtime_error {
 // Checks run.dt against the stability estimate of the built world.
 void check_stability(const World& world, const std::string& source);
 
-RunResult run_headless(const Config& config, const RunOptions& options);
+// Called on the thread that runs the simulation, after step 0 and every `every` steps (and
+// after the last step), with the World at that step. The renderer uses it to publish snapshots.
+struct RunHooks {
+  int every = 0;                                  // 0: never
+  std::function<void(const World&)> on_frame;
+};
+
+RunResult run_headless(const Config& config, const RunOptions& options, const RunHooks& hooks = {});
 
 }  // namespace fragsim

@@ -21,7 +21,8 @@ double seconds_since(Clock::time_point t0) {
 
 // ---------------------------------------------------------------- construction and state
 
-World::World(Model model, const PhysicsDef& def) : model_(std::move(model)), def_(def) {
+World::World(Model model, const PhysicsDef& def)
+    : shared_model_(std::make_shared<const Model>(std::move(model))), model_(*shared_model_), def_(def) {
   const int n = model_.polygon_count, m = model_.beam_count;
   vertices_.resize(model_.local_vertices.size());
   force_x_.assign(n, 0);

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,7 @@ class World {
   void step();
 
   const Model& model() const { return model_; }
+  const std::shared_ptr<const Model>& shared_model() const { return shared_model_; }
   const PhysicsDef& physics() const { return def_; }
   const State& state() const { return state_; }
   State& mutable_state() { return state_; }
@@ -133,7 +135,8 @@ class World {
   void correct();
   void evaluate_forces();
 
-  Model model_;
+  std::shared_ptr<const Model> shared_model_;  // shared with snapshots (constant)
+  const Model& model_;
   PhysicsDef def_;
   State state_;
   StepProfile profile_;

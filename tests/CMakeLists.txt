@@ -11,6 +11,9 @@ add_executable(fragsim_tests
   test_world.cpp
   test_wave.cpp
   test_scene.cpp
+  test_fragments.cpp
+  test_statistics.cpp
+  test_sweep.cpp
   test_config.cpp
 )
 target_link_libraries(fragsim_tests PRIVATE fragsim_app GTest::gtest_main)
@@ -34,5 +37,7 @@ add_test(NAME cli.run_small COMMAND ${CMAKE_COMMAND}
 add_test(NAME cli.bad_config COMMAND ${CMAKE_COMMAND}
   -DFRAGSIM=$<TARGET_FILE:fragsim> -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_bad
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_config.cmake)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/render_tests.cmake)
 
 add_subdirectory(bench)

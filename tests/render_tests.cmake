@@ -1,0 +1,1 @@
+# Tests of render/ and the simulation thread (included from tests/CMakeLists.txt).
