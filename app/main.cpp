@@ -34,7 +34,7 @@ int run_command(const std::string& config_name, const std::vector<std::string>& 
     else
       std::printf("wave: the compression front did not reach the boundary before the run ended\n");
   }
-  std::printf("outputs in %s/ (summary.json, series.csv, breaks.csv, config.toml)\n", out_dir.c_str());
+  std::printf("outputs in %s/ (summary.json, series.csv, breaks.csv, fragments.csv, histogram.csv, broken_fraction.csv, beams.csv, config.toml)\n", out_dir.c_str());
   return 0;
 }
 

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/output.h"
+#include "app/statistics.h"
+#include "sim/fragments.h"
 
 namespace fragsim {
 namespace {
@@ -44,7 +46,48 @@ void print_progress(double fraction, double elapsed, double sim_time) {
   std::fflush(stderr);
 }
 
+std::string fragments_csv(const std::vector<Fragment>& fragments) {
+  std::ostringstream s;
+  s << "id,polygons,mass_g,x_cm,y_cm,vx_cm_per_s,vy_cm_per_s,speed_cm_per_s,translational_ke_erg,rotational_ke_erg,"
+       "initial_x_cm,initial_y_cm\n";
+  for (size_t k = 0; k < fragments.size(); ++k) {
+    const Fragment& f = fragments[k];
+    s << k << ',' << f.polygons << ',' << format_exact(f.mass) << ',' << format_exact(f.centre.x()) << ','
+      << format_exact(f.centre.y()) << ',' << format_exact(f.velocity.x()) << ',' << format_exact(f.velocity.y()) << ','
+      << format_exact(f.velocity.norm()) << ',' << format_exact(f.translational_ke) << ','
+      << format_exact(f.rotational_ke) << ',' << format_exact(f.initial_centre.x()) << ','
+      << format_exact(f.initial_centre.y()) << '\n';
+  }
+  return s.str();
+}
+
 }  // namespace
+
+nlohmann::ordered_json fragment_json(const FragmentAnalysis& a) {
+  nlohmann::ordered_json j;
+  j["count"] = a.fragments;
+  j["singles"] = a.singles;
+  j["multi"] = a.fragments - a.singles;
+  j["total_mass_g"] = a.total_mass;
+  j["largest_mass_g"] = a.largest_mass;
+  auto number_or_null = [](bool valid, double v) { return valid ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  j["beta_mle"] = number_or_null(a.mle.valid, a.mle.beta);
+  j["beta_mle_err"] = number_or_null(a.mle.valid && a.mle.bootstrap > 1, a.mle.beta_err);
+  j["xmin"] = number_or_null(a.mle.valid, a.mle.xmin);
+  j["ks_distance"] = number_or_null(a.mle.valid, a.mle.ks);
+  j["tail"] = a.mle.tail;
+  j["tail_decades"] = a.tail_decades;
+  j["bootstrap"] = a.mle.bootstrap;
+  j["beta_slope"] = number_or_null(a.slope.valid, a.slope.beta);
+  j["beta_slope_err"] = number_or_null(a.slope.valid, a.slope.beta_err);
+  j["slope_range_g"] = {a.slope.low, a.slope.high};
+  j["slope_bins"] = a.slope.bins;
+  j["exp_lambda_per_g"] = number_or_null(a.mle.valid, a.mle.exp_lambda);
+  j["llr_powerlaw_vs_exp"] = number_or_null(a.mle.valid, a.mle.llr);
+  j["llr_p_value"] = number_or_null(a.mle.valid, a.mle.llr_p);
+  j["favoured"] = !a.mle.valid ? "none" : a.mle.llr_p > 0.1 ? "neither (p > 0.1)" : a.mle.llr > 0 ? "power law" : "exponential";
+  return j;
+}
 
 void check_stability(const World& world, const std::string& source) {
   const Stability s = world.stability();
@@ -171,6 +214,55 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
     summary["wave"] = w;
   }
 
+  // Fragments at the end of the run.
+  std::vector<int> label;
+  const int fragment_count = label_fragments(model.polygon_count, model.beam_i, model.beam_j,
+                                             world.state().beam_intact, &label);
+  const std::vector<Fragment> fragments = measure_fragments(world, label, fragment_count);
+  std::vector<double> masses;
+  std::vector<int> sizes;
+  for (const Fragment& f : fragments) masses.push_back(f.mass), sizes.push_back(f.polygons);
+  const FragmentAnalysis analysis = analyse_fragments(masses, sizes, options.bootstrap);
+  summary["fragments"] = fragment_json(analysis);
+  std::vector<double> s_over_l(model.beam_count);
+  std::vector<uint8_t> broken(model.beam_count);
+  for (int b = 0; b < model.beam_count; ++b) {
+    s_over_l[b] = model.beam_section[b] / model.beam_length[b];
+    broken[b] = !world.state().beam_intact[b];
+  }
+  summary["broken_fraction_p0"] = model.beam_count ? (model.beam_count - world.intact_beam_count()) /
+                                                         static_cast<double>(model.beam_count)
+                                                   : 0.0;
+  if (def.kind == SceneKind::kImpact) {
+    // The layer opposite the impact: fragments whose initial centre lies within two cells of the
+    // top face. Their mean upward speed against that of the whole block (MODEL.md section 5).
+    double block_momentum = 0, block_mass = 0, layer_momentum = 0, layer_mass = 0;
+    const double top = 0.5 * def.lattice.height;
+    for (const Fragment& f : fragments) {
+      block_momentum += f.mass * f.velocity.y();
+      block_mass += f.mass;
+      if (f.initial_centre.y() > top - 2 * def.lattice.cell) {
+        layer_momentum += f.mass * f.velocity.y();
+        layer_mass += f.mass;
+      }
+    }
+    summary["impact"] = {{"block_centre_of_mass_vy_cm_per_s", block_momentum / block_mass},
+                         {"far_face_layer_vy_cm_per_s", layer_mass > 0 ? layer_momentum / layer_mass : 0.0},
+                         {"far_face_layer_mass_g", layer_mass}};
+  }
+
+  {
+    std::ostringstream beams_csv;
+    beams_csv << "id,i,j,l0_cm,S_cm,s_over_l,broken\n";
+    for (int b = 0; b < model.beam_count; ++b)
+      beams_csv << b << ',' << model.beam_i[b] << ',' << model.beam_j[b] << ',' << format_exact(model.beam_length[b]) << ','
+                << format_exact(model.beam_section[b]) << ',' << format_exact(s_over_l[b]) << ','
+                << static_cast<int>(broken[b]) << '\n';
+    write_file_atomic(options.out_dir, "beams.csv", beams_csv.str());
+  }
+  write_file_atomic(options.out_dir, "fragments.csv", fragments_csv(fragments));
+  write_file_atomic(options.out_dir, "histogram.csv", histogram_csv(analysis.histogram_all, analysis.histogram_multi));
+  write_file_atomic(options.out_dir, "broken_fraction.csv", broken_fraction_csv(broken_fraction(s_over_l, broken, 20)));
   write_file_atomic(options.out_dir, "config.toml", resolved_config_toml(def));
   write_file_atomic(options.out_dir, "series.csv", series);
   write_file_atomic(options.out_dir, "breaks.csv", breaks);

@@ -12,6 +12,7 @@ namespace fragsim {
 struct RunOptions {
   std::string out_dir;     // where the outputs go (created)
   bool progress = false;   // progress bar with ETA on stderr
+  int bootstrap = 200;     // bootstrap resamples of the power-law fit
 };
 
 struct RunResult {

@@ -1,1 +1,240 @@
-// (in progress)
+// Sections: histograms | slope fit | maximum likelihood | broken fraction | CSV.
+#include "app/statistics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "app/output.h"
+#include "sim/random.h"
+
+namespace fragsim {
+
+// ---------------------------------------------------------------- histograms
+
+std::vector<double> log_bin_edges(double low, double high, int per_decade) {
+  std::vector<double> edges;
+  if (!(low > 0) || !(high >= low) || per_decade < 1) return edges;
+  const int first = static_cast<int>(std::floor(std::log10(low) * per_decade + 1e-9));
+  const int last = static_cast<int>(std::ceil(std::log10(high) * per_decade - 1e-9));
+  for (int k = first; k <= std::max(last, first + 1); ++k) edges.push_back(std::pow(10.0, static_cast<double>(k) / per_decade));
+  return edges;
+}
+
+std::vector<HistogramBin> histogram(const std::vector<double>& masses, const std::vector<double>& edges, double total) {
+  std::vector<HistogramBin> bins;
+  for (size_t k = 0; k + 1 < edges.size(); ++k) bins.push_back({edges[k], edges[k + 1], 0, 0.0});
+  for (double m : masses) {
+    const auto it = std::upper_bound(edges.begin(), edges.end(), m);
+    if (it == edges.begin()) continue;
+    size_t k = static_cast<size_t>(it - edges.begin()) - 1;
+    if (k >= bins.size()) {
+      if (m == edges.back() && !bins.empty()) k = bins.size() - 1;
+      else continue;
+    }
+    ++bins[k].count;
+  }
+  for (auto& b : bins) b.density = total > 0 ? b.count / total / (b.high - b.low) : 0.0;
+  return bins;
+}
+
+// ---------------------------------------------------------------- slope fit
+
+SlopeFit fit_slope(const std::vector<HistogramBin>& bins, double low, double high) {
+  SlopeFit fit;
+  fit.low = low;
+  fit.high = high;
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  std::vector<std::pair<double, double>> points;
+  for (const auto& b : bins) {
+    const double centre = std::sqrt(b.low * b.high);
+    if (b.count == 0 || centre < low || centre > high) continue;
+    const double x = std::log10(centre), y = std::log10(b.density);
+    points.emplace_back(x, y);
+    n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  fit.bins = static_cast<int>(n);
+  const double d = n * sxx - sx * sx;
+  if (n < 3 || !(d > 0)) return fit;
+  const double slope = (n * sxy - sx * sy) / d;
+  const double intercept = (sy - slope * sx) / n;
+  double residual = 0;
+  for (const auto& [x, y] : points) residual += (y - intercept - slope * x) * (y - intercept - slope * x);
+  fit.beta = -slope;
+  fit.beta_err = std::sqrt(residual / (n - 2) * n / d);
+  fit.valid = true;
+  return fit;
+}
+
+// ---------------------------------------------------------------- maximum likelihood
+
+namespace {
+
+struct TailFit {
+  double alpha = 0, xmin = 0, ks = INFINITY;
+  size_t start = 0;
+};
+
+// Best x_min over candidate ranks of sorted data (Clauset et al. 2009, section 3.3).
+TailFit best_tail(const std::vector<double>& x, int min_tail) {
+  TailFit best;
+  const size_t n = x.size();
+  if (n < static_cast<size_t>(min_tail) || min_tail < 2) return best;
+  // Suffix sums of ln x for alpha-hat in O(1) per candidate.
+  std::vector<double> suffix(n + 1, 0.0);
+  for (size_t k = n; k-- > 0;) suffix[k] = suffix[k + 1] + std::log(x[k]);
+  std::vector<size_t> candidates;
+  for (size_t k = 0; k + min_tail <= n; ++k)
+    if (k == 0 || x[k] != x[k - 1]) candidates.push_back(k);
+  // Large data sets: at most 400 candidates, evenly spaced in rank.
+  if (candidates.size() > 400) {
+    std::vector<size_t> thinned;
+    for (size_t q = 0; q < 400; ++q) thinned.push_back(candidates[q * candidates.size() / 400]);
+    candidates.swap(thinned);
+  }
+  for (size_t start : candidates) {
+    const double xmin = x[start];
+    const double tail = static_cast<double>(n - start);
+    const double log_sum = suffix[start] - tail * std::log(xmin);
+    if (!(log_sum > 0)) continue;
+    const double alpha = 1 + tail / log_sum;
+    double ks = 0;
+    for (size_t k = start; k < n; ++k) {
+      const double model = 1 - std::pow(x[k] / xmin, 1 - alpha);
+      const double below = static_cast<double>(k - start) / tail, above = static_cast<double>(k - start + 1) / tail;
+      ks = std::max(ks, std::max(std::abs(model - below), std::abs(above - model)));
+    }
+    if (ks < best.ks) best = {alpha, xmin, ks, start};
+  }
+  return best;
+}
+
+}  // namespace
+
+PowerLawFit fit_power_law(std::vector<double> data, int min_tail, int bootstrap, uint64_t seed) {
+  PowerLawFit fit;
+  data.erase(std::remove_if(data.begin(), data.end(), [](double v) { return !(v > 0) || !std::isfinite(v); }),
+             data.end());
+  std::sort(data.begin(), data.end());
+  const TailFit t = best_tail(data, min_tail);
+  if (!std::isfinite(t.ks)) return fit;
+  fit.valid = true;
+  fit.beta = t.alpha;
+  fit.xmin = t.xmin;
+  fit.ks = t.ks;
+  fit.tail = static_cast<int>(data.size() - t.start);
+
+  // Exponential of the same tail, and Vuong's likelihood ratio test (Clauset et al. section 5).
+  const size_t n = data.size() - t.start;
+  double excess = 0;
+  for (size_t k = t.start; k < data.size(); ++k) excess += data[k] - t.xmin;
+  fit.exp_lambda = excess > 0 ? static_cast<double>(n) / excess : INFINITY;
+  std::vector<double> l(n);
+  for (size_t k = 0; k < n; ++k) {
+    const double x = data[t.start + k];
+    const double log_pl = std::log((t.alpha - 1) / t.xmin) - t.alpha * std::log(x / t.xmin);
+    const double log_exp = std::log(fit.exp_lambda) - fit.exp_lambda * (x - t.xmin);
+    l[k] = log_pl - log_exp;
+  }
+  fit.llr = std::accumulate(l.begin(), l.end(), 0.0);
+  const double mean = fit.llr / static_cast<double>(n);
+  double var = 0;
+  for (double v : l) var += (v - mean) * (v - mean);
+  var /= static_cast<double>(n);
+  fit.llr_p = var > 0 ? std::erfc(std::abs(fit.llr) / std::sqrt(2.0 * static_cast<double>(n) * var)) : 0.0;
+
+  // Bootstrap: resample the whole data set, redo the whole fit (x_min included).
+  Random rng(seed);
+  std::vector<double> estimates;
+  std::vector<double> resample(data.size());
+  for (int b = 0; b < bootstrap; ++b) {
+    for (double& v : resample) v = data[static_cast<size_t>(rng.uniform() * static_cast<double>(data.size()))];
+    std::sort(resample.begin(), resample.end());
+    const TailFit r = best_tail(resample, min_tail);
+    if (std::isfinite(r.ks)) estimates.push_back(r.alpha);
+  }
+  fit.bootstrap = static_cast<int>(estimates.size());
+  if (estimates.size() > 1) {
+    const double m = std::accumulate(estimates.begin(), estimates.end(), 0.0) / static_cast<double>(estimates.size());
+    double v = 0;
+    for (double e : estimates) v += (e - m) * (e - m);
+    fit.beta_err = std::sqrt(v / static_cast<double>(estimates.size() - 1));
+  }
+  return fit;
+}
+
+// ---------------------------------------------------------------- broken fraction
+
+std::vector<BrokenFractionBin> broken_fraction(const std::vector<double>& s_over_l, const std::vector<uint8_t>& broken,
+                                               int bins) {
+  std::vector<BrokenFractionBin> out;
+  if (s_over_l.empty() || bins < 1) return out;
+  const double high = *std::max_element(s_over_l.begin(), s_over_l.end());
+  const double width = high / bins;
+  for (int k = 0; k < bins; ++k) out.push_back({k * width, (k + 1) * width, 0, 0, 0.0, 0.0});
+  for (size_t b = 0; b < s_over_l.size(); ++b) {
+    const int k = std::min(bins - 1, static_cast<int>(s_over_l[b] / width));
+    ++out[k].beams;
+    if (broken[b]) ++out[k].broken;
+  }
+  const double total = static_cast<double>(s_over_l.size());
+  for (auto& bin : out) {
+    bin.fraction = bin.beams ? static_cast<double>(bin.broken) / bin.beams : 0.0;
+    bin.density = bin.broken / total / width;
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------- CSV
+
+std::string histogram_csv(const std::vector<HistogramBin>& all, const std::vector<HistogramBin>& multi) {
+  std::ostringstream s;
+  s << "mass_low_g,mass_high_g,mass_centre_g,count_all,F_all_per_g,count_multi,F_multi_per_g\n";
+  for (size_t k = 0; k < all.size(); ++k) {
+    const HistogramBin& a = all[k];
+    const HistogramBin& m = k < multi.size() ? multi[k] : HistogramBin{};
+    s << format_exact(a.low) << ',' << format_exact(a.high) << ',' << format_exact(std::sqrt(a.low * a.high)) << ','
+      << a.count << ',' << format_exact(a.density) << ',' << m.count << ',' << format_exact(m.density) << '\n';
+  }
+  return s.str();
+}
+
+std::string broken_fraction_csv(const std::vector<BrokenFractionBin>& bins) {
+  std::ostringstream s;
+  s << "s_over_l_low,s_over_l_high,s_over_l_centre,beams,broken,fraction_broken,p_density\n";
+  for (const auto& b : bins)
+    s << format_exact(b.low) << ',' << format_exact(b.high) << ',' << format_exact(0.5 * (b.low + b.high)) << ','
+      << b.beams << ',' << b.broken << ',' << format_exact(b.fraction) << ',' << format_exact(b.density) << '\n';
+  return s.str();
+}
+
+}  // namespace fragsim
+
+namespace fragsim {
+
+FragmentAnalysis analyse_fragments(const std::vector<double>& masses, const std::vector<int>& polygons, int bootstrap) {
+  FragmentAnalysis a;
+  a.fragments = static_cast<int>(masses.size());
+  std::vector<double> multi;
+  for (size_t k = 0; k < masses.size(); ++k) {
+    a.total_mass += masses[k];
+    a.largest_mass = std::max(a.largest_mass, masses[k]);
+    if (polygons[k] == 1) ++a.singles;
+    else multi.push_back(masses[k]);
+  }
+  if (masses.empty()) return a;
+  const double smallest = *std::min_element(masses.begin(), masses.end());
+  const std::vector<double> edges = log_bin_edges(smallest, a.largest_mass, kHistogramBinsPerDecade);
+  a.histogram_all = histogram(masses, edges, static_cast<double>(masses.size()));
+  a.histogram_multi = histogram(multi, edges, static_cast<double>(multi.size()));
+  a.mle = fit_power_law(multi, 10, bootstrap);
+  if (a.mle.valid) {
+    const double largest_multi = *std::max_element(multi.begin(), multi.end());
+    a.slope = fit_slope(a.histogram_multi, a.mle.xmin, largest_multi);
+    a.tail_decades = std::log10(largest_multi / a.mle.xmin);
+  }
+  return a;
+}
+
+}  // namespace fragsim

@@ -1,1 +1,443 @@
-// (in progress)
+// Sections: parsing | the run list | running | pooling | report.
+#include "app/sweep.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iomanip>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include "app/config.h"
+#include "app/output.h"
+#include "app/plots.h"
+#include "app/run.h"
+#include "app/statistics.h"
+
+namespace fragsim {
+namespace fs = std::filesystem;
+namespace {
+
+// ---------------------------------------------------------------- parsing
+
+std::string at(const std::string& source, const toml::node& node) {
+  const auto line = node.source().begin.line;
+  return line > 0 ? source + ":" + std::to_string(line) : source;
+}
+
+std::vector<std::string> string_list(const toml::node& node, const std::string& source, const std::string& key) {
+  std::vector<std::string> out;
+  const auto* array = node.as_array();
+  if (!array) throw ConfigError(at(source, node) + ": " + key + " must be an array of \"section.key=value\" strings");
+  for (const auto& item : *array) {
+    if (!item.is_string()) throw ConfigError(at(source, item) + ": " + key + " must hold strings");
+    out.push_back(item.as_string()->get());
+  }
+  return out;
+}
+
+std::vector<double> number_list(const toml::node& node, const std::string& source, const std::string& key) {
+  std::vector<double> out;
+  const auto* array = node.as_array();
+  if (!array) throw ConfigError(at(source, node) + ": " + key + " must be an array of numbers");
+  for (const auto& item : *array) {
+    if (auto v = item.as_floating_point()) out.push_back(v->get());
+    else if (auto i = item.as_integer()) out.push_back(static_cast<double>(i->get()));
+    else throw ConfigError(at(source, item) + ": " + key + " must hold numbers");
+  }
+  return out;
+}
+
+int positive_int(const toml::node& node, const std::string& source, const std::string& key, int minimum) {
+  const auto* v = node.as_integer();
+  if (!v || v->get() < minimum)
+    throw ConfigError(at(source, node) + ": " + key + " must be an integer >= " + std::to_string(minimum));
+  return static_cast<int>(v->get());
+}
+
+std::string text(const toml::node& node, const std::string& source, const std::string& key) {
+  if (!node.is_string()) throw ConfigError(at(source, node) + ": " + key + " must be a string");
+  return node.as_string()->get();
+}
+
+// A number printed the way a TOML override reads it back and a folder name can hold.
+std::string value_text(double v) {
+  std::ostringstream s;
+  s << std::setprecision(12) << v;
+  return s.str();
+}
+
+// ---------------------------------------------------------------- the run list
+
+struct PlannedRun {
+  int series, value, seed;
+  std::string dir;       // out/runs/...
+  Config config;
+  std::string hash;
+};
+
+std::string scene_path(const SweepDef& def, const std::string& scene) {
+  if (scene.find('/') == std::string::npos && scene.find(".toml") == std::string::npos) return resolve_scene_path(scene);
+  fs::path p(scene);
+  if (p.is_relative()) p = fs::path(def.source).parent_path() / p;
+  return p.string();
+}
+
+std::vector<PlannedRun> plan(const SweepDef& def, const SweepOptions& options) {
+  std::vector<PlannedRun> runs;
+  const int seeds = options.seeds > 0 ? options.seeds : def.seeds;
+  for (size_t s = 0; s < def.series.size(); ++s) {
+    const SweepSeries& series = def.series[s];
+    const std::string path = scene_path(def, series.scene.empty() ? def.scene : series.scene);
+    for (size_t v = 0; v < series.values.size(); ++v) {
+      for (int k = 0; k < seeds; ++k) {
+        const int seed = def.first_seed + k;
+        std::vector<std::string> sets = def.sets;
+        sets.insert(sets.end(), series.sets.begin(), series.sets.end());
+        sets.push_back(series.vary + "=" + value_text(series.values[v]));
+        sets.push_back("solid.seed=" + std::to_string(seed));
+        sets.insert(sets.end(), options.sets.begin(), options.sets.end());
+        PlannedRun r{static_cast<int>(s), static_cast<int>(v), seed, "", Config{}, ""};
+        try {
+          r.config = load_config(path, sets);
+        } catch (const ConfigError& e) {
+          throw ConfigError(def.source + ": series '" + series.name + "': " + e.what());
+        }
+        r.hash = config_hash(r.config.scene);
+        char name[96];
+        std::snprintf(name, sizeof name, "s%d_v%d_seed%d", r.series, r.value, seed);
+        r.dir = options.out_dir + "/runs/" + name;
+        runs.push_back(std::move(r));
+      }
+    }
+  }
+  return runs;
+}
+
+bool finished(const PlannedRun& r) {
+  std::ifstream in(r.dir + "/summary.json");
+  if (!in) return false;
+  try {
+    const auto j = nlohmann::json::parse(in);
+    return j.value("complete", false) && j.value("config_hash", std::string()) == r.hash;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// ---------------------------------------------------------------- pooling
+
+// Reads the named columns of a CSV file written by run_headless.
+std::vector<std::vector<double>> read_columns(const std::string& path, const std::vector<std::string>& names) {
+  std::ifstream in(path);
+  if (!in) throw OutputError(path + ": cannot read");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  {
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) header.push_back(cell);
+  }
+  std::vector<size_t> index;
+  for (const auto& n : names) {
+    const auto it = std::find(header.begin(), header.end(), n);
+    if (it == header.end()) throw OutputError(path + ": no column " + n);
+    index.push_back(static_cast<size_t>(it - header.begin()));
+  }
+  std::vector<std::vector<double>> out(names.size());
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) cells.push_back(cell);
+    for (size_t c = 0; c < index.size(); ++c) out[c].push_back(std::stod(cells.at(index[c])));
+  }
+  return out;
+}
+
+struct Pooled {
+  int runs = 0;
+  FragmentAnalysis fragments;
+  std::vector<BrokenFractionBin> broken;
+  double p0 = 0;
+  double wall_s = 0;
+  std::vector<std::string> stop_reasons;
+};
+
+Pooled pool(const std::vector<const PlannedRun*>& runs, int bootstrap) {
+  Pooled p;
+  std::vector<double> masses, s_over_l;
+  std::vector<int> polygons;
+  std::vector<uint8_t> broken;
+  for (const PlannedRun* r : runs) {
+    const auto f = read_columns(r->dir + "/fragments.csv", {"mass_g", "polygons"});
+    masses.insert(masses.end(), f[0].begin(), f[0].end());
+    for (double n : f[1]) polygons.push_back(static_cast<int>(n));
+    const auto b = read_columns(r->dir + "/beams.csv", {"s_over_l", "broken"});
+    s_over_l.insert(s_over_l.end(), b[0].begin(), b[0].end());
+    for (double x : b[1]) broken.push_back(x != 0);
+    std::ifstream in(r->dir + "/summary.json");
+    const auto j = nlohmann::json::parse(in);
+    p.wall_s += j.value("wall_s", 0.0);
+    p.stop_reasons.push_back(j.value("stop_reason", std::string("?")));
+    ++p.runs;
+  }
+  p.fragments = analyse_fragments(masses, polygons, bootstrap);
+  p.broken = broken_fraction(s_over_l, broken, 20);
+  p.p0 = broken.empty() ? 0 : std::count(broken.begin(), broken.end(), 1) / static_cast<double>(broken.size());
+  return p;
+}
+
+std::string fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "-";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+std::string general(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- parsing (public)
+
+SweepDef load_sweep(const std::string& path) {
+  SweepDef def;
+  def.source = path;
+  toml::table table;
+  try {
+    table = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    const auto line = e.source().begin.line;
+    throw ConfigError(path + (line ? ":" + std::to_string(line) : std::string()) + ": " +
+                      std::string(e.description()));
+  }
+  for (const auto& [key, node] : table) {
+    const std::string k(key.str());
+    if (k == "sweep") {
+      const auto* t = node.as_table();
+      if (!t) throw ConfigError(at(path, node) + ": [sweep] must be a table");
+      for (const auto& [sk, sn] : *t) {
+        const std::string name = "sweep." + std::string(sk.str());
+        if (name == "sweep.title") def.title = text(sn, path, name);
+        else if (name == "sweep.scene") def.scene = text(sn, path, name);
+        else if (name == "sweep.set") def.sets = string_list(sn, path, name);
+        else if (name == "sweep.seeds") def.seeds = positive_int(sn, path, name, 1);
+        else if (name == "sweep.first_seed") def.first_seed = positive_int(sn, path, name, 0);
+        else if (name == "sweep.bootstrap") def.bootstrap = positive_int(sn, path, name, 0);
+        else throw ConfigError(at(path, sn) + ": unknown key '" + name + "'");
+      }
+    } else if (k == "series") {
+      const auto* array = node.as_array();
+      if (!array) throw ConfigError(at(path, node) + ": series must be written [[series]]");
+      for (const auto& item : *array) {
+        const auto* t = item.as_table();
+        if (!t) throw ConfigError(at(path, item) + ": series must be written [[series]]");
+        SweepSeries s;
+        for (const auto& [sk, sn] : *t) {
+          const std::string name = "series." + std::string(sk.str());
+          if (name == "series.name") s.name = text(sn, path, name);
+          else if (name == "series.scene") s.scene = text(sn, path, name);
+          else if (name == "series.set") s.sets = string_list(sn, path, name);
+          else if (name == "series.vary") s.vary = text(sn, path, name);
+          else if (name == "series.values") s.values = number_list(sn, path, name);
+          else if (name == "series.paper_beta") s.paper_beta = number_list(sn, path, name);
+          else throw ConfigError(at(path, sn) + ": unknown key '" + name + "'");
+        }
+        if (s.vary.empty() || s.values.empty())
+          throw ConfigError(at(path, item) + ": a series needs vary = \"section.key\" and values = [...]");
+        if (!s.paper_beta.empty() && s.paper_beta.size() != s.values.size())
+          throw ConfigError(at(path, item) + ": series.paper_beta must have one entry per value");
+        if (s.name.empty()) s.name = s.vary;
+        def.series.push_back(std::move(s));
+      }
+    } else {
+      throw ConfigError(at(path, node) + ": unknown key '" + k + "' (expected [sweep] and [[series]])");
+    }
+  }
+  if (def.series.empty()) throw ConfigError(path + ": no [[series]]");
+  if (def.title.empty()) def.title = fs::path(path).stem().string();
+  return def;
+}
+
+// ---------------------------------------------------------------- running
+
+int run_sweep(const SweepDef& def, const SweepOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  prepare_output_dir(options.out_dir);
+  remove_output(options.out_dir, "report.md");
+  const std::vector<PlannedRun> runs = plan(def, options);  // validates every config first
+  std::vector<size_t> todo;
+  for (size_t k = 0; k < runs.size(); ++k)
+    if (!finished(runs[k])) todo.push_back(k);
+  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = std::max(1, std::min<int>(options.threads > 0 ? options.threads : hardware,
+                                                static_cast<int>(std::max<size_t>(1, todo.size()))));
+  std::printf("sweep %s: %zu runs, %zu already done, %zu to run on %d threads\n", def.title.c_str(), runs.size(),
+              runs.size() - todo.size(), todo.size(), threads);
+  std::fflush(stdout);
+
+  std::atomic<size_t> next{0};
+  std::mutex mutex;
+  std::map<size_t, std::string> failures;
+  size_t done = 0;
+  auto worker = [&]() {
+    for (size_t t = next++; t < todo.size(); t = next++) {
+      const PlannedRun& r = runs[todo[t]];
+      std::string error;
+      try {
+        RunOptions o;
+        o.out_dir = r.dir;
+        o.bootstrap = 50;  // per-run fits are indicative; the pooled fit is the result
+        run_headless(r.config, o);
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      ++done;
+      if (!error.empty()) failures[todo[t]] = error;
+      if (options.progress)
+        std::fprintf(stderr, "  [%zu/%zu] %s%s\n", done, todo.size(), r.dir.c_str(),
+                     error.empty() ? "" : (": FAILED: " + error).c_str());
+    }
+  };
+  std::vector<std::thread> pool_threads;
+  for (int k = 0; k < threads; ++k) pool_threads.emplace_back(worker);
+  for (auto& t : pool_threads) t.join();
+
+  // ---------------------------------------------------------------- pooling and report
+  fs::create_directories(options.out_dir + "/pooled");
+  std::ostringstream results;
+  results << "series,name,key,value,runs,fragments,singles,beta_mle,beta_mle_err,xmin_g,tail,tail_decades,beta_slope,"
+             "beta_slope_err,llr_powerlaw_vs_exp,llr_p,p0,paper_beta\n";
+  std::ostringstream table;
+  table << "| series | " << "value | seeds | fragments (2+ polygons) | singles | beta_mle | x_min (g) | tail | decades | "
+           "beta_slope | LLR power law vs exp (p) | p0 | paper beta |\n";
+  table << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::ostringstream differences;
+  std::ostringstream plots_md;
+  double run_seconds = 0;
+  int failed_points = 0;
+  for (size_t s = 0; s < def.series.size(); ++s) {
+    const SweepSeries& series = def.series[s];
+    std::vector<PlotCurve> curves, fraction_curves;
+    for (size_t v = 0; v < series.values.size(); ++v) {
+      std::vector<const PlannedRun*> point;
+      bool failed = false;
+      for (size_t k = 0; k < runs.size(); ++k)
+        if (runs[k].series == static_cast<int>(s) && runs[k].value == static_cast<int>(v)) {
+          if (failures.count(k)) failed = true;
+          else point.push_back(&runs[k]);
+        }
+      const std::string label = series.vary + " = " + value_text(series.values[v]);
+      if (failed || point.empty()) {
+        ++failed_points;
+        table << "| " << series.name << " | " << value_text(series.values[v]) << " | failed runs: see below |\n";
+        continue;
+      }
+      const Pooled p = pool(point, def.bootstrap);
+      run_seconds += p.wall_s;
+      const FragmentAnalysis& a = p.fragments;
+      const double paper = v < series.paper_beta.size() ? series.paper_beta[v] : NAN;
+      char base[64];
+      std::snprintf(base, sizeof base, "s%zu_v%zu", s, v);
+      write_file_atomic(options.out_dir + "/pooled", std::string(base) + "_histogram.csv",
+                        histogram_csv(a.histogram_all, a.histogram_multi));
+      write_file_atomic(options.out_dir + "/pooled", std::string(base) + "_broken_fraction.csv",
+                        broken_fraction_csv(p.broken));
+      const int multi = a.fragments - a.singles;
+      curves.push_back({options.out_dir + "/pooled/" + base + "_histogram.csv", label, a.mle.valid ? a.mle.beta : NAN,
+                        a.mle.valid ? a.mle.xmin : NAN, multi > 0 ? a.mle.tail / static_cast<double>(multi) : 1.0});
+      fraction_curves.push_back({options.out_dir + "/pooled/" + base + "_broken_fraction.csv", label, NAN, NAN, 1.0});
+      results << s << ",\"" << series.name << "\"," << series.vary << ',' << value_text(series.values[v]) << ','
+              << p.runs << ',' << a.fragments << ',' << a.singles << ',' << format_exact(a.mle.beta) << ','
+              << format_exact(a.mle.beta_err) << ',' << format_exact(a.mle.xmin) << ',' << a.mle.tail << ','
+              << format_exact(a.tail_decades) << ',' << format_exact(a.slope.beta) << ','
+              << format_exact(a.slope.beta_err) << ',' << format_exact(a.mle.llr) << ',' << format_exact(a.mle.llr_p)
+              << ',' << format_exact(p.p0) << ',' << (std::isfinite(paper) ? format_exact(paper) : "") << '\n';
+      table << "| " << series.name << " | " << value_text(series.values[v]) << " | " << p.runs << " | "
+            << a.fragments - a.singles << " | " << a.singles << " | "
+            << (a.mle.valid ? fixed(a.mle.beta, 2) + " ± " + fixed(a.mle.beta_err, 2) : "-") << " | "
+            << (a.mle.valid ? general(a.mle.xmin) : "-") << " | " << a.mle.tail << " | " << fixed(a.tail_decades, 2)
+            << " | " << (a.slope.valid ? fixed(a.slope.beta, 2) + " ± " + fixed(a.slope.beta_err, 2) : "-") << " | "
+            << (a.mle.valid ? fixed(a.mle.llr, 1) + " (" + general(a.mle.llr_p) + ")" : "-") << " | "
+            << fixed(p.p0, 3) << " | " << (std::isfinite(paper) ? fixed(paper, 2) : "") << " |\n";
+      if (std::isfinite(paper) && a.mle.valid) {
+        const double d = a.mle.beta - paper;
+        const double sigma = a.mle.beta_err > 0 ? std::abs(d) / a.mle.beta_err : INFINITY;
+        if (sigma > 2)
+          differences << "- " << series.name << ", " << label << ": beta_mle = " << fixed(a.mle.beta, 2) << " ± "
+                      << fixed(a.mle.beta_err, 2) << " against the paper's " << fixed(paper, 2) << " ("
+                      << fixed(sigma, 1) << " standard errors apart).\n";
+      }
+    }
+    if (gnuplot_available() && !curves.empty()) {
+      char name[64];
+      std::snprintf(name, sizeof name, "series%zu_mass_histogram.png", s);
+      if (plot_mass_histograms(curves, options.out_dir + "/" + name, series.name))
+        plots_md << "![F(m), " << series.name << "](" << name << ")\n\n";
+      std::snprintf(name, sizeof name, "series%zu_broken_fraction.png", s);
+      if (plot_broken_fractions(fraction_curves, options.out_dir + "/" + name, series.name))
+        plots_md << "![p(s/l), " << series.name << "](" << name << ")\n\n";
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::ostringstream report;
+  const std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
+  const int seeds = options.seeds > 0 ? options.seeds : def.seeds;
+  report << "# " << def.title << "\n\n";
+  report << "Generated by `fragsim sweep " << def.source << " --out " << options.out_dir
+         << (options.seeds > 0 ? " --seeds " + std::to_string(options.seeds) : std::string()) << "` (fragsim "
+         << FRAGSIM_VERSION << ") on " << date << ". Do not edit: rerun the command.\n\n";
+  report << "Each point pools the fragments of " << seeds << " seeds (solid.seed = " << def.first_seed << " .. "
+         << def.first_seed + seeds - 1 << "). Base scene: `" << def.scene << "`";
+  for (const auto& s : def.sets) report << ", `" << s << "`";
+  report << ".\n\n";
+  report << "- beta_mle: maximum-likelihood exponent of the masses of fragments of 2+ polygons, x_min by the KS "
+            "distance, ± the bootstrap standard deviation over "
+         << def.bootstrap << " resamples (Clauset, Shalizi & Newman 2009).\n";
+  report << "- beta_slope: the paper's method, a least-squares line through log F(m) over [x_min, largest fragment], "
+         << kHistogramBinsPerDecade << " log bins per decade, ± its standard error.\n";
+  report << "- LLR: log-likelihood ratio of the power law against an exponential on the same tail (> 0 favours the "
+            "power law), with Vuong's p-value. p0: fraction of beams broken.\n\n";
+  report << table.str() << "\n";
+  report << "## Where ours differs from the paper\n\n";
+  report << (differences.str().empty() ? std::string("No point with a paper value differs by more than two standard errors.\n")
+                                       : differences.str())
+         << "\n";
+  if (!plots_md.str().empty()) report << "## Plots\n\n" << plots_md.str();
+  if (!failures.empty()) {
+    report << "## Failed runs\n\n";
+    for (const auto& [k, message] : failures) report << "- `" << runs[k].dir << "`: " << message << "\n";
+    report << "\nRerun the same command to retry them; finished runs are kept.\n\n";
+  }
+  report << "## Run time\n\n" << runs.size() << " runs (" << todo.size() << " run now, " << threads
+         << " threads); this command took " << fixed(wall, 1) << " s; the runs' own wall times add up to "
+         << fixed(run_seconds, 1) << " s.\n";
+  write_file_atomic(options.out_dir, "results.csv", results.str());
+  write_file_atomic(options.out_dir, "report.md", report.str());
+  std::printf("sweep %s: %zu failed runs; report in %s/report.md\n", def.title.c_str(), failures.size(),
+              options.out_dir.c_str());
+  (void)failed_points;
+  return static_cast<int>(failures.size());
+}
+
+}  // namespace fragsim

@@ -42,14 +42,21 @@ Tessellation build_lattice(const LatticeDef& def) {
   const double x1 = -x0, y1 = -y0;
   if (!(x1 > x0) || !(y1 > y0)) throw std::invalid_argument("solid size must be > 0");
 
-  // Grid cells covering the bounding box, plus a padding ring for the disc so that every
-  // kept cell is bounded by finite Voronoi vertices.
+  // Disc: grid cells covering the bounding box, plus a padding ring so that every kept cell is
+  // bounded by finite Voronoi vertices. Block: the cell is adjusted on each axis so that the
+  // block holds a whole number of cells (40 x 20 cm at 1.07 cm: 38 x 19 cells of 1.0526 cm).
+  // Then every seed lies inside the block and no grid cell is left empty at the sides, which
+  // would break the 36-cell neighbour bound there.
   const int pad = disc ? 4 : 0;
-  const int nx = static_cast<int>(std::ceil((x1 - x0) / cell)) + 2 * pad;
-  const int ny = static_cast<int>(std::ceil((y1 - y0) / cell)) + 2 * pad;
+  const int nx = disc ? static_cast<int>(std::ceil((x1 - x0) / cell)) + 2 * pad
+                      : std::max(1, static_cast<int>(std::lround((x1 - x0) / cell)));
+  const int ny = disc ? static_cast<int>(std::ceil((y1 - y0) / cell)) + 2 * pad
+                      : std::max(1, static_cast<int>(std::lround((y1 - y0) / cell)));
+  const double cell_x = disc ? cell : (x1 - x0) / nx;
+  const double cell_y = disc ? cell : (y1 - y0) / ny;
   // Centre the grid on the solid.
-  const double gx = 0.5 * (x0 + x1) - 0.5 * nx * cell;
-  const double gy = 0.5 * (y0 + y1) - 0.5 * ny * cell;
+  const double gx = 0.5 * (x0 + x1) - 0.5 * nx * cell_x;
+  const double gy = 0.5 * (y0 + y1) - 0.5 * ny * cell_y;
 
   Random rng(def.seed);
   std::vector<Seed> seeds;
@@ -57,8 +64,7 @@ Tessellation build_lattice(const LatticeDef& def) {
   for (int iy = 0; iy < ny; ++iy) {
     for (int ix = 0; ix < nx; ++ix) {
       const double u = rng.uniform() - 0.5, v = rng.uniform() - 0.5;
-      const Vec2 p(gx + (ix + 0.5 + def.disorder * u) * cell, gy + (iy + 0.5 + def.disorder * v) * cell);
-      if (!disc && (p.x() < x0 || p.x() > x1 || p.y() < y0 || p.y() > y1)) continue;
+      const Vec2 p(gx + (ix + 0.5 + def.disorder * u) * cell_x, gy + (iy + 0.5 + def.disorder * v) * cell_y);
       seeds.push_back({p, ix, iy, true});
     }
   }
@@ -105,6 +111,11 @@ Tessellation build_lattice(const LatticeDef& def) {
     if (!bounded) continue;
     while (poly.size() > 1 && (poly.front() - poly.back()).norm() <= duplicate) poly.pop_back();
     if (poly.size() < 3) continue;
+    // Canonical start (lowest, then leftmost vertex): independent of CGAL's face bookkeeping.
+    const auto lowest = std::min_element(poly.begin(), poly.end(), [](const Vec2& l, const Vec2& r) {
+      return l.y() != r.y() ? l.y() < r.y() : l.x() < r.x();
+    });
+    std::rotate(poly.begin(), lowest, poly.end());
     if (disc) {
       double twice = 0;
       Vec2 m = Vec2::Zero();
@@ -143,7 +154,9 @@ Tessellation build_lattice(const LatticeDef& def) {
     const Vec2 p = to_vec(dt.circumcenter(face));
     const Vec2 q = to_vec(dt.circumcenter(other));
     if ((p - q).norm() <= duplicate) continue;  // degenerate (co-circular seeds): no side
-    t.sides.push_back({std::min(ia, ib), std::max(ia, ib), p, q});
+    // Canonical endpoint order (CGAL may report an edge from either of its two faces).
+    const bool swap = p.x() != q.x() ? p.x() > q.x() : p.y() > q.y();
+    t.sides.push_back({std::min(ia, ib), std::max(ia, ib), swap ? q : p, swap ? p : q});
   }
   std::sort(t.sides.begin(), t.sides.end(),
             [](const Tessellation::Side& l, const Tessellation::Side& r) { return l.i != r.i ? l.i < r.i : l.j < r.j; });

@@ -22,8 +22,9 @@ struct LatticeDef {
 };
 
 // Disc: tessellates a square around the disc and keeps the cells whose centroid lies inside the
-// circle. Block: the cells of the seeds inside the rectangle, cut by its sides (seeds are
-// mirrored across the sides, so the cut cells are exactly the clipped Voronoi cells).
+// circle. Block: a whole number of grid cells along each side (the cell is rounded per axis to
+// fit), every cell cut by the block's sides (seeds are mirrored across the sides, so the cut
+// cells are exactly the clipped Voronoi cells).
 Tessellation build_lattice(const LatticeDef& def);
 
 }  // namespace fragsim

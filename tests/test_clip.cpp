@@ -99,6 +99,43 @@ TEST(Clip, OverlappingRectanglesOffCentre) {
   expect_vec_near(o.chord_sum, Vec2(-1, 1.5), 1e-15, "chord");
 }
 
+TEST(Clip, TriangleOverACorner) {
+  // A = [0,2]^2, B = triangle (1,1), (3,1.5), (1.5,3.5): its vertex (1,1) is inside A, A's corner
+  // (2,2) is inside B. B's side from (1,1) to (3,1.5) (y = 1 + (x-1)/4) leaves A at (2, 1.25);
+  // its side from (1.5,3.5) to (1,1) (x = 1 + (y-1)/5) enters A at (1.2, 2). Overlap
+  // (1,1), (2,1.25), (2,2), (1.2,2): shoelace area 31/40, centroid (237/155, 575/372)
+  // (exact rational arithmetic). A's boundary inside B: (2,1.25) -> (2,2) -> (1.2,2).
+  const Polygon a = rectangle(0, 0, 2, 2);
+  const Polygon b = {Vec2(1, 1), Vec2(3, 1.5), Vec2(1.5, 3.5)};
+  ConvexOverlap o;
+  ASSERT_TRUE(overlap(a, b, &o));
+  EXPECT_NEAR(o.area, 31.0 / 40.0, 1e-15);
+  expect_vec_near(o.centroid, Vec2(237.0 / 155.0, 575.0 / 372.0), 1e-15, "centroid");
+  EXPECT_EQ(o.crossing_count, 2);
+  expect_vec_near(o.first_crossing, Vec2(2, 1.25), 1e-15, "P1");
+  expect_vec_near(o.second_crossing, Vec2(1.2, 2), 1e-15, "P2");
+  expect_vec_near(o.chord_sum, Vec2(-0.8, 0.75), 1e-15, "chord");
+}
+
+TEST(Clip, FarFromTheOrigin) {
+  // The off-centre rectangles of OverlappingRectanglesOffCentre moved by (1e5 + 0.3, -2e5 + 0.7),
+  // as a fragment that has flown far. Round-off of the crossings is ~|x| eps = 2e-11 cm, so the
+  // area (1.5) must hold to ~1e-10 relative; an area summed about the origin instead of about an
+  // overlap vertex would lose ~1e-6 (cross products ~1e10).
+  const Vec2 shift(1e5 + 0.3, -2e5 + 0.7);
+  Polygon a = rectangle(0, 0, 2, 2), b = rectangle(1, 0.5, 4, 2.5);
+  for (Vec2& v : a) v += shift;
+  for (Vec2& v : b) v += shift;
+  ConvexOverlap o;
+  ASSERT_TRUE(overlap(a, b, &o));
+  EXPECT_NEAR(o.area, 1.5, 1e-9 * 1.5);
+  expect_vec_near(o.centroid, shift + Vec2(1.5, 1.25), 1e-9, "centroid");
+  EXPECT_EQ(o.crossing_count, 2);
+  expect_vec_near(o.first_crossing, shift + Vec2(2, 0.5), 1e-9, "P1");
+  expect_vec_near(o.second_crossing, shift + Vec2(1, 2), 1e-9, "P2");
+  EXPECT_NEAR(area_of(b, a), 1.5, 1e-9 * 1.5);
+}
+
 TEST(Clip, IntersectionPolygonOfOverlappingSquares) {
   // The same overlap as a polygon: the 4 corners of [1,2]^2, counter-clockwise.
   const Polygon v = intersection(rectangle(0, 0, 2, 2), rectangle(1, 1, 3, 3));

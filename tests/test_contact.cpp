@@ -65,6 +65,24 @@ TEST(Contact, TwoCrossings) {
   EXPECT_NEAR(c.normal.norm(), 1.0, 1e-15);
 }
 
+TEST(Contact, TwoCrossingsAtAnAngle) {
+  // A = [0,2]^2 (centroid (1,1)), B = triangle (1,1), (3,1.5), (1.5,3.5) (centroid (11/6, 2)).
+  // Overlap (test_clip.cpp, TriangleOverACorner): area 31/40, centroid (237/155, 575/372),
+  // P1 = (2,1.25), P2 = (1.2,2). Contact line P2 - P1 = (-0.8, 0.75): normal (0.75, 0.8) /
+  // sqrt(1.2025), which is not the centre line (5/6, 1); force point (1.6, 1.625), which is not
+  // the overlap centroid. r_i = 2, r_j = 3: F = Y (31/40)(5/12), stiffness Y sqrt(1.2025)(5/12).
+  const Body a = body(rectangle(0, 0, 2, 2)), b = body({Vec2(1, 1), Vec2(3, 1.5), Vec2(1.5, 3.5)});
+  Contact c;
+  ASSERT_TRUE(contact(a, b, 2.0, 3.0, &c));
+  EXPECT_EQ(c.kind, ContactKind::kTwoCrossings);
+  EXPECT_NEAR(c.area, 0.775, 1e-15);
+  EXPECT_NEAR(c.force, kY * 0.775 * 5.0 / 12.0, 1e-12 * kY);
+  expect_vec_near(c.normal, Vec2(0.75, 0.8) / std::sqrt(1.2025), 1e-15, "normal");
+  expect_vec_near(c.point, Vec2(1.6, 1.625), 1e-15, "midpoint of P1P2");
+  EXPECT_NEAR(c.stiffness, kY * std::sqrt(1.2025) * 5.0 / 12.0, 1e-12 * kY);
+  EXPECT_NEAR(c.normal.dot(Vec2(-0.8, 0.75)), 0.0, 1e-15);
+}
+
 TEST(Contact, TwoCrossingsIsAntisymmetric) {
   // Swapping i and j gives the same force at the same point with the opposite normal
   // (Newton's third law), though the clipper walks the other polygon's boundary.

@@ -1,0 +1,88 @@
+// Fragment statistics (MODEL.md section 6): the mass histogram F(m) on logarithmic bins, the
+// paper's slope fit, the maximum-likelihood power-law exponent with x_min chosen by the
+// Kolmogorov-Smirnov distance and a bootstrap uncertainty (Clauset, Shalizi & Newman 2009,
+// SIAM Review 51, 661), an exponential fit of the same tail and the log-likelihood ratio
+// between the two (Vuong's test), and the broken-beam fraction p(s/l).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace fragsim {
+
+struct HistogramBin {
+  double low = 0, high = 0;  // mass bin edges (g)
+  int count = 0;             // fragments in the bin
+  double density = 0;        // F(m) = count / total fragments / (high - low), 1/g
+};
+
+// Edges of logarithmic bins, `per_decade` to a decade, anchored at powers of ten (so runs and
+// seeds share bins), covering [low, high].
+std::vector<double> log_bin_edges(double low, double high, int per_decade);
+// F(m) on the given edges; `total` is the normalising number of fragments.
+std::vector<HistogramBin> histogram(const std::vector<double>& masses, const std::vector<double>& edges, double total);
+
+struct SlopeFit {
+  bool valid = false;
+  double beta = 0;       // -slope of log F against log m
+  double beta_err = 0;   // standard error of the slope
+  double low = 0, high = 0;  // mass range fitted (g)
+  int bins = 0;
+};
+// Least squares of log10 F against log10 m over the non-empty bins with centres in [low, high].
+SlopeFit fit_slope(const std::vector<HistogramBin>& bins, double low, double high);
+
+struct PowerLawFit {
+  bool valid = false;
+  double beta = 0;       // alpha-hat = 1 + n / sum ln(x_i / x_min)
+  double beta_err = 0;   // bootstrap standard deviation (whole procedure, x_min included)
+  double xmin = 0;       // g, chosen by the KS distance
+  double ks = 0;         // KS distance at x_min
+  int tail = 0;          // n: data >= x_min
+  int bootstrap = 0;     // resamples used
+  double exp_lambda = 0;        // 1/g, exponential fit of the tail: lambda = 1/mean(x - x_min)
+  double llr = 0;               // sum over the tail of ln p_powerlaw - ln p_exponential (> 0: power law)
+  double llr_p = 0;             // Vuong's two-sided p-value of the sign of llr
+};
+
+// Continuous power law on data (masses). Candidate x_min values are the distinct data values
+// leaving at least `min_tail` points. `bootstrap` resamples with a fixed seed (deterministic).
+PowerLawFit fit_power_law(std::vector<double> data, int min_tail = 10, int bootstrap = 200, uint64_t seed = 1);
+
+struct BrokenFractionBin {
+  double low = 0, high = 0;  // s/l bin edges
+  int beams = 0, broken = 0;
+  double fraction = 0;       // broken / beams in the bin
+  double density = 0;        // broken / N_all_beams / width: integrates to p0 = N_broken / N
+};
+std::vector<BrokenFractionBin> broken_fraction(const std::vector<double>& s_over_l,
+                                               const std::vector<uint8_t>& broken, int bins);
+
+// CSV text of the tables above.
+std::string histogram_csv(const std::vector<HistogramBin>& all, const std::vector<HistogramBin>& multi);
+std::string broken_fraction_csv(const std::vector<BrokenFractionBin>& bins);
+
+}  // namespace fragsim
+
+namespace fragsim {
+
+// Everything the summary and the sweep report say about one set of fragments (one run, or
+// several seeds pooled).
+struct FragmentAnalysis {
+  int fragments = 0;       // all fragments
+  int singles = 0;         // fragments of one polygon (excluded from the fits)
+  double total_mass = 0;   // g
+  double largest_mass = 0; // g
+  std::vector<HistogramBin> histogram_all, histogram_multi;  // same edges
+  PowerLawFit mle;         // on the masses of fragments of 2+ polygons
+  SlopeFit slope;          // the paper's fit of F_multi over [x_min, largest]
+  double tail_decades = 0; // log10(largest / x_min): the range the power law covers
+};
+
+inline constexpr int kHistogramBinsPerDecade = 5;
+
+FragmentAnalysis analyse_fragments(const std::vector<double>& masses, const std::vector<int>& polygons,
+                                   int bootstrap = 200);
+
+}  // namespace fragsim
