@@ -1,4 +1,4 @@
-// fragsim: the command-line tool. Subcommands: run, render, figures, keys.
+// fragsim: the command-line tool. Subcommands: run, sweep, render, figures, keys.
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -13,6 +13,7 @@
 #include "app/output.h"
 #include "app/render_command.h"
 #include "app/run.h"
+#include "app/sweep.h"
 
 namespace {
 
@@ -38,6 +39,17 @@ int run_command(const std::string& config_name, const std::vector<std::string>& 
   return 0;
 }
 
+int sweep_command(const std::string& name, fragsim::SweepOptions options) {
+  using namespace fragsim;
+  std::string path = name;
+  if (name.find('/') == std::string::npos && name.find(".toml") == std::string::npos)
+    path = std::string(FRAGSIM_ASSETS_DIR) + "/sweeps/" + name + ".toml";
+  const SweepDef def = load_sweep(path);
+  if (options.out_dir.empty()) options.out_dir = "out/sweep-" + def.title;
+  const int failed = run_sweep(def, options);
+  return failed ? 1 : 0;
+}
+
 void print_keys() {
   std::printf("| key | type | unit | default | meaning |\n|---|---|---|---|---|\n");
   for (const auto& k : fragsim::config_keys())
@@ -61,6 +73,17 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "override a key: section.key=value (repeatable)");
   run->add_option("--out", out_dir, "output folder (default: out/<scene name>)");
   run->add_flag("--quiet", quiet, "no progress bar");
+
+  std::string sweep_file;
+  fragsim::SweepOptions sweep_options;
+  CLI::App* sweep = app.add_subcommand("sweep", "run a parameter sweep over seeds in parallel, pool and fit the fragments");
+  sweep->add_option("sweep", sweep_file, "sweep file, or a name from assets/sweeps (table2, paper)")->required();
+  sweep->add_option("--out", sweep_options.out_dir, "output folder (default: out/sweep-<title>)");
+  sweep->add_option("--seeds", sweep_options.seeds, "seeds per point (overrides the file)");
+  sweep->add_option("--threads", sweep_options.threads, "parallel runs (default: all cores)");
+  sweep->add_option("--set", sweep_options.sets, "override a key in every run: section.key=value (repeatable)");
+  bool sweep_quiet = false;
+  sweep->add_flag("--quiet", sweep_quiet, "no per-run progress lines");
 
   fragsim::RenderArgs render_args;
   CLI::App* render = app.add_subcommand("render", "run a scene and write a numbered PNG frame sequence (offscreen)");
@@ -90,6 +113,10 @@ int main(int argc, char** argv) {
   }
   try {
     if (app.got_subcommand("run")) return run_command(config_name, sets, out_dir, quiet);
+    if (app.got_subcommand("sweep")) {
+      sweep_options.progress = !sweep_quiet;
+      return sweep_command(sweep_file, sweep_options);
+    }
     if (app.got_subcommand("render")) return fragsim::render_command(render_args);
     if (app.got_subcommand("figures")) return fragsim::figures_command(figures_args);
     if (app.got_subcommand("keys")) {

@@ -33,12 +33,12 @@ bool plot_mass_histograms(const std::vector<PlotCurve>& curves, const std::strin
     << "set datafile separator ','\n"
     << "set logscale xy\nset format y '10^{%L}'\nset grid\n"
     << "set xlabel 'fragment mass m (g)'\nset ylabel 'F(m) (1/g), fragments of 2+ polygons'\n"
-    << "set title " << quoted(title) << "\nset key outside right top\n";
+    << "set title " << quoted(title) << " noenhanced\nset key outside right top\n";
   std::ostringstream plot;
   for (size_t k = 0; k < curves.size(); ++k) {
     const PlotCurve& c = curves[k];
     plot << (k ? ", \\\n  " : "plot ") << quoted(c.csv) << " every ::1 using 3:($7 > 0 ? $7 : 1/0) with linespoints lc "
-         << k + 1 << " pt 7 ps 0.8 title " << quoted(c.label);
+         << k + 1 << " pt 7 ps 0.8 title " << quoted(c.label) << " noenhanced";
     if (std::isfinite(c.beta) && c.xmin > 0) {
       // The fitted density of the tail: tail_fraction (beta-1)/xmin (m/xmin)^-beta for m >= xmin.
       char f[256];
@@ -60,10 +60,10 @@ bool plot_broken_fractions(const std::vector<PlotCurve>& curves, const std::stri
     << "set output " << quoted(png) << "\n"
     << "set datafile separator ','\nset grid\n"
     << "set xlabel 's/l (beam section / length)'\nset ylabel 'p(s/l), integral = p_0'\n"
-    << "set title " << quoted(title) << "\nset key outside right top\n";
+    << "set title " << quoted(title) << " noenhanced\nset key outside right top\n";
   for (size_t k = 0; k < curves.size(); ++k)
     g << (k ? ", \\\n  " : "plot ") << quoted(curves[k].csv) << " every ::1 using 3:7 with linespoints lc " << k + 1
-      << " pt 7 ps 0.8 title " << quoted(curves[k].label);
+      << " pt 7 ps 0.8 title " << quoted(curves[k].label) << " noenhanced";
   g << "\n";
   return run_gnuplot(g.str());
 }

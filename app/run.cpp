@@ -85,7 +85,11 @@ nlohmann::ordered_json fragment_json(const FragmentAnalysis& a) {
   j["exp_lambda_per_g"] = number_or_null(a.mle.valid, a.mle.exp_lambda);
   j["llr_powerlaw_vs_exp"] = number_or_null(a.mle.valid, a.mle.llr);
   j["llr_p_value"] = number_or_null(a.mle.valid, a.mle.llr_p);
-  j["favoured"] = !a.mle.valid ? "none" : a.mle.llr_p > 0.1 ? "neither (p > 0.1)" : a.mle.llr > 0 ? "power law" : "exponential";
+  j["llr_full_range"] = number_or_null(a.mle.valid, a.mle.llr_full);
+  j["llr_full_range_p_value"] = number_or_null(a.mle.valid, a.mle.llr_full_p);
+  auto verdict = [](double llr, double p) { return p > 0.1 ? "neither (p > 0.1)" : llr > 0 ? "power law" : "exponential"; };
+  j["favoured"] = a.mle.valid ? verdict(a.mle.llr, a.mle.llr_p) : "none";
+  j["favoured_full_range"] = a.mle.valid ? verdict(a.mle.llr_full, a.mle.llr_full_p) : "none";
   return j;
 }
 

@@ -110,6 +110,35 @@ TailFit best_tail(const std::vector<double>& x, int min_tail) {
   return best;
 }
 
+struct LikelihoodRatio {
+  double lambda = 0, llr = 0, p = 1;
+};
+
+// Power law (MLE exponent) against exponential (MLE rate) on sorted data from rank `start`.
+LikelihoodRatio compare_tails(const std::vector<double>& data, size_t start) {
+  LikelihoodRatio r;
+  const size_t n = data.size() - start;
+  if (n < 2) return r;
+  const double xmin = data[start];
+  double excess = 0, log_sum = 0;
+  for (size_t k = start; k < data.size(); ++k) excess += data[k] - xmin, log_sum += std::log(data[k] / xmin);
+  if (!(excess > 0) || !(log_sum > 0)) return r;
+  const double alpha = 1 + static_cast<double>(n) / log_sum;
+  r.lambda = static_cast<double>(n) / excess;
+  std::vector<double> l(n);
+  for (size_t k = 0; k < n; ++k) {
+    const double x = data[start + k];
+    l[k] = (std::log((alpha - 1) / xmin) - alpha * std::log(x / xmin)) - (std::log(r.lambda) - r.lambda * (x - xmin));
+  }
+  r.llr = std::accumulate(l.begin(), l.end(), 0.0);
+  const double mean = r.llr / static_cast<double>(n);
+  double var = 0;
+  for (double v : l) var += (v - mean) * (v - mean);
+  var /= static_cast<double>(n);
+  r.p = var > 0 ? std::erfc(std::abs(r.llr) / std::sqrt(2.0 * static_cast<double>(n) * var)) : 0.0;
+  return r;
+}
+
 }  // namespace
 
 PowerLawFit fit_power_law(std::vector<double> data, int min_tail, int bootstrap, uint64_t seed) {
@@ -125,24 +154,15 @@ PowerLawFit fit_power_law(std::vector<double> data, int min_tail, int bootstrap,
   fit.ks = t.ks;
   fit.tail = static_cast<int>(data.size() - t.start);
 
-  // Exponential of the same tail, and Vuong's likelihood ratio test (Clauset et al. section 5).
-  const size_t n = data.size() - t.start;
-  double excess = 0;
-  for (size_t k = t.start; k < data.size(); ++k) excess += data[k] - t.xmin;
-  fit.exp_lambda = excess > 0 ? static_cast<double>(n) / excess : INFINITY;
-  std::vector<double> l(n);
-  for (size_t k = 0; k < n; ++k) {
-    const double x = data[t.start + k];
-    const double log_pl = std::log((t.alpha - 1) / t.xmin) - t.alpha * std::log(x / t.xmin);
-    const double log_exp = std::log(fit.exp_lambda) - fit.exp_lambda * (x - t.xmin);
-    l[k] = log_pl - log_exp;
-  }
-  fit.llr = std::accumulate(l.begin(), l.end(), 0.0);
-  const double mean = fit.llr / static_cast<double>(n);
-  double var = 0;
-  for (double v : l) var += (v - mean) * (v - mean);
-  var /= static_cast<double>(n);
-  fit.llr_p = var > 0 ? std::erfc(std::abs(fit.llr) / std::sqrt(2.0 * static_cast<double>(n) * var)) : 0.0;
+  // Exponential of the same tail, and Vuong's likelihood ratio test (Clauset et al. section 5);
+  // also over the whole range (x_min = smallest datum), which is where the paper's eye compares.
+  const LikelihoodRatio tail = compare_tails(data, t.start);
+  fit.exp_lambda = tail.lambda;
+  fit.llr = tail.llr;
+  fit.llr_p = tail.p;
+  const LikelihoodRatio full = compare_tails(data, 0);
+  fit.llr_full = full.llr;
+  fit.llr_full_p = full.p;
 
   // Bootstrap: resample the whole data set, redo the whole fit (x_min included).
   Random rng(seed);

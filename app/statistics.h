@@ -44,6 +44,8 @@ struct PowerLawFit {
   double exp_lambda = 0;        // 1/g, exponential fit of the tail: lambda = 1/mean(x - x_min)
   double llr = 0;               // sum over the tail of ln p_powerlaw - ln p_exponential (> 0: power law)
   double llr_p = 0;             // Vuong's two-sided p-value of the sign of llr
+  double llr_full = 0;          // the same comparison over all the data (x_min = smallest datum)
+  double llr_full_p = 0;
 };
 
 // Continuous power law on data (masses). Candidate x_min values are the distinct data values

@@ -324,11 +324,11 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
   fs::create_directories(options.out_dir + "/pooled");
   std::ostringstream results;
   results << "series,name,key,value,runs,fragments,singles,beta_mle,beta_mle_err,xmin_g,tail,tail_decades,beta_slope,"
-             "beta_slope_err,llr_powerlaw_vs_exp,llr_p,p0,paper_beta\n";
+             "beta_slope_err,llr_powerlaw_vs_exp,llr_p,llr_full_range,llr_full_range_p,p0,paper_beta\n";
   std::ostringstream table;
   table << "| series | " << "value | seeds | fragments (2+ polygons) | singles | beta_mle | x_min (g) | tail | decades | "
-           "beta_slope | LLR power law vs exp (p) | p0 | paper beta |\n";
-  table << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           "beta_slope | LLR at x_min (p) | LLR full range (p) | p0 | paper beta |\n";
+  table << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::ostringstream differences;
   std::ostringstream plots_md;
   double run_seconds = 0;
@@ -369,13 +369,15 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
               << format_exact(a.mle.beta_err) << ',' << format_exact(a.mle.xmin) << ',' << a.mle.tail << ','
               << format_exact(a.tail_decades) << ',' << format_exact(a.slope.beta) << ','
               << format_exact(a.slope.beta_err) << ',' << format_exact(a.mle.llr) << ',' << format_exact(a.mle.llr_p)
-              << ',' << format_exact(p.p0) << ',' << (std::isfinite(paper) ? format_exact(paper) : "") << '\n';
+              << ',' << format_exact(a.mle.llr_full) << ',' << format_exact(a.mle.llr_full_p) << ','
+              << format_exact(p.p0) << ',' << (std::isfinite(paper) ? format_exact(paper) : "") << '\n';
       table << "| " << series.name << " | " << value_text(series.values[v]) << " | " << p.runs << " | "
             << a.fragments - a.singles << " | " << a.singles << " | "
             << (a.mle.valid ? fixed(a.mle.beta, 2) + " ± " + fixed(a.mle.beta_err, 2) : "-") << " | "
             << (a.mle.valid ? general(a.mle.xmin) : "-") << " | " << a.mle.tail << " | " << fixed(a.tail_decades, 2)
             << " | " << (a.slope.valid ? fixed(a.slope.beta, 2) + " ± " + fixed(a.slope.beta_err, 2) : "-") << " | "
             << (a.mle.valid ? fixed(a.mle.llr, 1) + " (" + general(a.mle.llr_p) + ")" : "-") << " | "
+            << (a.mle.valid ? fixed(a.mle.llr_full, 1) + " (" + general(a.mle.llr_full_p) + ")" : "-") << " | "
             << fixed(p.p0, 3) << " | " << (std::isfinite(paper) ? fixed(paper, 2) : "") << " |\n";
       if (std::isfinite(paper) && a.mle.valid) {
         const double d = a.mle.beta - paper;
@@ -416,8 +418,9 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
          << def.bootstrap << " resamples (Clauset, Shalizi & Newman 2009).\n";
   report << "- beta_slope: the paper's method, a least-squares line through log F(m) over [x_min, largest fragment], "
          << kHistogramBinsPerDecade << " log bins per decade, ± its standard error.\n";
-  report << "- LLR: log-likelihood ratio of the power law against an exponential on the same tail (> 0 favours the "
-            "power law), with Vuong's p-value. p0: fraction of beams broken.\n\n";
+  report << "- LLR: log-likelihood ratio of the power law against an exponential (> 0 favours the power law), with "
+            "Vuong's p-value, on the tail above x_min and over the full range of fragments of 2+ polygons. p0: fraction "
+            "of beams broken.\n\n";
   report << table.str() << "\n";
   report << "## Where ours differs from the paper\n\n";
   report << (differences.str().empty() ? std::string("No point with a paper value differs by more than two standard errors.\n")

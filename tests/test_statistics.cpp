@@ -1,1 +1,134 @@
+// Fragment statistics (app/statistics.h) on samples with known distributions.
+#include "app/statistics.h"
+
 #include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/random.h"
+
+namespace fragsim {
+namespace {
+
+// Inverse-CDF samples of a continuous power law p(x) ~ x^-alpha for x >= xmin.
+std::vector<double> power_law_sample(double alpha, double xmin, int n, uint64_t seed) {
+  Random rng(seed);
+  std::vector<double> x(n);
+  for (double& v : x) v = xmin * std::pow(1 - rng.uniform(), -1 / (alpha - 1));
+  return x;
+}
+
+std::vector<double> exponential_sample(double lambda, double offset, int n, uint64_t seed) {
+  Random rng(seed);
+  std::vector<double> x(n);
+  for (double& v : x) v = offset - std::log(1 - rng.uniform()) / lambda;
+  return x;
+}
+
+// The MLE's standard error is (alpha - 1)/sqrt(n) (Clauset et al. 2009, eq. 3.2): with n = 2000
+// and alpha = 2 that is 0.022; we allow 4 of them (x_min is also estimated).
+TEST(Statistics, PowerLawExponentRecovered) {
+  const PowerLawFit fit = fit_power_law(power_law_sample(2.0, 5.0, 2000, 3), 10, 50);
+  ASSERT_TRUE(fit.valid);
+  EXPECT_NEAR(fit.beta, 2.0, 4 * 0.022);
+  EXPECT_NEAR(fit.xmin, 5.0, 2.0);  // near the true x_min
+  // The bootstrap error is about the theoretical one.
+  EXPECT_GT(fit.beta_err, 0.5 * 0.022);
+  EXPECT_LT(fit.beta_err, 3 * 0.022);
+  EXPECT_GT(fit.llr, 0);            // a power law is preferred over an exponential
+  EXPECT_LT(fit.llr_p, 0.01);
+  EXPECT_GT(fit.llr_full, 0);
+  EXPECT_LT(fit.llr_full_p, 0.01);
+}
+
+// Power law above 20, uniform noise below: the KS choice of x_min finds the break.
+TEST(Statistics, XminFoundAboveContamination) {
+  std::vector<double> x = power_law_sample(2.5, 20.0, 1500, 5);
+  Random rng(9);
+  for (int k = 0; k < 800; ++k) x.push_back(1 + 19 * rng.uniform());
+  const PowerLawFit fit = fit_power_law(x, 10, 0);
+  ASSERT_TRUE(fit.valid);
+  EXPECT_GT(fit.xmin, 14);
+  EXPECT_LT(fit.xmin, 40);
+  EXPECT_NEAR(fit.beta, 2.5, 4 * 1.5 / std::sqrt(1500.0));
+}
+
+// Exponential data: over the whole range the likelihood ratio favours the exponential. (At the
+// power law's own KS x_min it cannot tell: the KS choice slides into the far tail, where a steep
+// power law, beta ~ 5-7, fits a short exponential tail as well; measured p ~ 0.1-0.6.)
+TEST(Statistics, ExponentialFavouredForExponentialData) {
+  const PowerLawFit fit = fit_power_law(exponential_sample(0.1, 5.0, 2000, 7), 10, 0);
+  ASSERT_TRUE(fit.valid);
+  EXPECT_LT(fit.llr_full, 0);
+  EXPECT_LT(fit.llr_full_p, 1e-6);
+  EXPECT_GT(fit.beta, 3.5);                // the steep local slope of the far tail
+  EXPECT_NEAR(fit.exp_lambda, 0.1, 0.02);  // the tail of an exponential is exponential
+}
+
+// The bootstrap is deterministic for a seed.
+TEST(Statistics, BootstrapDeterministic) {
+  const auto x = power_law_sample(2.0, 1.0, 300, 1);
+  EXPECT_EQ(fit_power_law(x, 10, 30, 4).beta_err, fit_power_law(x, 10, 30, 4).beta_err);
+}
+
+// F(m) integrates to 1 over all bins (it is a density normalised by the fragment count), and
+// log bins are anchored at powers of ten.
+TEST(Statistics, HistogramIsNormalisedDensity) {
+  const auto x = power_law_sample(2.0, 3.0, 1000, 2);
+  double low = 1e300, high = 0;
+  for (double v : x) low = std::min(low, v), high = std::max(high, v);
+  const auto edges = log_bin_edges(low, high, 5);
+  EXPECT_NEAR(std::log10(edges.front()) * 5, std::round(std::log10(edges.front()) * 5), 1e-9);
+  const auto bins = histogram(x, edges, static_cast<double>(x.size()));
+  double integral = 0;
+  int count = 0;
+  for (const auto& b : bins) integral += b.density * (b.high - b.low), count += b.count;
+  EXPECT_EQ(count, 1000);
+  EXPECT_NEAR(integral, 1.0, 1e-12);
+}
+
+// The slope fit recovers the exponent of an exact power-law density.
+TEST(Statistics, SlopeOfExactPowerLaw) {
+  std::vector<HistogramBin> bins;
+  for (int k = 0; k < 10; ++k) {
+    const double lo = std::pow(10.0, k / 5.0), hi = std::pow(10.0, (k + 1) / 5.0);
+    bins.push_back({lo, hi, 5, 3.0 * std::pow(std::sqrt(lo * hi), -2.2)});
+  }
+  const SlopeFit fit = fit_slope(bins, 0, 1e9);
+  ASSERT_TRUE(fit.valid);
+  EXPECT_NEAR(fit.beta, 2.2, 1e-12);
+  EXPECT_NEAR(fit.beta_err, 0.0, 1e-9);
+  EXPECT_EQ(fit.bins, 10);
+}
+
+// p(s/l) integrates to p0 = N_broken/N (MODEL.md section 6).
+TEST(Statistics, BrokenFractionIntegratesToP0) {
+  std::vector<double> s;
+  std::vector<uint8_t> broken;
+  Random rng(4);
+  for (int k = 0; k < 1000; ++k) {
+    s.push_back(1.5 * rng.uniform());
+    broken.push_back(rng.uniform() > s.back() / 1.5 ? 1 : 0);  // thin beams break more
+  }
+  const auto bins = broken_fraction(s, broken, 10);
+  double integral = 0;
+  int n_broken = 0;
+  for (const auto& b : bins) integral += b.density * (b.high - b.low), n_broken += b.broken;
+  EXPECT_NEAR(integral, n_broken / 1000.0, 1e-12);
+  EXPECT_GT(bins.front().fraction, bins.back().fraction);
+}
+
+TEST(Statistics, AnalysisExcludesSingles) {
+  std::vector<double> masses = power_law_sample(2.0, 10.0, 500, 8);
+  std::vector<int> polygons(masses.size(), 3);
+  for (int k = 0; k < 200; ++k) masses.push_back(1.0 + 0.01 * k), polygons.push_back(1);
+  const FragmentAnalysis a = analyse_fragments(masses, polygons, 0);
+  EXPECT_EQ(a.fragments, 700);
+  EXPECT_EQ(a.singles, 200);
+  ASSERT_TRUE(a.mle.valid);
+  EXPECT_GE(a.mle.xmin, 10.0);  // singles (mass < 3) never enter the fit
+  EXPECT_NEAR(a.mle.beta, 2.0, 4 * 1 / std::sqrt(500.0));
+}
+
+}  // namespace
+}  // namespace fragsim

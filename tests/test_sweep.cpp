@@ -1,1 +1,98 @@
+// Sweeps (app/sweep.h): a tiny sweep end to end, resume, and identical numbers across thread counts.
+#include "app/sweep.h"
+
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/config.h"
+
+namespace fragsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string write_sweep(const std::string& dir) {
+  fs::create_directories(dir);
+  const std::string path = dir + "/tiny.toml";
+  std::ofstream out(path);
+  out << "[sweep]\ntitle = \"tiny\"\nscene = \"explosion\"\nseeds = 2\nbootstrap = 20\n"
+         "set = [\"solid.diameter=16\", \"run.t_max=0.003\"]\n\n"
+         "[[series]]\nname = \"t_eps\"\nvary = \"breaking.t_eps\"\nvalues = [0.02, 0.04]\npaper_beta = [2.4, 2.0]\n";
+  return path;
+}
+
+TEST(Sweep, RunsResumesAndIsThreadCountIndependent) {
+  const std::string dir = fs::temp_directory_path().string() + "/fragsim_test_sweep";
+  fs::remove_all(dir);
+  const SweepDef def = load_sweep(write_sweep(dir));
+  ASSERT_EQ(def.series.size(), 1u);
+  SweepOptions one;
+  one.out_dir = dir + "/one";
+  one.threads = 1;
+  EXPECT_EQ(run_sweep(def, one), 0);
+  const std::string results = read(one.out_dir + "/results.csv");
+  // Header + one row per value.
+  EXPECT_EQ(std::count(results.begin(), results.end(), '\n'), 3);
+  const std::string report = read(one.out_dir + "/report.md");
+  EXPECT_NE(report.find("| t_eps | 0.02 | 2 |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| t_eps | 0.04 | 2 |"), std::string::npos) << report;
+
+  // Two threads: the same numbers.
+  SweepOptions two = one;
+  two.out_dir = dir + "/two";
+  two.threads = 2;
+  EXPECT_EQ(run_sweep(def, two), 0);
+  EXPECT_EQ(read(two.out_dir + "/results.csv"), results);
+
+  // Resume: a run whose summary is gone is run again, the others are kept; same numbers.
+  const std::string kept = one.out_dir + "/runs/s0_v0_seed1/summary.json";
+  const auto kept_time = fs::last_write_time(kept);
+  fs::remove(one.out_dir + "/runs/s0_v1_seed2/summary.json");
+  EXPECT_EQ(run_sweep(def, one), 0);
+  EXPECT_TRUE(fs::exists(one.out_dir + "/runs/s0_v1_seed2/summary.json"));
+  EXPECT_EQ(fs::last_write_time(kept), kept_time);
+  EXPECT_EQ(read(one.out_dir + "/results.csv"), results);
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, BadFilesNameTheProblem) {
+  const std::string dir = fs::temp_directory_path().string() + "/fragsim_test_sweep_bad";
+  fs::create_directories(dir);
+  auto error_of = [&](const std::string& text) {
+    const std::string path = dir + "/bad.toml";
+    std::ofstream(path) << text;
+    try {
+      load_sweep(path);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error_of("[sweep]\nseed = 3\n").find("bad.toml:2"), std::string::npos);
+  EXPECT_NE(error_of("[sweep]\nseeds = 0\n[[series]]\nvary=\"a.b\"\nvalues=[1]\n").find("sweep.seeds"), std::string::npos);
+  EXPECT_NE(error_of("[sweep]\n").find("no [[series]]"), std::string::npos);
+  EXPECT_NE(error_of("[[series]]\nvary = \"breaking.t_eps\"\n").find("values"), std::string::npos);
+  EXPECT_NE(error_of("[[series]]\nvary = \"a.b\"\nvalues = [1, 2]\npaper_beta = [1]\n").find("paper_beta"),
+            std::string::npos);
+  // A bad key in a series' overrides is caught before anything runs.
+  const std::string path = dir + "/badkey.toml";
+  std::ofstream(path) << "[[series]]\nvary = \"breaking.t_epsilon\"\nvalues = [0.01]\n";
+  SweepOptions o;
+  o.out_dir = dir + "/out";
+  EXPECT_THROW(run_sweep(load_sweep(path), o), ConfigError);
+  EXPECT_FALSE(fs::exists(dir + "/out/report.md"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace fragsim

@@ -1,0 +1,22 @@
+// The one include for OpenGL in render/. The drawing code needs OpenGL 3.3 core and calls it
+// directly; it links no GL library itself: the executable picks the provider (libOSMesa for the
+// offscreen path, which exports every GL entry point; libGL through GLFW for the desktop app).
+// Never link both into one process.
+#pragma once
+
+#ifndef GL_GLEXT_PROTOTYPES
+#define GL_GLEXT_PROTOTYPES 1
+#endif
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <string>
+
+namespace fragsim {
+
+// Throws std::runtime_error("<what>: GL error 0x...") if glGetError reports one.
+void check_gl(const char* what);
+// GL_RENDERER and GL_VERSION of the current context, for logs.
+std::string gl_description();
+
+}  // namespace fragsim

@@ -1,0 +1,70 @@
+#include "render/gl_framebuffer.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace fragsim {
+namespace {
+
+void make_target(int width, int height, int samples, GLuint* fbo, GLuint* colour) {
+  glGenFramebuffers(1, fbo);
+  glGenRenderbuffers(1, colour);
+  glBindRenderbuffer(GL_RENDERBUFFER, *colour);
+  if (samples > 1)
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+  else
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, *fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, *colour);
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("offscreen framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
+                             " is incomplete (status " + std::to_string(status) + ")");
+}
+
+}  // namespace
+
+GlFramebuffer::GlFramebuffer(int width, int height, int samples) : width_(width), height_(height) {
+  GLint max_size = 0, max_samples = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  if (width < 1 || height < 1 || width > max_size || height > max_size)
+    throw std::runtime_error("frame size " + std::to_string(width) + "x" + std::to_string(height) +
+                             ": this OpenGL allows 1 to " + std::to_string(max_size) + " pixels a side");
+  samples_ = samples > 1 ? std::min(samples, static_cast<int>(max_samples)) : 0;
+  if (samples_ > 1) make_target(width, height, samples_, &draw_fbo_, &draw_colour_);
+  make_target(width, height, 0, &resolve_fbo_, &resolve_colour_);
+  check_gl("offscreen framebuffer");
+}
+
+GlFramebuffer::~GlFramebuffer() {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &resolve_fbo_);
+  glDeleteRenderbuffers(1, &resolve_colour_);
+  if (draw_fbo_) {
+    glDeleteFramebuffers(1, &draw_fbo_);
+    glDeleteRenderbuffers(1, &draw_colour_);
+  }
+}
+
+void GlFramebuffer::bind() {
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_ ? draw_fbo_ : resolve_fbo_);
+  glViewport(0, 0, width_, height_);
+}
+
+void GlFramebuffer::read_rgb(std::vector<uint8_t>* rgb) {
+  if (draw_fbo_) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  rgb->resize(static_cast<size_t>(width_) * height_ * 3);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, rgb->data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  check_gl("read back the frame");
+}
+
+}  // namespace fragsim
