@@ -2,6 +2,7 @@
 #include "app/config.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <fstream>
 #include <functional>
@@ -31,9 +32,14 @@ const char* type_name(Type t) {
 }
 
 std::string format_number(double v) {
-  std::ostringstream s;
-  s << std::setprecision(17) << v;
-  std::string text = s.str();
+  // The shortest of 15..17 significant digits that reads back as the same double.
+  std::string text;
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::ostringstream s;
+    s << std::setprecision(digits) << v;
+    text = s.str();
+    if (std::strtod(text.c_str(), nullptr) == v) break;
+  }
   // Keep a TOML float a float.
   if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
   return text;

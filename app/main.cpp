@@ -1,4 +1,4 @@
-// fragsim: the command-line tool. Subcommands: run, sweep, render, figures, keys.
+// fragsim: the command-line tool. Subcommands: run, sweep, reproduce, render, figures, keys.
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -85,6 +85,13 @@ int main(int argc, char** argv) {
   bool sweep_quiet = false;
   sweep->add_flag("--quiet", sweep_quiet, "no per-run progress lines");
 
+  fragsim::ReproduceOptions reproduce_options;
+  CLI::App* reproduce = app.add_subcommand("reproduce", "run the Table 2 and paper sweeps and write docs/reproduction.md");
+  reproduce->add_option("--out", reproduce_options.out_dir, "sweep outputs")->capture_default_str();
+  reproduce->add_option("--doc", reproduce_options.doc, "the report to write")->capture_default_str();
+  reproduce->add_option("--seeds", reproduce_options.seeds, "seeds per point (default: the sweep files', 8)");
+  reproduce->add_option("--threads", reproduce_options.threads, "parallel runs (default: all cores)");
+
   fragsim::RenderArgs render_args;
   CLI::App* render = app.add_subcommand("render", "run a scene and write a numbered PNG frame sequence (offscreen)");
   render->add_option("config", render_args.config, "scene config file or scene name")->required();
@@ -116,6 +123,10 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("sweep")) {
       sweep_options.progress = !sweep_quiet;
       return sweep_command(sweep_file, sweep_options);
+    }
+    if (app.got_subcommand("reproduce")) {
+      reproduce_options.progress = !sweep_quiet;
+      return fragsim::run_reproduction(reproduce_options) ? 1 : 0;
     }
     if (app.got_subcommand("render")) return fragsim::render_command(render_args);
     if (app.got_subcommand("figures")) return fragsim::figures_command(figures_args);

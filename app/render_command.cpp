@@ -1,18 +1,427 @@
-// Placeholder until the renderer lands (issue: offscreen renderer).
+// Sections: argument parsing | render_sequence (threads) | render_command (CLI, mp4) |
+// figures_command (the paper's figures, gnuplot plots).
 #include "app/render_command.h"
 
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <numeric>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "app/config.h"
+#include "app/output.h"
+#include "render/offscreen_renderer.h"
+#include "render/png_encoder.h"
+#include "sim/snapshot.h"
+
+extern char** environ;
 
 namespace fragsim {
+namespace {
 
-int render_command(const RenderArgs&) {
-  std::fprintf(stderr, "error: fragsim render is not built yet\n");
-  return 1;
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string frame_name(int index) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "frame_%06d.png", index);
+  return buffer;
 }
 
-int figures_command(const FiguresArgs&) {
-  std::fprintf(stderr, "error: fragsim figures is not built yet\n");
-  return 1;
+// Thrown on the simulation thread when the renderer has stopped, to end run_headless early.
+struct RenderStopped : std::runtime_error {
+  RenderStopped() : std::runtime_error("the renderer stopped") {}
+};
+
+std::string find_on_path(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    if (dir.empty()) dir = ".";
+    const std::string candidate = dir + "/" + program;
+    if (access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate)) return candidate;
+  }
+  return "";
+}
+
+// Runs a program with arguments (no shell); returns its exit status, -1 if it could not start.
+int run_program(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+PngText frame_metadata(const Snapshot& s, const Config& config, const char* mode, const std::string& hash) {
+  return {{"Software", std::string("fragsim ") + FRAGSIM_VERSION},
+          {"time_s", format_exact(s.time)},
+          {"step", std::to_string(s.step)},
+          {"config_hash", hash},
+          {"scene", config.scene.name},
+          {"mode", mode}};
+}
+
+// Removes frame_NNNNNN.png files of an earlier run in dir; returns how many.
+int remove_old_frames(const std::string& dir) {
+  static const std::regex pattern("frame_[0-9]{6}\\.png");
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (entry.is_regular_file(ec) && std::regex_match(entry.path().filename().string(), pattern)) {
+      fs::remove(entry.path(), ec);
+      ++removed;
+    }
+  }
+  return removed;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Argument parsing
+
+int frame_every(int every, double fps, double dt) {
+  if (every < 0) throw std::invalid_argument("--every " + std::to_string(every) + ": expected a positive number of steps");
+  if (fps < 0 || !std::isfinite(fps)) throw std::invalid_argument("--fps " + format_exact(fps) + ": expected a positive rate");
+  if (every > 0 && fps > 0)
+    throw std::invalid_argument("--every " + std::to_string(every) + " and --fps " + format_exact(fps) +
+                                ": give one of them");
+  if (every > 0) return every;
+  const double period = fps > 0 ? 1.0 / fps : 2e-5;  // s of simulated time between frames
+  return static_cast<int>(std::max<long long>(1, std::llround(period / dt)));
+}
+
+void parse_frame_size(const std::string& text, int* width, int* height) {
+  static const std::regex pattern("([0-9]{1,5})[xX]([0-9]{1,5})");
+  std::smatch m;
+  const std::string expected = "expected WxH, e.g. 1000x1000, each side " + std::to_string(kMinFrameSide) + " to " +
+                               std::to_string(kMaxFrameSide) + " px";
+  if (!std::regex_match(text, m, pattern)) throw std::invalid_argument("--size '" + text + "': " + expected);
+  const int w = std::stoi(m[1]), h = std::stoi(m[2]);
+  if (w < kMinFrameSide || h < kMinFrameSide || w > kMaxFrameSide || h > kMaxFrameSide)
+    throw std::invalid_argument("--size '" + text + "': " + expected);
+  *width = w;
+  *height = h;
+}
+
+ViewChoice parse_view(const std::string& text) {
+  ViewChoice v;
+  if (text == "initial") return v;
+  if (text == "fit") {
+    v.kind = ViewChoice::kFit;
+    return v;
+  }
+  std::stringstream in(text);
+  double c[4];
+  char comma = 0;
+  if (in >> c[0] >> comma && comma == ',' && in >> c[1] >> comma && comma == ',' && in >> c[2] >> comma &&
+      comma == ',' && in >> c[3] && in.eof()) {
+    v.kind = ViewChoice::kFixed;
+    v.rect = ViewRect{c[0], c[1], c[2], c[3]};
+    if (!v.rect.empty()) return v;
+  }
+  throw std::invalid_argument("--view '" + text + "': expected initial, fit or X0,Y0,X1,Y1 in cm with X0 < X1, Y0 < Y1");
+}
+
+double default_strain_scale(const SceneDef& scene) { return scene.physics.t_eps; }
+
+// ---------------------------------------------------------------------------------------------
+// render_sequence
+
+SequenceResult render_sequence(const Config& config, const SequenceSettings& settings) {
+  const auto start = Clock::now();
+  prepare_output_dir(settings.out_dir);
+  remove_old_frames(settings.out_dir);
+  remove_output(settings.out_dir, "frames.csv");
+
+  // The context first: a machine without OSMesa fails before the run.
+  OffscreenRenderer renderer(settings.width, settings.height);
+  SequenceResult result;
+  result.renderer = renderer.description();
+
+  const std::string hash = config_hash(config.scene);
+  const std::string dir = settings.out_dir;
+  PngEncoderQueue encoder([dir](const std::string& name, const std::string& png) { write_file_atomic(dir, name, png); },
+                          settings.encoder_capacity, settings.encoder_threads);
+  SnapshotQueue snapshots(settings.snapshot_capacity);
+
+  std::exception_ptr simulation_error;
+  std::thread simulation([&] {
+    try {
+      RunOptions options;
+      options.out_dir = settings.out_dir;
+      options.progress = settings.progress;
+      RunHooks hooks;
+      hooks.every = settings.every;
+      hooks.on_frame = [&](const World& world) {
+        if (!snapshots.push(make_snapshot(world))) throw RenderStopped();
+      };
+      result.run = run_headless(config, options, hooks);
+    } catch (...) {
+      simulation_error = std::current_exception();
+    }
+    snapshots.close();
+  });
+
+  std::string index = "frame,file,step,time_s\n";
+  std::exception_ptr render_error;
+  try {
+    DrawOptions draw = settings.draw;
+    bool first = true;
+    while (std::shared_ptr<const Snapshot> s = snapshots.pop()) {
+      const auto t0 = Clock::now();
+      if (first) {
+        if (settings.view.kind == ViewChoice::kInitial) draw.view = model_bounds(*s->model, 0.06);
+        if (settings.view.kind == ViewChoice::kFixed) draw.view = settings.view.rect;
+        if (settings.view.kind == ViewChoice::kFit) draw.view = ViewRect{};
+      }
+      PngEncoderQueue::Job job;
+      job.name = frame_name(result.frames);
+      const FrameGeometry frame = renderer.render(*s, draw, &job.image);
+      if (first && draw.mode == ColourMode::kSpeed) draw.speed_scale = frame.speed_scale;  // same scale for all frames
+      first = false;
+      job.text = frame_metadata(*s, config, colour_mode_name(draw.mode), hash);
+      result.draw_s += seconds_since(t0);
+      index += std::to_string(result.frames) + "," + job.name + "," + std::to_string(s->step) + "," +
+               format_exact(s->time) + "\n";
+      encoder.push(std::move(job));
+      ++result.frames;
+    }
+    encoder.finish();
+  } catch (...) {
+    render_error = std::current_exception();
+    snapshots.close();  // the simulation's next push fails and ends the run
+  }
+  simulation.join();
+  if (render_error) std::rethrow_exception(render_error);
+  if (simulation_error) std::rethrow_exception(simulation_error);
+  write_file_atomic(settings.out_dir, "frames.csv", index);
+  result.encode_s = encoder.encode_seconds();
+  result.draw_blocked_s = encoder.blocked_seconds();
+  result.simulation_blocked_s = snapshots.blocked_seconds();
+  result.wall_s = seconds_since(start);
+  return result;
+}
+
+// ---------------------------------------------------------------------------------------------
+// render_command
+
+int render_command(const RenderArgs& args) {
+  SequenceSettings settings;
+  parse_frame_size(args.size, &settings.width, &settings.height);
+  if (!parse_colour_mode(args.mode, &settings.draw.mode))
+    throw std::invalid_argument("--mode '" + args.mode + "': expected ratio, strain, fragments, speed or plain");
+  settings.view = parse_view(args.view);
+  if (args.strain_scale < 0 || args.speed_scale < 0 || !(args.mp4_rate > 0))
+    throw std::invalid_argument("--strain-scale, --speed-scale and --mp4-rate must be positive");
+  std::string ffmpeg;
+  if (args.mp4) {
+    ffmpeg = find_on_path("ffmpeg");
+    if (ffmpeg.empty())
+      throw std::invalid_argument("--mp4: ffmpeg is not on the PATH (Debian: apt-get install ffmpeg); no frames written");
+  }
+
+  const Config config = load_config(resolve_scene_path(args.config), args.sets);
+  settings.every = frame_every(args.every, args.fps, config.scene.physics.dt);
+  settings.out_dir = args.out_dir.empty() ? "out/" + config.scene.name + "-frames" : args.out_dir;
+  settings.draw.strain_scale = args.strain_scale > 0 ? args.strain_scale : default_strain_scale(config.scene);
+  settings.draw.speed_scale = args.speed_scale * 100;  // m/s -> cm/s
+  settings.progress = !args.quiet && isatty(STDERR_FILENO);
+  settings.encoder_threads = std::thread::hardware_concurrency() > 2 ? 2 : 1;
+
+  const SequenceResult r = render_sequence(config, settings);
+  const int frames = std::max(1, r.frames);
+  std::printf("%s: %d frames %dx%d (%s) in %s/, one every %d steps; %lld steps, t = %.6g s, stopped by %s\n",
+              config.scene.name.c_str(), r.frames, settings.width, settings.height, args.mode.c_str(),
+              settings.out_dir.c_str(), settings.every, static_cast<long long>(r.run.steps), r.run.sim_time_s,
+              r.run.stop_reason.c_str());
+  std::printf("timing: simulation %.2f s (waited %.2f s for the renderer), drawing %.1f ms/frame, PNG %.1f ms/frame, "
+              "total %.2f s [%s]\n",
+              r.run.wall_s, r.simulation_blocked_s, 1e3 * r.draw_s / frames, 1e3 * r.encode_s / frames, r.wall_s,
+              r.renderer.c_str());
+
+  if (args.mp4) {
+    const std::string pattern = settings.out_dir + "/frame_%06d.png", video = settings.out_dir + "/frames.mp4";
+    const int status = run_program({ffmpeg, "-y", "-loglevel", "error", "-framerate", format_exact(args.mp4_rate), "-i",
+                                    pattern, "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt",
+                                    "yuv420p", "-crf", "18", video});
+    if (status != 0) {
+      std::fprintf(stderr, "error: --mp4: ffmpeg failed (exit status %d); the PNG frames are in %s/\n", status,
+                   settings.out_dir.c_str());
+      return 1;
+    }
+    std::printf("video: %s (%g frames/s)\n", video.c_str(), args.mp4_rate);
+  }
+  return 0;
+}
+
+// ---------------------------------------------------------------------------------------------
+// figures_command
+
+namespace {
+
+struct FigureSpec {
+  std::string id;                     // "fig6": file names and folder
+  std::string caption;                // drawn under the time
+  std::string scene;                  // assets/scenes name
+  std::vector<std::string> overrides;
+  ColourMode mode;
+  std::vector<double> times;          // s, the paper's panels
+};
+
+std::vector<FigureSpec> paper_figures() {
+  return {
+      {"fig6", "Fig. 6: explosion, only stretched beams break", "explosion", {"breaking.mode=stretch"},
+       ColourMode::kRatio, {1e-4, 1e-3, 4e-3}},
+      {"fig7", "Fig. 7: elastic waves, breaking off", "explosion", {"breaking.enabled=false"}, ColourMode::kStrain,
+       {1e-5, 3e-4, 5e-4}},
+      {"fig8", "Fig. 8: explosion, beams break under compression too", "explosion", {"breaking.mode=all"},
+       ColourMode::kRatio, {1e-4, 1e-3, 4e-3}},
+      {"fig15", "Fig. 15: impact at 400 m/s", "impact", {}, ColourMode::kRatio, {4e-4, 1.5e-3, 3e-3}},
+  };
+}
+
+std::string format_ms(double t) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%gms", t * 1e3);
+  return buffer;
+}
+
+// Side-by-side composition of equally tall images.
+Image side_by_side(const std::vector<Image>& panels) {
+  Image out;
+  for (const Image& p : panels) out.width += p.width;
+  out.height = panels.empty() ? 0 : panels[0].height;
+  out.rgb.assign(static_cast<size_t>(out.width) * out.height * 3, 255);
+  int x = 0;
+  for (const Image& p : panels) {
+    for (int y = 0; y < p.height && y < out.height; ++y)
+      std::copy_n(p.pixel(0, y), static_cast<size_t>(p.width) * 3, &out.rgb[(static_cast<size_t>(y) * out.width + x) * 3]);
+    x += p.width;
+  }
+  return out;
+}
+
+// Energies against time from series.csv (columns: app/run.cpp), with gnuplot's pngcairo.
+bool plot_energies(const std::string& gnuplot, const std::string& dir, const std::string& title) {
+  const std::string absolute = fs::absolute(dir).string();
+  if (absolute.find_first_of("'\"\\") != std::string::npos) return false;
+  std::ostringstream script;
+  script << "# Energies against time, from series.csv (written by fragsim figures; run: gnuplot energies.gp)\n"
+         << "set terminal pngcairo size 1200,800 enhanced font 'DejaVu Sans,16' linewidth 2\n"
+         << "set output '" << absolute << "/energies.png'\n"
+         << "set datafile separator ','\n"
+         << "set title '" << title << "'\n"
+         << "set xlabel 'time t (ms)'\n"
+         << "set ylabel 'energy (10^9 erg)'\n"
+         << "set key outside right top\n"
+         << "set grid\n"
+         << "csv = '" << absolute << "/series.csv'\n"
+         << "plot csv skip 1 using ($2*1e3):($3/1e9) with lines title 'kinetic', \\\n"
+         << "     csv skip 1 using ($2*1e3):($6/1e9) with lines title 'beams (elastic)', \\\n"
+         << "     csv skip 1 using ($2*1e3):($7/1e9) with lines title 'contact work', \\\n"
+         << "     csv skip 1 using ($2*1e3):($8/1e9) with lines title 'broken beams', \\\n"
+         << "     csv skip 1 using ($2*1e3):($9/1e9) with lines dashtype 2 lc rgb 'black' title 'total'\n";
+  write_file_atomic(dir, "energies.gp", script.str());
+  return run_program({gnuplot, absolute + "/energies.gp"}) == 0;
+}
+
+}  // namespace
+
+int figures_command(const FiguresArgs& args) {
+  int width = 0, height = 0;
+  parse_frame_size(args.size, &width, &height);
+  const std::string out = args.out_dir.empty() ? "out/figures" : args.out_dir;
+  prepare_output_dir(out);
+  const std::string gnuplot = find_on_path("gnuplot");
+  OffscreenRenderer renderer(width, height);
+  if (!args.quiet) std::printf("renderer: %s\n", renderer.description().c_str());
+
+  for (const FigureSpec& figure : paper_figures()) {
+    std::vector<std::string> overrides = figure.overrides;
+    const double t_last = figure.times.back();
+    overrides.push_back("run.t_max=" + format_exact(t_last));
+    const Config config = load_config(resolve_scene_path(figure.scene), overrides);
+    const double dt = config.scene.physics.dt;
+    std::vector<int64_t> steps;
+    int64_t every = 0;
+    for (double t : figure.times) {
+      steps.push_back(std::llround(t / dt));
+      every = std::gcd(every, steps.back());
+    }
+    std::map<int64_t, std::shared_ptr<const Snapshot>> captured;
+    std::shared_ptr<const Snapshot> last;
+    RunHooks hooks;
+    hooks.every = static_cast<int>(std::max<int64_t>(1, every));
+    hooks.on_frame = [&](const World& world) {
+      last = make_snapshot(world);
+      if (std::find(steps.begin(), steps.end(), world.state().step) != steps.end()) captured[world.state().step] = last;
+    };
+    RunOptions options;
+    options.out_dir = out + "/" + figure.id;
+    options.progress = !args.quiet && isatty(STDERR_FILENO);
+    const RunResult run = run_headless(config, options, hooks);
+
+    DrawOptions draw;
+    draw.mode = figure.mode;
+    draw.strain_scale = default_strain_scale(config.scene);
+    draw.view = model_bounds(*last->model, 0.06);
+    std::vector<Image> panels;
+    for (size_t p = 0; p < figure.times.size(); ++p) {
+      const char letter = static_cast<char>('a' + p);
+      std::string name = figure.id + letter + "_t" + format_ms(figure.times[p]);
+      std::shared_ptr<const Snapshot> s;
+      if (captured.count(steps[p])) {
+        s = captured[steps[p]];
+      } else {
+        s = last;
+        name += "_stopped_at_" + format_ms(s->time);
+        std::printf("%s%c: the run stopped at t = %.4g ms (%s), before the paper's %.4g ms: drawing its last state\n",
+                    figure.id.c_str(), letter, s->time * 1e3, run.stop_reason.c_str(), figure.times[p] * 1e3);
+      }
+      draw.title = figure.caption + " (" + letter + ")";
+      Image image;
+      renderer.render(*s, draw, &image);
+      PngText text = frame_metadata(*s, config, colour_mode_name(draw.mode), config_hash(config.scene));
+      text.emplace_back("Title", draw.title);
+      write_file_atomic(options.out_dir, name + ".png", encode_png(image, text, 6));
+      panels.push_back(std::move(image));
+      if (!args.quiet) std::printf("wrote %s/%s.png\n", options.out_dir.c_str(), name.c_str());
+    }
+    write_file_atomic(options.out_dir, figure.id + ".png",
+                      encode_png(side_by_side(panels), {{"Title", figure.caption}, {"Software", std::string("fragsim ") + FRAGSIM_VERSION}}, 6));
+    if (!args.quiet) std::printf("wrote %s/%s.png (panels side by side)\n", options.out_dir.c_str(), figure.id.c_str());
+    if (!gnuplot.empty()) {
+      if (plot_energies(gnuplot, options.out_dir, figure.caption))
+        std::printf("wrote %s/energies.png\n", options.out_dir.c_str());
+      else
+        std::fprintf(stderr, "warning: gnuplot could not plot %s/energies.png\n", options.out_dir.c_str());
+    }
+  }
+  if (gnuplot.empty())
+    std::fprintf(stderr, "note: gnuplot is not on the PATH (Debian: gnuplot-nox): energy plots skipped\n");
+  std::printf("F(m) and p(s/l) plots: not yet (they come with the fragment statistics)\n");
+  return 0;
 }
 
 }  // namespace fragsim

@@ -1,8 +1,19 @@
 // `fragsim render` and `fragsim figures`: offscreen PNG frame sequences (render/ library).
+//
+// Threads of `fragsim render` (render_sequence):
+//   simulation  runs run_headless; every N steps its RunHooks.on_frame copies the World into a
+//               Snapshot and pushes it into a bounded SnapshotQueue (blocks only when the
+//               renderer is that far behind)
+//   main        owns the OSMesa context: pops snapshots, draws them, reads the pixels back and
+//               pushes them to the PNG encoder queue
+//   encoder(s)  encode PNGs and write them atomically (PngEncoderQueue)
 #pragma once
 
 #include <string>
 #include <vector>
+
+#include "app/run.h"
+#include "render/frame_geometry.h"
 
 namespace fragsim {
 
@@ -16,6 +27,11 @@ struct RenderArgs {
   std::string mode = "ratio";       // --mode: ratio | strain | fragments | speed | plain
   bool mp4 = false;                 // --mp4: also write frames.mp4 when ffmpeg is on the PATH
   bool quiet = false;
+  // Not yet on the command line (main.cpp):
+  std::string view = "initial";     // --view: initial | fit | X0,Y0,X1,Y1 (cm)
+  double strain_scale = 0;          // --strain-scale: |eps| at the colour bar's ends (0: automatic)
+  double speed_scale = 0;           // --speed-scale: m/s at the colour bar's top (0: from the first frame)
+  double mp4_rate = 25;             // --mp4-rate: frames per second of the video
 };
 
 struct FiguresArgs {
@@ -26,5 +42,48 @@ struct FiguresArgs {
 
 int render_command(const RenderArgs& args);
 int figures_command(const FiguresArgs& args);
+
+// ---- the pipeline behind `fragsim render`, for the tests and the benchmark
+
+// The frame step for --every / --fps (one or neither); throws std::invalid_argument naming
+// the option. Neither: a frame every 20 us of simulated time.
+int frame_every(int every, double fps, double dt);
+// "WxH" -> width, height; throws std::invalid_argument naming the value.
+void parse_frame_size(const std::string& text, int* width, int* height);
+// "initial" | "fit" | "X0,Y0,X1,Y1"; throws std::invalid_argument naming the value.
+struct ViewChoice {
+  enum Kind { kInitial, kFit, kFixed } kind = kInitial;
+  ViewRect rect;
+};
+ViewChoice parse_view(const std::string& text);
+// Default strain colour scale for a scene: the stretching threshold t_eps.
+double default_strain_scale(const SceneDef& scene);
+
+struct SequenceSettings {
+  std::string out_dir;
+  int width = 1000, height = 1000;
+  int every = 20;                   // steps between frames
+  DrawOptions draw;                 // its view and speed_scale are resolved from `view` and the first frame
+  ViewChoice view;
+  bool progress = false;            // run_headless's progress bar
+  int encoder_threads = 1;
+  size_t snapshot_capacity = 4;     // frames the simulation may run ahead of the renderer
+  size_t encoder_capacity = 4;      // frames waiting for the encoder
+};
+
+struct SequenceResult {
+  RunResult run;
+  int frames = 0;
+  double wall_s = 0;                // s, the whole pipeline
+  double draw_s = 0;                // s, main thread: geometry, GL drawing and read-back
+  double encode_s = 0;              // s, encoder threads: PNG encoding and writing
+  double simulation_blocked_s = 0;  // s, the simulation waited for the renderer
+  double draw_blocked_s = 0;        // s, the renderer waited for the encoder
+  std::string renderer;             // GL renderer description
+};
+
+// Runs the scene with run_headless on its own thread and writes frame_000000.png, ... (tEXt:
+// time_s, step, config_hash, scene, mode), frames.csv and the run's outputs into out_dir.
+SequenceResult render_sequence(const Config& config, const SequenceSettings& settings);
 
 }  // namespace fragsim

@@ -444,3 +444,73 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
 }
 
 }  // namespace fragsim
+
+namespace fragsim {
+
+int run_reproduction(const ReproduceOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path doc(options.doc);
+  const fs::path doc_dir = doc.parent_path().empty() ? fs::path(".") : doc.parent_path();
+  const fs::path figure_dir = doc_dir / doc.stem();
+  prepare_output_dir(doc_dir.string());
+  prepare_output_dir(figure_dir.string());
+  std::ostringstream body;
+  int failed = 0;
+  for (const char* name : {"table2", "paper"}) {
+    const SweepDef def = load_sweep(std::string(FRAGSIM_ASSETS_DIR) + "/sweeps/" + name + ".toml");
+    SweepOptions o;
+    o.out_dir = options.out_dir + "/" + name;
+    o.seeds = options.seeds;
+    o.threads = options.threads;
+    o.progress = options.progress;
+    failed += run_sweep(def, o);
+    std::ifstream in(o.out_dir + "/report.md");
+    std::string line;
+    std::getline(in, line);  // the sweep report's own title
+    body << "## Sweep `" << name << "`\n";
+    while (std::getline(in, line)) {
+      // Plots: copy beside the document and point there.
+      const size_t open = line.find("](");
+      if (line.rfind("![", 0) == 0 && open != std::string::npos && line.back() == ')') {
+        const std::string file = line.substr(open + 2, line.size() - open - 3);
+        const std::string copy = std::string(name) + "_" + file;
+        std::error_code ec;
+        fs::copy_file(o.out_dir + "/" + file, figure_dir / copy, fs::copy_options::overwrite_existing, ec);
+        if (!ec) line = line.substr(0, open + 2) + (fs::path(doc.stem()) / copy).string() + ")";
+      }
+      if (line.rfind("## ", 0) == 0) line = "#" + line;  // one level down
+      body << line << "\n";
+    }
+    body << "\n";
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::string cpu = "unknown CPU";
+  {
+    std::ifstream info("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(info, line))
+      if (line.rfind("model name", 0) == 0) {
+        cpu = line.substr(line.find(':') + 2);
+        break;
+      }
+  }
+  const std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
+  std::ostringstream out;
+  out << "# Reproduction of Kun & Herrmann (1996): fragment mass exponents\n\n"
+      << "Generated on " << date << " by `fragsim reproduce"
+      << (options.seeds > 0 ? " --seeds " + std::to_string(options.seeds) : std::string()) << "` (fragsim "
+      << FRAGSIM_VERSION << "), in " << fixed(wall, 0) << " s on " << std::thread::hardware_concurrency()
+      << " cores of " << cpu << ". Do not edit by hand: rerun the command; finished runs in `" << options.out_dir
+      << "` are reused.\n\n"
+      << "The paper's values are in the `paper beta` column; it pooled 32 seeds per entry. Ours are "
+         "measured with the model of `../shared/MODEL.md` (see README, section Model), not tuned to the paper. "
+         "Differences beyond two standard errors are listed under each table.\n\n"
+      << body.str();
+  write_file_atomic(doc_dir.string(), doc.filename().string(), out.str());
+  std::printf("reproduction report: %s\n", options.doc.c_str());
+  return failed;
+}
+
+}  // namespace fragsim

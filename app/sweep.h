@@ -52,3 +52,19 @@ struct SweepPoint {
 int run_sweep(const SweepDef& def, const SweepOptions& options);
 
 }  // namespace fragsim
+
+namespace fragsim {
+
+struct ReproduceOptions {
+  std::string out_dir = "out/reproduction";  // the sweeps' outputs
+  std::string doc = "docs/reproduction.md";  // the report (plots copied beside it)
+  int seeds = 0;                             // > 0: override the sweeps' seed counts
+  int threads = 0;
+  bool progress = false;
+};
+
+// Runs assets/sweeps/table2.toml and assets/sweeps/paper.toml and writes one report that puts the
+// paper's numbers beside ours. Returns the number of failed runs.
+int run_reproduction(const ReproduceOptions& options);
+
+}  // namespace fragsim

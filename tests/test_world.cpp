@@ -165,3 +165,70 @@ TEST(World, FreeMotionIsExact) {
 
 }  // namespace
 }  // namespace fragsim
+
+namespace fragsim {
+namespace {
+
+// Two unit squares sharing a side, one beam between them (l0 = 1 cm, S = 1 cm).
+World two_squares(const PhysicsDef& def) {
+  Tessellation t;
+  t.cells = {{Vec2(-1, -0.5), Vec2(0, -0.5), Vec2(0, 0.5), Vec2(-1, 0.5)},
+             {Vec2(0, -0.5), Vec2(1, -0.5), Vec2(1, 0.5), Vec2(0, 0.5)}};
+  t.cell_x = {0, 1};
+  t.cell_y = {0, 0};
+  t.on_boundary = {1, 1};
+  t.sides = {{0, 1, Vec2(0, -0.5), Vec2(0, 0.5)}};
+  return World(build_model(t, 5.0, 5e9, 1e10, 1.0), def);
+}
+
+// One step of a beam held at a given strain and end rotation. The Gear terms beyond position
+// are zero, so the predicted state (where breaking is evaluated) is exactly the one set.
+bool breaks_after_one_step(double strain, double rotation_i, BreakMode mode) {
+  PhysicsDef def;
+  def.contacts_enabled = false;
+  def.break_mode = mode;
+  World world = two_squares(def);
+  State& s = world.mutable_state();
+  s.x[0][1] = s.x[0][0] + 1.0 * (1 + strain);
+  s.phi[0][0] = rotation_i;
+  world.step();
+  return world.state().beam_intact[0] == 0;
+}
+
+// Fragmentation issue acceptance: a single beam breaks by pure stretching and by pure bending
+// exactly at the threshold (t_eps = 3 %, t_theta = 4 deg), and in stretch mode a compressed
+// beam never breaks.
+TEST(World, SingleBeamBreaksAtThresholds) {
+  const double t_eps = 0.03, t_theta = 4 * M_PI / 180;
+  EXPECT_TRUE(breaks_after_one_step(t_eps * (1 + 1e-9), 0, BreakMode::kStretch));
+  EXPECT_FALSE(breaks_after_one_step(t_eps * (1 - 1e-9), 0, BreakMode::kStretch));
+  // Pure bending: strain 0, so only mode "all" may break it.
+  EXPECT_TRUE(breaks_after_one_step(0, t_theta * (1 + 1e-9), BreakMode::kAll));
+  EXPECT_FALSE(breaks_after_one_step(0, t_theta * (1 - 1e-9), BreakMode::kAll));
+  EXPECT_FALSE(breaks_after_one_step(0, 2 * t_theta, BreakMode::kStretch));
+  // Compressed and bent far beyond the thresholds: never in stretch mode, at once in mode all.
+  EXPECT_FALSE(breaks_after_one_step(-0.2, 3 * t_theta, BreakMode::kStretch));
+  EXPECT_TRUE(breaks_after_one_step(-0.2, 3 * t_theta, BreakMode::kAll));
+}
+
+// A broken beam's elastic energy is counted as dissipated and the event is recorded.
+TEST(World, BreakRecordsEventAndEnergy) {
+  PhysicsDef def;
+  def.contacts_enabled = false;
+  World world = two_squares(def);
+  State& s = world.mutable_state();
+  s.x[0][1] = s.x[0][0] + 1.05;
+  const double expected = 0.5 * world.model().beam[0].alpha * 0.05 * 0.05;  // U = 1/2 alpha (l - l0)^2
+  world.step();
+  ASSERT_EQ(world.last_breaks().size(), 1u);
+  const BreakEvent& e = world.last_breaks()[0];
+  EXPECT_EQ(e.beam, 0);
+  EXPECT_NEAR(e.strain, 0.05, 1e-12);
+  EXPECT_NEAR(e.stretch_term, (0.05 / 0.03) * (0.05 / 0.03), 1e-9);
+  EXPECT_NEAR(world.energies().broken, expected, 1e-9 * expected);
+  EXPECT_EQ(world.energies().beam, 0.0);
+  EXPECT_EQ(world.intact_beam_count(), 0);
+}
+
+}  // namespace
+}  // namespace fragsim
