@@ -66,8 +66,15 @@ target_compile_definitions(fragsim_app PUBLIC
 # ---- render: snapshot drawing (OpenGL), offscreen OSMesa context, PNG sequences.
 add_subdirectory(render)
 
-add_executable(fragsim app/main.cpp app/render_command.cpp)
-target_link_libraries(fragsim PRIVATE fragsim_app fragsim_render CLI11::CLI11)
+# ---- Box2D 2.4.1 (Debian libbox2d-dev): only for the contact cross-check and speed baseline.
+find_path(BOX2D_INCLUDE box2d/box2d.h REQUIRED)
+find_library(BOX2D_LIBRARY box2d REQUIRED)
+add_library(fragsim_box2d INTERFACE)
+target_include_directories(fragsim_box2d INTERFACE ${BOX2D_INCLUDE})
+target_link_libraries(fragsim_box2d INTERFACE ${BOX2D_LIBRARY})
+
+add_executable(fragsim app/main.cpp app/render_command.cpp app/check_contacts.cpp)
+target_link_libraries(fragsim PRIVATE fragsim_app fragsim_render fragsim_box2d CLI11::CLI11)
 
 # ---- tests and benchmarks (own option: CGAL's package config resets BUILD_TESTING)
 option(FRAGSIM_BUILD_TESTS "Build the tests and benchmarks" ON)

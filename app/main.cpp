@@ -1,4 +1,4 @@
-// fragsim: the command-line tool. Subcommands: run, sweep, reproduce, render, figures, keys.
+// fragsim: the command-line tool. Subcommands: run, sweep, reproduce, render, figures, check-contacts, keys.
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/check_contacts.h"
 #include "app/config.h"
 #include "app/output.h"
 #include "app/render_command.h"
@@ -111,6 +112,12 @@ int main(int argc, char** argv) {
   figures->add_option("--size", figures_args.size, "frame size WxH in pixels")->capture_default_str();
   figures->add_flag("--quiet", figures_args.quiet, "no progress bar");
 
+  fragsim::CheckContactsArgs check_args;
+  CLI::App* check = app.add_subcommand("check-contacts", "cross-check the overlap contacts against Box2D 2.4.1");
+  check->add_option("--pairs", check_args.pairs, "random convex pairs")->capture_default_str();
+  check->add_option("--seed", check_args.seed, "random seed")->capture_default_str();
+  check->add_flag("--verbose", check_args.verbose, "print the worst cases in full");
+
   app.add_subcommand("keys", "list every config key with its unit and default (markdown)");
 
   try {
@@ -130,6 +137,7 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("render")) return fragsim::render_command(render_args);
     if (app.got_subcommand("figures")) return fragsim::figures_command(figures_args);
+    if (app.got_subcommand("check-contacts")) return fragsim::check_contacts_command(check_args);
     if (app.got_subcommand("keys")) {
       print_keys();
       return 0;

@@ -39,5 +39,6 @@ add_test(NAME cli.bad_config COMMAND ${CMAKE_COMMAND}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_config.cmake)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/render_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/box2d_tests.cmake)
 
 add_subdirectory(bench)

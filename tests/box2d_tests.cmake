@@ -1,0 +1,1 @@
+# Box2D cross-check tests (included from tests/CMakeLists.txt).
