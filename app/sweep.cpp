@@ -117,6 +117,10 @@ std::vector<PlannedRun> plan(const SweepDef& def, const SweepOptions& options) {
         char name[96];
         std::snprintf(name, sizeof name, "s%d_v%d_seed%d", r.series, r.value, seed);
         r.dir = options.out_dir + "/runs/" + name;
+        // The same resolved config in two series (Table 2's t_eps = 3 %, t_theta = 4 deg) is
+        // run once: both points read the first one's folder.
+        for (const PlannedRun& earlier : runs)
+          if (earlier.hash == r.hash) r.dir = earlier.dir;
         runs.push_back(std::move(r));
       }
     }
@@ -283,13 +287,16 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
   remove_output(options.out_dir, "report.md");
   const std::vector<PlannedRun> runs = plan(def, options);  // validates every config first
   std::vector<size_t> todo;
-  for (size_t k = 0; k < runs.size(); ++k)
-    if (!finished(runs[k])) todo.push_back(k);
+  for (size_t k = 0; k < runs.size(); ++k) {
+    bool shared = false;  // a duplicate of an earlier run: its folder is run once
+    for (size_t e = 0; e < k && !shared; ++e) shared = runs[e].dir == runs[k].dir;
+    if (!shared && !finished(runs[k])) todo.push_back(k);
+  }
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int threads = std::max(1, std::min<int>(options.threads > 0 ? options.threads : hardware,
                                                 static_cast<int>(std::max<size_t>(1, todo.size()))));
-  std::printf("sweep %s: %zu runs, %zu already done, %zu to run on %d threads\n", def.title.c_str(), runs.size(),
-              runs.size() - todo.size(), todo.size(), threads);
+  std::printf("sweep %s: %zu runs, %zu to run now on %d threads (the others are done or shared)\n", def.title.c_str(),
+              runs.size(), todo.size(), threads);
   std::fflush(stdout);
 
   std::atomic<size_t> next{0};
@@ -341,7 +348,9 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
       bool failed = false;
       for (size_t k = 0; k < runs.size(); ++k)
         if (runs[k].series == static_cast<int>(s) && runs[k].value == static_cast<int>(v)) {
-          if (failures.count(k)) failed = true;
+          bool run_failed = false;
+          for (const auto& [f, message] : failures) run_failed = run_failed || runs[f].dir == runs[k].dir;
+          if (run_failed) failed = true;
           else point.push_back(&runs[k]);
         }
       const std::string label = series.vary + " = " + value_text(series.values[v]);

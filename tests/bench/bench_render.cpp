@@ -3,7 +3,7 @@
 //     read-back, PNG encoding (issue target: render + encode well under 0.2 s on llvmpipe);
 //  2. the explosion's simulation wall time with 100 frames rendered against no rendering
 //     (target: < 25 % slower).
-// Usage: fragsim_bench_render [--size WxH] [--repeat N] [--skip-sequence]
+// Usage: fragsim_bench_render [--size WxH] [--repeat N] [--samples N] [--skip-sequence]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -37,14 +37,15 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   std::string size = "1000x1000";
-  int repeat = 10;
+  int repeat = 10, samples = 4;
   bool sequence = true;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--size") && i + 1 < argc) size = argv[++i];
     else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--samples") && i + 1 < argc) samples = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--skip-sequence")) sequence = false;
     else {
-      std::fprintf(stderr, "usage: %s [--size WxH] [--repeat N] [--skip-sequence]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--size WxH] [--repeat N] [--samples N] [--skip-sequence]\n", argv[0]);
       return 2;
     }
   }
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
   std::printf("scene: %s, %d polygons, %d beams, t = %.3g ms\n", config.scene.name.c_str(),
               snapshot->model->polygon_count, snapshot->model->beam_count, snapshot->time * 1e3);
 
-  OffscreenRenderer renderer(width, height);
+  OffscreenRenderer renderer(width, height, samples);
   std::printf("renderer: %s\n", renderer.description().c_str());
   for (ColourMode mode : {ColourMode::kRatio, ColourMode::kStrain, ColourMode::kFragments}) {
     DrawOptions options;
