@@ -38,6 +38,7 @@ add_library(fragsim_sim STATIC
   sim/wave.cpp
   sim/fragments.cpp
   sim/sim_thread.cpp
+  sim/parallel.cpp
 )
 target_include_directories(fragsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fragsim_sim PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL)

@@ -19,8 +19,8 @@ namespace fragsim {
 
 enum class BreakMode { kStretch, kAll };
 
-// Wraps an angle to [-pi, pi].
-inline double wrap_angle(double a) { return std::remainder(a, 2.0 * M_PI); }
+// Wraps an angle to [-pi, pi] (fast path: most beam angles are already small).
+inline double wrap_angle(double a) { return a >= -M_PI && a <= M_PI ? a : std::remainder(a, 2.0 * M_PI); }
 
 struct BeamEvaluation {
   double strain = 0;     // eps = (l - l0)/l0

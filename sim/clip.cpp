@@ -17,7 +17,7 @@ struct TaggedVertex {
 
 // Clips A by every edge line of B (inside = left of the directed edge, points on the line count
 // as inside). Returns the vertex count of the tagged overlap polygon (0 if empty), deduplicated.
-int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* result) {
+int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* result, int first_edge = 0) {
   if (na < 3 || nb < 3 || na > kMaxPolygonVertices || nb > kMaxPolygonVertices) return 0;
   TaggedVertex buffer[2][kBufferSize];
   TaggedVertex* current = buffer[0];
@@ -30,15 +30,23 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
   for (int k = 0; k < na; ++k) scale = std::max(scale, (a[k] - a[0]).cwiseAbs().maxCoeff());
   const double duplicate_tolerance_sq = (1e-13 * scale) * (1e-13 * scale);
 
-  for (int k = 0; k < nb && n >= 3; ++k) {
+  double side[kBufferSize];
+  for (int step = 0; step < nb && n >= 3; ++step) {
+    const int k = (first_edge + step) % nb;
     const Vec2 e0 = b[k];
     const Vec2 d = b[(k + 1) % nb] - e0;
+    bool all_inside = true;
+    for (int i = 0; i < n; ++i) {
+      side[i] = cross(d, current[i].p - e0);
+      all_inside = all_inside && side[i] >= 0;
+    }
+    if (all_inside) continue;  // this edge cuts nothing off
     int m = 0;
-    double s_v = cross(d, current[n - 1].p - e0);
+    double s_v = side[n - 1];
     for (int i = 0; i < n; ++i) {
       const TaggedVertex& v = current[(i + n - 1) % n];
       const TaggedVertex& w = current[i];
-      const double s_w = cross(d, w.p - e0);
+      const double s_w = side[i];
       const bool v_in = s_v >= 0, w_in = s_w >= 0;
       if (v_in != w_in) {
         const double t = s_v / (s_v - s_w);
@@ -68,10 +76,10 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
 }  // namespace
 
 bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap* out,
-                    double area_tolerance) {
+                    double area_tolerance, int first_edge) {
   *out = ConvexOverlap{};
   TaggedVertex v[kBufferSize];
-  const int n = clip_tagged(a, na, b, nb, v);
+  const int n = clip_tagged(a, na, b, nb, v, first_edge);
   if (n == 0) return false;
 
   const Vec2 o = v[0].p;

@@ -26,8 +26,10 @@ struct ConvexOverlap {
 // Intersects convex counter-clockwise polygons a (na vertices) and b (nb vertices).
 // Returns false (and area 0) when they do not overlap with positive area: disjoint, or touching
 // along a side or at a point. Overlaps with area <= area_tolerance are treated as touching.
+// first_edge: the edge of b to clip by first (the one facing a makes the rest cheaper); any
+// choice gives the same overlap up to round-off.
 bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap* out,
-                    double area_tolerance = 0);
+                    double area_tolerance = 0, int first_edge = 0);
 
 // Area of the intersection only (same algorithm), for tests and tools.
 double convex_overlap_area(const Vec2* a, int na, const Vec2* b, int nb);

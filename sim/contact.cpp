@@ -4,11 +4,48 @@
 
 namespace fragsim {
 
+namespace {
+
+// The edge of `edges` whose outward normal points most towards `towards`.
+int facing(const Vec2* edges, int ne, const Vec2& towards) {
+  int best = 0;
+  double best_dot = -INFINITY;
+  for (int k = 0; k < ne; ++k) {
+    const Vec2 d = edges[(k + 1) % ne] - edges[k];
+    const double dot = d.y() * towards.x() - d.x() * towards.y();  // outward normal (d.y, -d.x) . towards
+    if (dot > best_dot) best_dot = dot, best = k;
+  }
+  return best;
+}
+
+// True when all of `points` lie on the outer side of edge k's line, up to `depth`.
+bool outside_edge(const Vec2* edges, int ne, int k, const Vec2* points, int np, double depth) {
+  const Vec2 e0 = edges[k];
+  const Vec2 d = edges[(k + 1) % ne] - e0;
+  const double limit = depth * d.norm();  // cross(d, p - e0) = |d| * (depth inside the line)
+  for (int v = 0; v < np; ++v)
+    if (cross(d, points[v] - e0) > limit) return false;
+  return true;
+}
+
+}  // namespace
+
 bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec2* b, int nb,
-                     const Vec2& cb, double rb, double min_area, double Y, Contact* out) {
+                     const Vec2& cb, double rb, double min_area, double Y, Contact* out, int facing_edge) {
   *out = Contact{};
+  int first_edge = facing_edge;
+  if (first_edge < 0) {
+    // Early out for separated and touching pairs: if one polygon lies outside an edge line of
+    // the other, except for a strip of depth 1e-12 sqrt(min_area), the overlap is at most that
+    // strip, ~2.5e-12 min_area, far below the clipper's touching tolerance: the full clip would
+    // also report no contact. The edges tried are those facing the other polygon.
+    const double depth = kTouchingDepthFraction * std::sqrt(min_area);
+    first_edge = facing(b, nb, ca - cb);
+    if (outside_edge(b, nb, first_edge, a, na, depth)) return false;
+    if (outside_edge(a, na, facing(a, na, cb - ca), b, nb, depth)) return false;
+  }
   ConvexOverlap overlap;
-  if (!convex_overlap(a, na, b, nb, &overlap, kTouchingAreaFraction * min_area)) return false;
+  if (!convex_overlap(a, na, b, nb, &overlap, kTouchingAreaFraction * min_area, first_edge)) return false;
   const double inverse_length = 0.5 * (1.0 / ra + 1.0 / rb);  // 1/L_c
   const Vec2 centre_line = cb - ca;
   Vec2 normal;

@@ -22,10 +22,15 @@ struct Contact {
 
 // Relative area below which two polygons count as touching (numerical sliver of a shared side).
 inline constexpr double kTouchingAreaFraction = 1e-10;
+// Early outs treat a polygon lying outside an edge line of the other, up to this depth times
+// sqrt(min_area), as touching: the overlap is then at most ~2.5e-12 min_area, below the above.
+inline constexpr double kTouchingDepthFraction = 1e-12;
 
 // a, b: world-frame CCW vertices; ca, cb: centroids; ra, rb: equal-area diameters (cm);
 // min_area: the smaller polygon's area (cm^2); Y: dyn/cm^2.
+// facing_edge: b's edge facing a, if known (bonded neighbours: their common side); then the
+// separation early-out is skipped (the caller has tested it) and clipping starts at that edge.
 bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec2* b, int nb,
-                     const Vec2& cb, double rb, double min_area, double Y, Contact* out);
+                     const Vec2& cb, double rb, double min_area, double Y, Contact* out, int facing_edge = -1);
 
 }  // namespace fragsim

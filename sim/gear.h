@@ -16,15 +16,15 @@ inline constexpr double kGearCorrector[6] = {3.0 / 20.0, 251.0 / 360.0, 1.0, 11.
 inline constexpr double kGearCorrectorVelocityDependent0 = 3.0 / 16.0;
 
 // Predictor: the Pascal triangle (Taylor expansion of the scaled derivatives).
-inline void gear_predict(GearArrays& r) {
-  const size_t n = r[0].size();
+inline void gear_predict(GearArrays& r, size_t begin, size_t end) {
+  const size_t n = end;
   double* r0 = r[0].data();
   double* r1 = r[1].data();
   double* r2 = r[2].data();
   double* r3 = r[3].data();
   double* r4 = r[4].data();
   const double* r5 = r[5].data();
-  for (size_t k = 0; k < n; ++k) {
+  for (size_t k = begin; k < n; ++k) {
     r0[k] += r1[k] + r2[k] + r3[k] + r4[k] + r5[k];
     r1[k] += 2 * r2[k] + 3 * r3[k] + 4 * r4[k] + 5 * r5[k];
     r2[k] += 3 * r3[k] + 6 * r4[k] + 10 * r5[k];
@@ -34,9 +34,9 @@ inline void gear_predict(GearArrays& r) {
 }
 
 // Corrector: Delta = dt^2/2 * force/mass - r2 (predicted); r_k += c_k Delta.
-inline void gear_correct(GearArrays& r, const double* force, const double* mass, double half_dt2, double c0) {
-  const size_t n = r[0].size();
-  for (size_t k = 0; k < n; ++k) {
+inline void gear_correct(GearArrays& r, const double* force, const double* mass, double half_dt2, double c0,
+                         size_t begin, size_t end) {
+  for (size_t k = begin; k < end; ++k) {
     const double delta = half_dt2 * force[k] / mass[k] - r[2][k];
     r[0][k] += c0 * delta;
     r[1][k] += kGearCorrector[1] * delta;
@@ -45,6 +45,11 @@ inline void gear_correct(GearArrays& r, const double* force, const double* mass,
     r[4][k] += kGearCorrector[4] * delta;
     r[5][k] += kGearCorrector[5] * delta;
   }
+}
+
+inline void gear_predict(GearArrays& r) { gear_predict(r, 0, r[0].size()); }
+inline void gear_correct(GearArrays& r, const double* force, const double* mass, double half_dt2, double c0) {
+  gear_correct(r, force, mass, half_dt2, c0, 0, r[0].size());
 }
 
 }  // namespace fragsim

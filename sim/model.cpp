@@ -69,6 +69,21 @@ Model build_model(const Tessellation& t, double density, double E, double Y, dou
     Vec2 normal = perp(side.q - side.p).normalized();
     if (normal.dot(d) < 0) normal = -normal;
     m.beam_side_normal.push_back(normal);
+    // The edges of polygons i and j that are this side (both endpoints within 1e-9 cell).
+    auto side_edge = [&](int polygon) {
+      const int begin = m.vertex_begin[polygon], count = m.vertex_begin[polygon + 1] - begin;
+      const double tolerance = 1e-9 * cell;
+      for (int k = 0; k < count; ++k) {
+        const Vec2 a = m.local_vertices[begin + k] + m.initial_position[polygon];
+        const Vec2 b = m.local_vertices[begin + (k + 1) % count] + m.initial_position[polygon];
+        if (((a - side.p).norm() < tolerance && (b - side.q).norm() < tolerance) ||
+            ((a - side.q).norm() < tolerance && (b - side.p).norm() < tolerance))
+          return k;
+      }
+      return -1;
+    };
+    m.beam_edge_i.push_back(side_edge(side.i));
+    m.beam_edge_j.push_back(side_edge(side.j));
     m.beam.push_back(beam_constants(E, l0, S));
   }
   m.beam_count = static_cast<int>(m.beam_i.size());

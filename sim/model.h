@@ -45,6 +45,8 @@ struct Model {
   std::vector<double> beam_angle;           // rad, psi0: initial direction of i -> j
   std::vector<Vec2> beam_side_midpoint;     // cm, midpoint of the common side (initial frame)
   std::vector<Vec2> beam_side_normal;       // unit outward normal of the side, from i towards j
+  std::vector<int> beam_edge_i;             // index k of polygon i's edge (vertex k -> k+1) on the side, -1 if none
+  std::vector<int> beam_edge_j;             // the same for polygon j
   std::vector<BeamConstants> beam;          // constants for the material's E
 
   // --- material (uniform) ---

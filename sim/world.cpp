@@ -3,11 +3,13 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 
 #include "sim/contact.h"
 #include "sim/gear.h"
+#include "sim/parallel.h"
 
 namespace fragsim {
 namespace {
@@ -21,10 +23,14 @@ double seconds_since(Clock::time_point t0) {
 
 // ---------------------------------------------------------------- construction and state
 
-World::World(Model model, const PhysicsDef& def)
-    : shared_model_(std::make_shared<const Model>(std::move(model))), model_(*shared_model_), def_(def) {
+World::World(Model model, const PhysicsDef& def, int threads)
+    : shared_model_(std::make_shared<const Model>(std::move(model))),
+      model_(*shared_model_),
+      def_(def),
+      pool_(std::make_unique<ThreadPool>(threads)) {
   const int n = model_.polygon_count, m = model_.beam_count;
   vertices_.resize(model_.local_vertices.size());
+  for (auto* box : {&box_min_x_, &box_min_y_, &box_max_x_, &box_max_y_}) box->assign(n, 0);
   force_x_.assign(n, 0);
   force_y_.assign(n, 0);
   torque_.assign(n, 0);
@@ -32,10 +38,31 @@ World::World(Model model, const PhysicsDef& def)
   beam_theta_i_.assign(m, 0);
   beam_theta_j_.assign(m, 0);
   beam_ratio_.assign(m, 0);
+  beam_force_.assign(m, PairForce{});
+  beam_broke_.assign(m, 0);
+  beam_energy_.assign(m, 0);
   beam_direction0_.resize(m);
   for (int b = 0; b < m; ++b) beam_direction0_[b] = Vec2(std::cos(model_.beam_angle[b]), std::sin(model_.beam_angle[b]));
+  // Beam CSR: each polygon's beams in ascending beam order.
+  beam_start_.assign(n + 1, 0);
+  for (int b = 0; b < m; ++b) ++beam_start_[model_.beam_i[b] + 1], ++beam_start_[model_.beam_j[b] + 1];
+  for (int k = 0; k < n; ++k) beam_start_[k + 1] += beam_start_[k];
+  beam_incidence_.resize(2 * static_cast<size_t>(m));
+  std::vector<int> cursor(beam_start_.begin(), beam_start_.end() - 1);
+  for (int b = 0; b < m; ++b) {
+    beam_incidence_[cursor[model_.beam_i[b]]++] = {b, 1};
+    beam_incidence_[cursor[model_.beam_j[b]]++] = {b, 0};
+  }
+  // Verlet margin: a tenth of the mean polygon radius.
+  double mean_radius = 0;
+  for (double r : model_.bounding_radius) mean_radius += r / std::max(1, n);
+  pair_margin_ = 0.1 * mean_radius;
   reset();
 }
+
+World::~World() = default;
+
+int World::thread_count() const { return pool_->size(); }
 
 void World::reset() {
   const int n = model_.polygon_count;
@@ -53,6 +80,7 @@ void World::reset() {
   }
   state_.beam_intact.assign(model_.beam_count, 1);
   intact_beams_ = model_.beam_count;
+  pairs_valid_ = false;
   contact_work_ = broken_energy_ = contact_power_ = 0;
   last_breaks_.clear();
   profile_ = StepProfile{};
@@ -160,6 +188,15 @@ void World::world_vertices(int k, Vec2* out) const {
 
 // ---------------------------------------------------------------- step phases
 
+template <typename Body>
+void World::parallel(int64_t n, Body body) {
+  // Loops shorter than this many items per thread are not worth waking the workers for.
+  constexpr int64_t kGrain = 2048;
+  pool_->parallel_for(n, kGrain, [&body](int64_t begin, int64_t end) {
+    for (int64_t k = begin; k < end; ++k) body(static_cast<int>(k));
+  });
+}
+
 void World::step() {
   auto t0 = Clock::now();
   predict();
@@ -174,15 +211,14 @@ void World::step() {
 }
 
 void World::predict() {
-  gear_predict(state_.x);
-  gear_predict(state_.y);
-  gear_predict(state_.phi);
+  // Element-wise: each polygon's derivatives only.
+  GearArrays* coordinates[3] = {&state_.x, &state_.y, &state_.phi};
+  for (GearArrays* r : coordinates) {
+    pool_->parallel_for(model_.polygon_count, 4096, [r](int64_t begin, int64_t end) { gear_predict(*r, begin, end); });
+  }
 }
 
 void World::evaluate_forces() {
-  std::fill(force_x_.begin(), force_x_.end(), 0.0);
-  std::fill(force_y_.begin(), force_y_.end(), 0.0);
-  std::fill(torque_.begin(), torque_.end(), 0.0);
   contact_count_ = 0;
   contact_power_ = 0;
   if (def_.contacts_enabled) {
@@ -190,8 +226,7 @@ void World::evaluate_forces() {
     update_geometry();
     profile_.geometry += seconds_since(t0);
     t0 = Clock::now();
-    broad_phase_.find_pairs(state_.x[0].data(), state_.y[0].data(), model_.bounding_radius.data(),
-                            model_.polygon_count, 0.0, &pairs_);
+    update_pairs();
     profile_.broad_phase += seconds_since(t0);
     t0 = Clock::now();
     accumulate_contacts();
@@ -200,91 +235,219 @@ void World::evaluate_forces() {
   auto t0 = Clock::now();
   if (def_.beams_enabled) accumulate_beams();
   profile_.beams += seconds_since(t0);
+  t0 = Clock::now();
+  accumulate_forces();
+  profile_.accumulate += seconds_since(t0);
 }
 
+// Reads predicted x, y, phi; writes world-frame vertices and bounding boxes.
 void World::update_geometry() {
-  const int n = model_.polygon_count;
-  for (int k = 0; k < n; ++k) world_vertices(k, &vertices_[model_.vertex_begin[k]]);
+  parallel(model_.polygon_count, [this](int k) {
+    Vec2* out = &vertices_[model_.vertex_begin[k]];
+    world_vertices(k, out);
+    const int n = model_.vertex_count(k);
+    double x0 = out[0].x(), x1 = x0, y0 = out[0].y(), y1 = y0;
+    for (int v = 1; v < n; ++v) {
+      x0 = std::min(x0, out[v].x()), x1 = std::max(x1, out[v].x());
+      y0 = std::min(y0, out[v].y()), y1 = std::max(y1, out[v].y());
+    }
+    box_min_x_[k] = x0, box_max_x_[k] = x1, box_min_y_[k] = y0, box_max_y_[k] = y1;
+  });
 }
 
+// Reads centroids; rebuilds the Verlet pair list, its beam lookup and its CSR when needed.
+void World::update_pairs() {
+  const int n = model_.polygon_count;
+  if (pairs_valid_) {
+    // Rebuild when two polygons may have closed the margin: the sum of the two largest
+    // displacements since the last build exceeds 2 * margin.
+    double first = 0, second = 0;
+    for (int k = 0; k < n; ++k) {
+      const double dx = state_.x[0][k] - pair_reference_x_[k], dy = state_.y[0][k] - pair_reference_y_[k];
+      const double d2 = dx * dx + dy * dy;
+      if (d2 > second) {
+        if (d2 > first) second = first, first = d2;
+        else second = d2;
+      }
+    }
+    if (std::sqrt(first) + std::sqrt(second) <= 2 * pair_margin_) return;
+  }
+  ++profile_.broad_phase_rebuilds;
+  pairs_valid_ = true;
+  pair_reference_x_ = state_.x[0];
+  pair_reference_y_ = state_.y[0];
+  broad_phase_.find_pairs(state_.x[0].data(), state_.y[0].data(), model_.bounding_radius.data(), n, pair_margin_,
+                          &pairs_);
+  const size_t m = pairs_.size();
+  // Beams are sorted by (i, j) like the pairs: merge to find each pair's beam.
+  pair_beam_.assign(m, -1);
+  for (size_t p = 0, b = 0; p < m && b < static_cast<size_t>(model_.beam_count);) {
+    const int bi = model_.beam_i[b], bj = model_.beam_j[b];
+    if (pairs_[p].i == bi && pairs_[p].j == bj) pair_beam_[p++] = static_cast<int>(b++);
+    else if (pairs_[p].i < bi || (pairs_[p].i == bi && pairs_[p].j < bj)) ++p;
+    else ++b;
+  }
+  // CSR: each polygon's pairs in ascending pair order.
+  contact_start_.assign(n + 1, 0);
+  for (const CandidatePair& pair : pairs_) ++contact_start_[pair.i + 1], ++contact_start_[pair.j + 1];
+  for (int k = 0; k < n; ++k) contact_start_[k + 1] += contact_start_[k];
+  contact_incidence_.resize(2 * m);
+  std::vector<int> cursor(contact_start_.begin(), contact_start_.end() - 1);
+  for (size_t p = 0; p < m; ++p) {
+    contact_incidence_[cursor[pairs_[p].i]++] = {static_cast<int>(p), 1};
+    contact_incidence_[cursor[pairs_[p].j]++] = {static_cast<int>(p), 0};
+  }
+  contact_force_.resize(m);
+  contact_active_.resize(m);
+  contact_power_pair_.resize(m);
+}
+
+// Reads vertices, boxes and pairs; writes each pair's force, activity and power.
 void World::accumulate_contacts() {
   const bool damping = def_.damping_enabled && def_.contact_damping_ratio > 0;
   const double inv_dt = 1.0 / state_.dt;
-  for (const CandidatePair& pair : pairs_) {
-    const int i = pair.i, j = pair.j;
-    const int vi = model_.vertex_begin[i], vj = model_.vertex_begin[j];
-    const Vec2 ci = position(i), cj = position(j);
-    Contact contact;
-    if (!compute_contact(&vertices_[vi], model_.vertex_count(i), ci, model_.equal_area_diameter[i],
-                         &vertices_[vj], model_.vertex_count(j), cj, model_.equal_area_diameter[j],
-                         std::min(model_.area[i], model_.area[j]), model_.Y, &contact))
-      continue;
-    ++contact_count_;
-    const Vec2 arm_i = contact.point - ci, arm_j = contact.point - cj;
-    // Relative normal velocity of the contact point (j relative to i), predicted velocities.
-    const Vec2 v_i = Vec2(state_.x[1][i], state_.y[1][i]) * inv_dt + state_.phi[1][i] * inv_dt * perp(arm_i);
-    const Vec2 v_j = Vec2(state_.x[1][j], state_.y[1][j]) * inv_dt + state_.phi[1][j] * inv_dt * perp(arm_j);
-    const double approach = (v_j - v_i).dot(contact.normal);  // > 0 when separating
-    double f = contact.force;
-    if (damping) {
-      const double reduced_mass = model_.mass[i] * model_.mass[j] / (model_.mass[i] + model_.mass[j]);
-      f -= 2.0 * def_.contact_damping_ratio * std::sqrt(contact.stiffness * reduced_mass) * approach;
-      f = std::max(f, 0.0);  // damping never makes the contact attractive
+  std::atomic<int> active_count{0};
+  pool_->parallel_for(static_cast<int64_t>(pairs_.size()), 4096, [&](int64_t begin, int64_t end) {
+    int active = 0;
+    for (int64_t p = begin; p < end; ++p) {
+      contact_active_[p] = 0;
+      contact_power_pair_[p] = 0;
+      const int i = pairs_[p].i, j = pairs_[p].j;
+      // Separated boxes, or a bonded pair where j lies outside i's edge on their common side
+      // (up to the clipper's touching tolerance, see compute_contact): no overlap.
+      if (box_min_x_[i] > box_max_x_[j] || box_min_x_[j] > box_max_x_[i] || box_min_y_[i] > box_max_y_[j] ||
+          box_min_y_[j] > box_max_y_[i])
+        continue;
+      const int vi = model_.vertex_begin[i], vj = model_.vertex_begin[j];
+      const int ni = model_.vertex_count(i), nj = model_.vertex_count(j);
+      const double min_area = std::min(model_.area[i], model_.area[j]);
+      const int beam = pair_beam_[p];
+      const bool hint = beam >= 0 && model_.beam_edge_i[beam] >= 0 && model_.beam_edge_j[beam] >= 0;
+      if (hint) {
+        const int k = model_.beam_edge_i[beam];
+        const Vec2 e0 = vertices_[vi + k];
+        const Vec2 d = vertices_[vi + (k + 1) % ni] - e0;
+        const double limit = kTouchingDepthFraction * std::sqrt(min_area) * d.norm();
+        bool outside = true;
+        for (int v = 0; v < nj && outside; ++v) outside = cross(d, vertices_[vj + v] - e0) <= limit;
+        if (outside) continue;
+      }
+      const Vec2 ci = position(i), cj = position(j);
+      Contact contact;
+      if (!compute_contact(&vertices_[vi], ni, ci, model_.equal_area_diameter[i], &vertices_[vj], nj, cj,
+                           model_.equal_area_diameter[j], min_area, model_.Y, &contact,
+                           hint ? model_.beam_edge_j[beam] : -1))
+        continue;
+      ++active;
+      const Vec2 arm_i = contact.point - ci, arm_j = contact.point - cj;
+      // Relative normal velocity of the contact point (j relative to i), predicted velocities.
+      const Vec2 v_i = Vec2(state_.x[1][i], state_.y[1][i]) * inv_dt + state_.phi[1][i] * inv_dt * perp(arm_i);
+      const Vec2 v_j = Vec2(state_.x[1][j], state_.y[1][j]) * inv_dt + state_.phi[1][j] * inv_dt * perp(arm_j);
+      const double approach = (v_j - v_i).dot(contact.normal);  // > 0 when separating
+      double f = contact.force;
+      if (damping) {
+        const double reduced_mass = model_.mass[i] * model_.mass[j] / (model_.mass[i] + model_.mass[j]);
+        f -= 2.0 * def_.contact_damping_ratio * std::sqrt(contact.stiffness * reduced_mass) * approach;
+        f = std::max(f, 0.0);  // damping never makes the contact attractive
+      }
+      const Vec2 force_j = f * contact.normal;
+      contact_force_[p] = {force_j.x(), force_j.y(), -cross(arm_i, force_j), cross(arm_j, force_j)};
+      contact_active_[p] = 1;
+      contact_power_pair_[p] = f * approach;
     }
-    const Vec2 force_j = f * contact.normal;
-    force_x_[j] += force_j.x();
-    force_y_[j] += force_j.y();
-    torque_[j] += cross(arm_j, force_j);
-    force_x_[i] -= force_j.x();
-    force_y_[i] -= force_j.y();
-    torque_[i] -= cross(arm_i, force_j);
-    contact_power_ += f * approach;
-  }
+    active_count += active;
+  });
+  contact_count_ = active_count;
+  // Power summed in pair order: the same for any thread count.
+  double power = 0;
+  for (size_t p = 0; p < pairs_.size(); ++p) power += contact_power_pair_[p];
+  contact_power_ = power;
 }
 
+// Reads predicted x, y, phi and beam_intact; writes each beam's force, strain, angles and
+// breaking ratio, and breaks beams (the events are collected in beam order afterwards).
 void World::accumulate_beams() {
   const bool damping = def_.damping_enabled && def_.beam_damping_ratio > 0;
   const double inv_dt = 1.0 / state_.dt;
-  const int m = model_.beam_count;
-  int intact = 0;
-  for (int b = 0; b < m; ++b) {
-    if (!state_.beam_intact[b]) continue;
+  std::atomic<int> intact_count{0}, break_count{0};
+  pool_->parallel_for(model_.beam_count, 4096, [&](int64_t begin, int64_t end) {
+    int intact = 0, broke = 0;
+    for (int64_t b = begin; b < end; ++b) {
+      beam_broke_[b] = 0;
+      if (!state_.beam_intact[b]) continue;
+      const int i = model_.beam_i[b], j = model_.beam_j[b];
+      const Vec2 d(state_.x[0][j] - state_.x[0][i], state_.y[0][j] - state_.y[0][i]);
+      const BeamEvaluation e = evaluate_beam(model_.beam[b], model_.beam_length[b], beam_direction0_[b], d,
+                                             state_.phi[0][i], state_.phi[0][j]);
+      const double ratio = breaking_ratio(e.strain, e.theta_i, e.theta_j, def_.t_eps, def_.t_theta);
+      beam_strain_[b] = e.strain;
+      beam_theta_i_[b] = e.theta_i;
+      beam_theta_j_[b] = e.theta_j;
+      beam_ratio_[b] = ratio;
+      beam_energy_[b] = e.energy;
+      if (def_.breaking_enabled && breaks(ratio, e.strain, def_.break_mode)) {
+        // Removed for good; its elastic energy counts as dissipated (MODEL.md section 2).
+        state_.beam_intact[b] = 0;
+        beam_broke_[b] = 1;
+        ++broke;
+        continue;
+      }
+      ++intact;
+      Vec2 force_j = e.force_j;
+      if (damping) {
+        const Vec2 unit = d.normalized();
+        const Vec2 dv(state_.x[1][j] - state_.x[1][i], state_.y[1][j] - state_.y[1][i]);
+        const double rate = dv.dot(unit) * inv_dt;  // dl/dt, cm/s
+        const double reduced_mass = model_.mass[i] * model_.mass[j] / (model_.mass[i] + model_.mass[j]);
+        force_j -= 2.0 * def_.beam_damping_ratio * std::sqrt(model_.beam[b].alpha * reduced_mass) * rate * unit;
+      }
+      beam_force_[b] = {force_j.x(), force_j.y(), e.torque_i, e.torque_j};
+    }
+    intact_count += intact;
+    break_count += broke;
+  });
+  intact_beams_ = intact_count;
+  if (break_count == 0) return;
+  for (int b = 0; b < model_.beam_count; ++b) {
+    if (!beam_broke_[b]) continue;
+    broken_energy_ += beam_energy_[b];
     const int i = model_.beam_i[b], j = model_.beam_j[b];
-    const Vec2 d(state_.x[0][j] - state_.x[0][i], state_.y[0][j] - state_.y[0][i]);
-    const BeamEvaluation e = evaluate_beam(model_.beam[b], model_.beam_length[b], beam_direction0_[b], d,
-                                           state_.phi[0][i], state_.phi[0][j]);
-    const double ratio = breaking_ratio(e.strain, e.theta_i, e.theta_j, def_.t_eps, def_.t_theta);
-    beam_strain_[b] = e.strain;
-    beam_theta_i_[b] = e.theta_i;
-    beam_theta_j_[b] = e.theta_j;
-    beam_ratio_[b] = ratio;
-    if (def_.breaking_enabled && breaks(ratio, e.strain, def_.break_mode)) {
-      // Removed for good; its elastic energy counts as dissipated (MODEL.md section 2).
-      state_.beam_intact[b] = 0;
-      broken_energy_ += e.energy;
-      const double s = e.strain / def_.t_eps;
-      last_breaks_.push_back({state_.step + 1, state_.time + state_.dt, b, e.strain, e.theta_i, e.theta_j, s * s,
-                              std::max(std::abs(e.theta_i), std::abs(e.theta_j)) / def_.t_theta,
-                              0.5 * (position(i) + position(j))});
-      continue;
-    }
-    ++intact;
-    Vec2 force_j = e.force_j;
-    if (damping) {
-      const Vec2 unit = d.normalized();
-      const Vec2 dv(state_.x[1][j] - state_.x[1][i], state_.y[1][j] - state_.y[1][i]);
-      const double rate = dv.dot(unit) * inv_dt;  // dl/dt, cm/s
-      const double reduced_mass = model_.mass[i] * model_.mass[j] / (model_.mass[i] + model_.mass[j]);
-      force_j -= 2.0 * def_.beam_damping_ratio * std::sqrt(model_.beam[b].alpha * reduced_mass) * rate * unit;
-    }
-    force_x_[j] += force_j.x();
-    force_y_[j] += force_j.y();
-    torque_[j] += e.torque_j;
-    force_x_[i] -= force_j.x();
-    force_y_[i] -= force_j.y();
-    torque_[i] += e.torque_i;
+    const double s = beam_strain_[b] / def_.t_eps;
+    last_breaks_.push_back({state_.step + 1, state_.time + state_.dt, b, beam_strain_[b], beam_theta_i_[b],
+                            beam_theta_j_[b], s * s,
+                            std::max(std::abs(beam_theta_i_[b]), std::abs(beam_theta_j_[b])) / def_.t_theta,
+                            0.5 * (position(i) + position(j))});
   }
-  intact_beams_ = intact;
+}
+
+// Sums each polygon's contacts (in pair order) and then its beams (in beam order): a fixed
+// order, so the forces are bit-identical for any number of threads.
+void World::accumulate_forces() {
+  const bool contacts = def_.contacts_enabled, beams = def_.beams_enabled;
+  parallel(model_.polygon_count, [&](int k) {
+    double fx = 0, fy = 0, torque = 0;
+    if (contacts) {
+      for (int e = contact_start_[k]; e < contact_start_[k + 1]; ++e) {
+        const Incidence in = contact_incidence_[e];
+        if (!contact_active_[in.slot]) continue;
+        const PairForce& f = contact_force_[in.slot];
+        if (in.is_i) fx -= f.fx, fy -= f.fy, torque += f.torque_i;
+        else fx += f.fx, fy += f.fy, torque += f.torque_j;
+      }
+    }
+    if (beams) {
+      for (int e = beam_start_[k]; e < beam_start_[k + 1]; ++e) {
+        const Incidence in = beam_incidence_[e];
+        if (!state_.beam_intact[in.slot]) continue;
+        const PairForce& f = beam_force_[in.slot];
+        if (in.is_i) fx -= f.fx, fy -= f.fy, torque += f.torque_i;
+        else fx += f.fx, fy += f.fy, torque += f.torque_j;
+      }
+    }
+    force_x_[k] = fx;
+    force_y_[k] = fy;
+    torque_[k] = torque;
+  });
 }
 
 void World::correct() {
@@ -292,9 +455,18 @@ void World::correct() {
       def_.damping_enabled && (def_.contact_damping_ratio > 0 || def_.beam_damping_ratio > 0);
   const double c0 = velocity_dependent ? kGearCorrectorVelocityDependent0 : kGearCorrector[0];
   const double half_dt2 = 0.5 * state_.dt * state_.dt;
-  gear_correct(state_.x, force_x_.data(), model_.mass.data(), half_dt2, c0);
-  gear_correct(state_.y, force_y_.data(), model_.mass.data(), half_dt2, c0);
-  gear_correct(state_.phi, torque_.data(), model_.inertia.data(), half_dt2, c0);
+  struct Part {
+    GearArrays* r;
+    const double* force;
+    const double* inertia;
+  };
+  const Part parts[3] = {{&state_.x, force_x_.data(), model_.mass.data()},
+                         {&state_.y, force_y_.data(), model_.mass.data()},
+                         {&state_.phi, torque_.data(), model_.inertia.data()}};
+  for (const Part& part : parts)
+    pool_->parallel_for(model_.polygon_count, 4096, [&](int64_t begin, int64_t end) {
+      gear_correct(*part.r, part.force, part.inertia, half_dt2, c0, begin, end);
+    });
   // Work against the overlap forces, from their power at the predicted state.
   contact_work_ -= contact_power_ * state_.dt;
 }

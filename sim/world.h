@@ -68,8 +68,9 @@ struct BreakEvent {
 
 // Per-phase wall time, seconds, accumulated over steps.
 struct StepProfile {
-  double predict = 0, geometry = 0, broad_phase = 0, contacts = 0, beams = 0, correct = 0;
-  double total() const { return predict + geometry + broad_phase + contacts + beams + correct; }
+  double predict = 0, geometry = 0, broad_phase = 0, contacts = 0, beams = 0, accumulate = 0, correct = 0;
+  int64_t broad_phase_rebuilds = 0;
+  double total() const { return predict + geometry + broad_phase + contacts + beams + accumulate + correct; }
 };
 
 // Stability estimate (MODEL.md section 4): omega*dt of the stiffest mode.
@@ -87,7 +88,11 @@ inline constexpr double kGearStableOmegaDt = 0.3;
 
 class World {
  public:
-  World(Model model, const PhysicsDef& def);
+  // threads: worker threads of the step (<= 0: all cores). Results are bit-identical for any
+  // thread count (sim/parallel.h).
+  World(Model model, const PhysicsDef& def, int threads = 1);
+  ~World();
+  World(World&&) = delete;
 
   // Positions from the model, zero velocities, all beams intact.
   void reset();
@@ -116,6 +121,7 @@ class World {
   const std::vector<double>& beam_ratio() const { return beam_ratio_; }
   int intact_beam_count() const { return intact_beams_; }
   int contact_count() const { return contact_count_; }
+  int thread_count() const;
   // Breaks of the last step.
   const std::vector<BreakEvent>& last_breaks() const { return last_breaks_; }
 
@@ -128,12 +134,28 @@ class World {
   void world_vertices(int k, Vec2* out) const;
 
  private:
+  // Per-pair (contact) and per-beam results of a force evaluation: the force on j (on i it is
+  // the negative) and the torques on both ends. Written by the parallel phases, summed per
+  // polygon in a fixed order by accumulate_forces().
+  struct PairForce {
+    double fx = 0, fy = 0, torque_i = 0, torque_j = 0;
+  };
+  // Polygon k's share of a pair or beam: which slot, and whether k is its i (1) or j (0) end.
+  struct Incidence {
+    int slot;
+    int is_i;
+  };
+
   void update_geometry();
+  void update_pairs();
   void accumulate_contacts();
   void accumulate_beams();
+  void accumulate_forces();
   void predict();
   void correct();
   void evaluate_forces();
+  template <typename Body>
+  void parallel(int64_t n, Body body);
 
   std::shared_ptr<const Model> shared_model_;  // shared with snapshots (constant)
   const Model& model_;
@@ -141,10 +163,28 @@ class World {
   State state_;
   StepProfile profile_;
   BroadPhase broad_phase_;
+  std::unique_ptr<class ThreadPool> pool_;
 
   // Scratch of the step, reused.
   std::vector<Vec2> vertices_;              // world-frame vertices, laid out as model_.local_vertices
+  std::vector<double> box_min_x_, box_min_y_, box_max_x_, box_max_y_;  // [polygon_count] cm
+  // Verlet pair list: pairs whose bounding circles come within 2 * pair_margin_, rebuilt when
+  // the two largest displacements since the last build add up to more than that.
   std::vector<CandidatePair> pairs_;
+  std::vector<int> pair_beam_;              // [pairs] beam between the pair, -1 if none
+  std::vector<int> contact_start_;          // [polygon_count + 1] CSR into contact_incidence_
+  std::vector<Incidence> contact_incidence_;
+  std::vector<double> pair_reference_x_, pair_reference_y_;  // positions at the last build
+  double pair_margin_ = 0;                  // cm
+  bool pairs_valid_ = false;
+  std::vector<PairForce> contact_force_;    // [pairs]
+  std::vector<uint8_t> contact_active_;     // [pairs]
+  std::vector<double> contact_power_pair_;  // [pairs] erg/s
+  std::vector<int> beam_start_;             // [polygon_count + 1] CSR into beam_incidence_
+  std::vector<Incidence> beam_incidence_;
+  std::vector<PairForce> beam_force_;       // [beams]
+  std::vector<uint8_t> beam_broke_;         // [beams] broke at this evaluation
+  std::vector<double> beam_energy_;         // [beams] erg, at this evaluation
   std::vector<double> force_x_, force_y_, torque_;  // [polygon_count] dyn, dyn, dyn cm
   std::vector<double> beam_strain_, beam_theta_i_, beam_theta_j_, beam_ratio_;
   std::vector<Vec2> beam_direction0_;       // unit vector of psi0

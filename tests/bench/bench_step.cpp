@@ -51,6 +51,13 @@ void run_case(const Case& c) {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  if (argc > 1 && std::strcmp(argv[1], "--callgrind") == 0) {
+    // 200 steps of the paper explosion, for instruction counts under valgrind --tool=callgrind.
+    SceneDef def;
+    Scene scene = build_scene(def);
+    for (int s = 0; s < 200; ++s) scene.world->step();
+    return 0;
+  }
   std::printf("fragsim_bench: explosion scene, full physics (beams, contacts, breaking), 1 thread\n");
   std::printf("%-22s %9s %8s %9s %14s %12s | %% of step: predict geometry broad contacts beams correct\n", "case",
               "polygons", "steps", "build_s", "poly-steps/s", "ms/step(med)");
