@@ -19,13 +19,14 @@
 namespace {
 
 int run_command(const std::string& config_name, const std::vector<std::string>& sets, std::string out_dir,
-                bool quiet) {
+                bool quiet, int threads) {
   using namespace fragsim;
   const Config config = load_config(resolve_scene_path(config_name), sets);
   if (out_dir.empty()) out_dir = "out/" + config.scene.name;
   RunOptions options;
   options.out_dir = out_dir;
   options.progress = !quiet && isatty(STDERR_FILENO);
+  options.threads = threads;
   const RunResult r = run_headless(config, options);
   std::printf("%s: %lld steps, t = %.6g s, %.2f s wall, stopped by %s\n", config.scene.name.c_str(),
               static_cast<long long>(r.steps), r.sim_time_s, r.wall_s, r.stop_reason.c_str());
@@ -68,12 +69,14 @@ int main(int argc, char** argv) {
   std::string config_name, out_dir;
   std::vector<std::string> sets;
   bool quiet = false;
+  int threads = 0;
   CLI::App* run = app.add_subcommand("run", "run a scene headless and write its outputs");
   run->add_option("config", config_name, "scene config file, or a scene name from assets/scenes (explosion, impact)")
       ->required();
   run->add_option("--set", sets, "override a key: section.key=value (repeatable)");
   run->add_option("--out", out_dir, "output folder (default: out/<scene name>)");
   run->add_flag("--quiet", quiet, "no progress bar");
+  run->add_option("--threads", threads, "threads of the step (default 0: all cores; results are identical for any count)");
 
   std::string sweep_file;
   fragsim::SweepOptions sweep_options;
@@ -126,7 +129,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   try {
-    if (app.got_subcommand("run")) return run_command(config_name, sets, out_dir, quiet);
+    if (app.got_subcommand("run")) return run_command(config_name, sets, out_dir, quiet, threads);
     if (app.got_subcommand("sweep")) {
       sweep_options.progress = !sweep_quiet;
       return sweep_command(sweep_file, sweep_options);

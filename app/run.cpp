@@ -110,7 +110,7 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
   remove_output(options.out_dir, "summary.json");
 
   const auto build_start = Clock::now();
-  Scene scene = build_scene(def);
+  Scene scene = build_scene(def, options.threads);
   World& world = *scene.world;
   const double build_s = std::chrono::duration<double>(Clock::now() - build_start).count();
   check_stability(world, config.source);

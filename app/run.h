@@ -13,6 +13,7 @@ struct RunOptions {
   std::string out_dir;     // where the outputs go (created)
   bool progress = false;   // progress bar with ETA on stderr
   int bootstrap = 200;     // bootstrap resamples of the power-law fit
+  int threads = 1;         // threads of the step (<= 0: all cores); results do not depend on it
 };
 
 struct RunResult {

@@ -23,30 +23,31 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
   TaggedVertex* current = buffer[0];
   TaggedVertex* next = buffer[1];
   int n = na;
-  for (int k = 0; k < na; ++k) current[k] = {a[k], k};
-
-  // Scale for the duplicate test: the extent of A's first edge is a fair size of the problem.
+  // Scale for the duplicate test: the extent of A around its first vertex.
   double scale = 0;
-  for (int k = 0; k < na; ++k) scale = std::max(scale, (a[k] - a[0]).cwiseAbs().maxCoeff());
+  for (int k = 0; k < na; ++k) {
+    current[k] = {a[k], k};
+    scale = std::max(scale, std::max(std::abs(a[k].x() - a[0].x()), std::abs(a[k].y() - a[0].y())));
+  }
   const double duplicate_tolerance_sq = (1e-13 * scale) * (1e-13 * scale);
 
   double side[kBufferSize];
-  for (int step = 0; step < nb && n >= 3; ++step) {
-    const int k = (first_edge + step) % nb;
+  int k = first_edge;
+  for (int step = 0; step < nb && n >= 3; ++step, k = k + 1 == nb ? 0 : k + 1) {
     const Vec2 e0 = b[k];
-    const Vec2 d = b[(k + 1) % nb] - e0;
-    bool all_inside = true;
+    const Vec2 d = b[k + 1 == nb ? 0 : k + 1] - e0;
+    double min_side = INFINITY;
     for (int i = 0; i < n; ++i) {
       side[i] = cross(d, current[i].p - e0);
-      all_inside = all_inside && side[i] >= 0;
+      min_side = std::min(min_side, side[i]);
     }
-    if (all_inside) continue;  // this edge cuts nothing off
+    if (min_side >= 0) continue;  // this edge cuts nothing off
     int m = 0;
-    double s_v = side[n - 1];
-    for (int i = 0; i < n; ++i) {
-      const TaggedVertex& v = current[(i + n - 1) % n];
+    int previous = n - 1;
+    for (int i = 0; i < n; previous = i++) {
+      const TaggedVertex& v = current[previous];
       const TaggedVertex& w = current[i];
-      const double s_w = side[i];
+      const double s_v = side[previous], s_w = side[i];
       const bool v_in = s_v >= 0, w_in = s_w >= 0;
       if (v_in != w_in) {
         const double t = s_v / (s_v - s_w);
@@ -55,7 +56,6 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
         next[m++] = {crossing, v_in ? ~k : v.tag};
       }
       if (w_in) next[m++] = w;
-      s_v = s_w;
     }
     std::swap(current, next);
     n = m;
@@ -66,7 +66,7 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
   int m = 0;
   for (int i = 0; i < n; ++i) {
     const TaggedVertex& v = current[i];
-    const TaggedVertex& w = current[(i + 1) % n];
+    const TaggedVertex& w = current[i + 1 == n ? 0 : i + 1];
     if ((w.p - v.p).squaredNorm() <= duplicate_tolerance_sq) continue;
     result[m++] = v;
   }

@@ -45,7 +45,7 @@ Vec2 cell_centroid(const std::vector<Vec2>& cell) {
 
 }  // namespace
 
-Scene build_scene(const SceneDef& def) {
+Scene build_scene(const SceneDef& def, int threads) {
   Tessellation t = build_lattice(def.lattice);
   if (t.cells.size() < 2) throw std::invalid_argument("the solid has fewer than 2 polygons");
   Scene scene;
@@ -64,7 +64,7 @@ Scene build_scene(const SceneDef& def) {
     scene.source = explosive_centre;
   }
   Model model = build_model(t, def.material.density, def.material.E, def.material.Y, def.lattice.cell);
-  scene.world = std::make_unique<World>(std::move(model), def.physics);
+  scene.world = std::make_unique<World>(std::move(model), def.physics, threads);
   World& world = *scene.world;
   const Model& m = world.model();
 

@@ -43,6 +43,7 @@ struct Scene {
 
 // Builds the lattice, removes the explosive polygon (explosion), sets the initial velocities
 // and evaluates the initial forces. Throws std::invalid_argument on an impossible definition.
-Scene build_scene(const SceneDef& def);
+// threads: worker threads of the World (<= 0: all cores); results do not depend on it.
+Scene build_scene(const SceneDef& def, int threads = 1);
 
 }  // namespace fragsim

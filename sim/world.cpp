@@ -64,6 +64,20 @@ World::~World() = default;
 
 int World::thread_count() const { return pool_->size(); }
 
+uint64_t state_hash(const State& s) {
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* data, size_t bytes) {
+    const unsigned char* c = static_cast<const unsigned char*>(data);
+    for (size_t k = 0; k < bytes; ++k) h = (h ^ c[k]) * 1099511628211ull;
+  };
+  for (const GearArrays* r : {&s.x, &s.y, &s.phi})
+    for (const auto& a : *r) mix(a.data(), a.size() * sizeof(double));
+  mix(s.beam_intact.data(), s.beam_intact.size());
+  mix(&s.time, sizeof s.time);
+  mix(&s.step, sizeof s.step);
+  return h;
+}
+
 void World::reset() {
   const int n = model_.polygon_count;
   state_.dt = def_.dt;
@@ -190,9 +204,7 @@ void World::world_vertices(int k, Vec2* out) const {
 
 template <typename Body>
 void World::parallel(int64_t n, Body body) {
-  // Loops shorter than this many items per thread are not worth waking the workers for.
-  constexpr int64_t kGrain = 2048;
-  pool_->parallel_for(n, kGrain, [&body](int64_t begin, int64_t end) {
+  pool_->parallel_for(n, grain_, [&body](int64_t begin, int64_t end) {
     for (int64_t k = begin; k < end; ++k) body(static_cast<int>(k));
   });
 }
@@ -214,7 +226,7 @@ void World::predict() {
   // Element-wise: each polygon's derivatives only.
   GearArrays* coordinates[3] = {&state_.x, &state_.y, &state_.phi};
   for (GearArrays* r : coordinates) {
-    pool_->parallel_for(model_.polygon_count, 4096, [r](int64_t begin, int64_t end) { gear_predict(*r, begin, end); });
+    pool_->parallel_for(model_.polygon_count, grain_, [r](int64_t begin, int64_t end) { gear_predict(*r, begin, end); });
   }
 }
 
@@ -307,7 +319,7 @@ void World::accumulate_contacts() {
   const bool damping = def_.damping_enabled && def_.contact_damping_ratio > 0;
   const double inv_dt = 1.0 / state_.dt;
   std::atomic<int> active_count{0};
-  pool_->parallel_for(static_cast<int64_t>(pairs_.size()), 4096, [&](int64_t begin, int64_t end) {
+  pool_->parallel_for(static_cast<int64_t>(pairs_.size()), grain_, [&](int64_t begin, int64_t end) {
     int active = 0;
     for (int64_t p = begin; p < end; ++p) {
       contact_active_[p] = 0;
@@ -370,7 +382,7 @@ void World::accumulate_beams() {
   const bool damping = def_.damping_enabled && def_.beam_damping_ratio > 0;
   const double inv_dt = 1.0 / state_.dt;
   std::atomic<int> intact_count{0}, break_count{0};
-  pool_->parallel_for(model_.beam_count, 4096, [&](int64_t begin, int64_t end) {
+  pool_->parallel_for(model_.beam_count, grain_, [&](int64_t begin, int64_t end) {
     int intact = 0, broke = 0;
     for (int64_t b = begin; b < end; ++b) {
       beam_broke_[b] = 0;
@@ -464,7 +476,7 @@ void World::correct() {
                          {&state_.y, force_y_.data(), model_.mass.data()},
                          {&state_.phi, torque_.data(), model_.inertia.data()}};
   for (const Part& part : parts)
-    pool_->parallel_for(model_.polygon_count, 4096, [&](int64_t begin, int64_t end) {
+    pool_->parallel_for(model_.polygon_count, grain_, [&](int64_t begin, int64_t end) {
       gear_correct(*part.r, part.force, part.inertia, half_dt2, c0, begin, end);
     });
   // Work against the overlap forces, from their power at the predicted state.

@@ -86,6 +86,9 @@ struct Stability {
 // within 10^4 steps (tests/test_gear.cpp: Gear.StabilityLimit).
 inline constexpr double kGearStableOmegaDt = 0.3;
 
+// 64-bit FNV-1a hash of the whole state (Gear derivatives, beam flags, time, step).
+uint64_t state_hash(const State& state);
+
 class World {
  public:
   // threads: worker threads of the step (<= 0: all cores). Results are bit-identical for any
@@ -122,6 +125,9 @@ class World {
   int intact_beam_count() const { return intact_beams_; }
   int contact_count() const { return contact_count_; }
   int thread_count() const;
+  // Loops with fewer items than this per thread run on one thread (tests lower it to exercise
+  // the threads on small solids).
+  void set_parallel_grain(int items) { grain_ = items > 0 ? items : 1; }
   // Breaks of the last step.
   const std::vector<BreakEvent>& last_breaks() const { return last_breaks_; }
 
@@ -164,6 +170,7 @@ class World {
   StepProfile profile_;
   BroadPhase broad_phase_;
   std::unique_ptr<class ThreadPool> pool_;
+  int64_t grain_ = 2048;
 
   // Scratch of the step, reused.
   std::vector<Vec2> vertices_;              // world-frame vertices, laid out as model_.local_vertices

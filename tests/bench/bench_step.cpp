@@ -1,14 +1,28 @@
-// Stepping benchmark: polygon-steps per second for the paper's explosion disc (~1100 polygons)
-// and a 10^5-polygon disc, with the per-phase profile. Prints a table; never a test.
-//   fragsim_bench [--quick]
+// Stepping benchmark (performance issue): polygon-steps per second on named scenes with a
+// per-phase profile and peak memory, scaling from 10^3 to 10^6 polygons, one against two
+// threads, and Box2D 2.4.1 as a speed baseline on the same polygons. Prints a table with the
+// targets beside the figures and writes a CSV. Never a test: machines are shared and noisy.
+//
+//   fragsim_bench [--quick] [--csv FILE] [--max-polygons N]
+//   fragsim_bench --callgrind        (200 steps of the paper explosion, for valgrind)
+//
+// Each case runs in a child process (fork), so its peak resident memory (getrusage) is its own.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <string>
 #include <vector>
 
+#include <box2d/box2d.h>
+
+#include "sim/random.h"
 #include "sim/scene.h"
 
 namespace {
@@ -16,52 +30,258 @@ namespace {
 using namespace fragsim;
 using Clock = std::chrono::steady_clock;
 
-struct Case {
-  const char* name;
-  double diameter;  // cm
-  int steps;
+double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct Result {
+  char name[64] = {};
+  int polygons = 0;
+  int threads = 1;
+  long steps = 0;
+  double build_s = 0;
+  double rate = 0;             // polygon-steps (or body-steps) per second, median of blocks
+  double peak_kb_per_polygon = 0;
+  double phase[7] = {};        // share of the step: predict geometry broad contacts beams accumulate correct
 };
 
-void run_case(const Case& c) {
-  SceneDef def;
-  def.lattice.diameter = c.diameter;
-  const auto t0 = Clock::now();
-  Scene scene = build_scene(def);
-  const double build_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  World& world = *scene.world;
-  std::vector<double> per_block;
-  const int blocks = 5;
+double disc_diameter_for(double polygons) { return 2 * std::sqrt(polygons * 1.07 * 1.07 / M_PI); }
+
+// Steps a scene in blocks; rate = polygons * steps / median block time.
+Result run_world(const char* name, World& world, long steps, int blocks) {
+  Result r;
+  std::snprintf(r.name, sizeof r.name, "%s", name);
+  r.polygons = world.model().polygon_count;
+  r.threads = world.thread_count();
+  std::vector<double> per_step;
   for (int b = 0; b < blocks; ++b) {
-    const auto s0 = Clock::now();
-    for (int s = 0; s < c.steps / blocks; ++s) world.step();
-    per_block.push_back(std::chrono::duration<double>(Clock::now() - s0).count() / (c.steps / blocks));
+    const auto t0 = Clock::now();
+    for (long s = 0; s < steps / blocks; ++s) world.step();
+    per_step.push_back(seconds(t0) / static_cast<double>(steps / blocks));
   }
-  std::sort(per_block.begin(), per_block.end());
-  const double median = per_block[blocks / 2];
-  const int n = world.model().polygon_count;
+  std::sort(per_step.begin(), per_step.end());
+  r.steps = steps;
+  r.rate = r.polygons / per_step[per_step.size() / 2];
   const StepProfile& p = world.profile();
-  const double total = p.total();
-  std::printf("%-22s %9d %8d %9.3f %14.3e %12.3f |", c.name, n, c.steps, build_s, n / median, median * 1e3);
-  for (double phase : {p.predict, p.geometry, p.broad_phase, p.contacts, p.beams, p.correct})
-    std::printf(" %5.1f", 100 * phase / total);
-  std::printf("\n");
+  const double parts[7] = {p.predict, p.geometry, p.broad_phase, p.contacts, p.beams, p.accumulate, p.correct};
+  for (int k = 0; k < 7; ++k) r.phase[k] = 100 * parts[k] / p.total();
+  return r;
+}
+
+// A "shaken" disc for the scaling cases: every polygon gets a random velocity of ~1 m/s, so the
+// work per polygon (contacts, beam strains ~0.4 %) is the same at every size. (The explosion
+// itself is no fair scaling case: in a larger disc most polygons are still at rest.)
+Result disc_case(const char* name, double polygons, long steps, int threads) {
+  SceneDef def;
+  def.lattice.diameter = disc_diameter_for(polygons);
+  const auto t0 = Clock::now();
+  Scene scene = build_scene(def, threads);
+  const double build = seconds(t0);
+  World& world = *scene.world;
+  Random rng(7);
+  for (int k = 0; k < world.model().polygon_count; ++k)
+    world.set_velocity(k, Vec2(200 * (rng.uniform() - 0.5), 200 * (rng.uniform() - 0.5)), 0);
+  world.initialize();
+  Result r = run_world(name, world, steps, 5);
+  r.build_s = build;
+  return r;
+}
+
+// The paper's explosion from the start to the stop rule, one thread: the headline figure.
+Result explosion_to_stop(int threads) {
+  SceneDef def;
+  const auto t0 = Clock::now();
+  Scene scene = build_scene(def, threads);
+  Result r;
+  std::snprintf(r.name, sizeof r.name, "paper explosion, to stop rule");
+  r.build_s = seconds(t0);
+  World& w = *scene.world;
+  r.polygons = w.model().polygon_count;
+  r.threads = w.thread_count();
+  long quiet = 0;
+  bool any = false;
+  const auto s0 = Clock::now();
+  while (w.state().time < def.t_max) {
+    w.step();
+    if (!w.last_breaks().empty()) any = true, quiet = 0;
+    else if (++quiet >= def.quiet_steps && any) break;
+  }
+  r.steps = w.state().step;
+  r.rate = r.polygons * static_cast<double>(r.steps) / seconds(s0);
+  const StepProfile& p = w.profile();
+  const double parts[7] = {p.predict, p.geometry, p.broad_phase, p.contacts, p.beams, p.accumulate, p.correct};
+  for (int k = 0; k < 7; ++k) r.phase[k] = 100 * parts[k] / p.total();
+  return r;
+}
+
+// Contacts only, no beams: the same dense disc of polygons with <= 8 vertices in our World
+// and in Box2D 2.4.1 (m_radius = 0, friction 0, 8 velocity and 3 position iterations, the same
+// initial velocities). Box2D's step is an impulse solver; ours the overlap-force step.
+Result contacts_only(bool box2d, double polygons, long steps) {
+  LatticeDef lattice;
+  lattice.diameter = disc_diameter_for(polygons);
+  Tessellation t = build_lattice(lattice);
+  // Keep cells of at most 8 vertices (Box2D's limit) and drop the sides: no beams.
+  Tessellation kept;
+  for (size_t k = 0; k < t.cells.size(); ++k)
+    if (t.cells[k].size() <= 8) {
+      kept.cells.push_back(t.cells[k]);
+      kept.cell_x.push_back(t.cell_x[k]);
+      kept.cell_y.push_back(t.cell_y[k]);
+      kept.on_boundary.push_back(t.on_boundary[k]);
+    }
+  const Model model = build_model(kept, 5.0, 5e9, 1e10, lattice.cell);
+  Random rng(3);
+  std::vector<Vec2> velocity(model.polygon_count);
+  for (Vec2& v : velocity) v = Vec2(200 * (rng.uniform() - 0.5), 200 * (rng.uniform() - 0.5));  // cm/s
+  Result r;
+  r.polygons = model.polygon_count;
+  if (!box2d) {
+    std::snprintf(r.name, sizeof r.name, "contacts only, fragsim");
+    PhysicsDef def;
+    def.beams_enabled = false;
+    def.breaking_enabled = false;
+    World world(model, def, 1);
+    for (int k = 0; k < model.polygon_count; ++k) world.set_velocity(k, velocity[k], 0);
+    world.initialize();
+    Result w = run_world(r.name, world, steps, 5);
+    return w;
+  }
+  std::snprintf(r.name, sizeof r.name, "contacts only, Box2D 2.4.1");
+  // Box2D in its own units: 1 length unit = 1 cm here (polygons ~1 unit, as Box2D prefers).
+  b2World world(b2Vec2(0, 0));
+  for (int k = 0; k < model.polygon_count; ++k) {
+    b2BodyDef body;
+    body.type = b2_dynamicBody;
+    body.position.Set(static_cast<float>(model.initial_position[k].x()), static_cast<float>(model.initial_position[k].y()));
+    body.linearVelocity.Set(static_cast<float>(velocity[k].x() * 1e-2), static_cast<float>(velocity[k].y() * 1e-2));
+    b2Body* b = world.CreateBody(&body);
+    b2Vec2 points[8];
+    const int n = model.vertex_count(k);
+    for (int v = 0; v < n; ++v) {
+      const Vec2& p = model.local_vertices[model.vertex_begin[k] + v];
+      points[v].Set(static_cast<float>(p.x()), static_cast<float>(p.y()));
+    }
+    b2PolygonShape shape;
+    shape.Set(points, n);
+    shape.m_radius = 0;
+    b2FixtureDef fixture;
+    fixture.shape = &shape;
+    fixture.density = 5;
+    fixture.friction = 0;
+    b->CreateFixture(&fixture);
+  }
+  std::vector<double> per_step;
+  for (int block = 0; block < 5; ++block) {
+    const auto t0 = Clock::now();
+    for (long s = 0; s < steps / 5; ++s) world.Step(1.0f / 60.0f, 8, 3);
+    per_step.push_back(seconds(t0) / static_cast<double>(steps / 5));
+  }
+  std::sort(per_step.begin(), per_step.end());
+  r.steps = steps;
+  r.rate = r.polygons / per_step[2];
+  return r;
+}
+
+// Runs a case in a child process; the child reports its Result and peak memory through a pipe.
+template <typename F>
+Result isolated(F f) {
+  int fd[2];
+  if (pipe(fd) != 0) return Result{};
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fd[0]);
+    Result r = f();
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    r.peak_kb_per_polygon = r.polygons ? static_cast<double>(usage.ru_maxrss) / r.polygons : 0;
+    if (write(fd[1], &r, sizeof r) != static_cast<ssize_t>(sizeof r)) _exit(1);
+    _exit(0);
+  }
+  close(fd[1]);
+  Result r;
+  const ssize_t got = read(fd[0], &r, sizeof r);
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (got != static_cast<ssize_t>(sizeof r)) std::snprintf(r.name, sizeof r.name, "(case failed)");
+  return r;
+}
+
+void print(const Result& r, const char* target) {
+  std::printf("%-34s %9d %3d %7ld %8.2f %12.3e %8.2f |", r.name, r.polygons, r.threads, r.steps, r.build_s, r.rate,
+              r.peak_kb_per_polygon);
+  for (double p : r.phase) std::printf(" %5.1f", p);
+  std::printf(" | %s\n", target);
+  std::fflush(stdout);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  if (argc > 1 && std::strcmp(argv[1], "--callgrind") == 0) {
-    // 200 steps of the paper explosion, for instruction counts under valgrind --tool=callgrind.
-    SceneDef def;
-    Scene scene = build_scene(def);
-    for (int s = 0; s < 200; ++s) scene.world->step();
-    return 0;
+  bool quick = false;
+  std::string csv;
+  double max_polygons = 1e6;
+  for (int k = 1; k < argc; ++k) {
+    if (!std::strcmp(argv[k], "--quick")) quick = true;
+    else if (!std::strcmp(argv[k], "--csv") && k + 1 < argc) csv = argv[++k];
+    else if (!std::strcmp(argv[k], "--max-polygons") && k + 1 < argc) max_polygons = std::atof(argv[++k]);
+    else if (!std::strcmp(argv[k], "--callgrind")) {
+      SceneDef def;
+      Scene scene = build_scene(def);
+      for (int s = 0; s < 200; ++s) scene.world->step();
+      return 0;
+    } else {
+      std::fprintf(stderr, "usage: fragsim_bench [--quick] [--csv FILE] [--max-polygons N] | --callgrind\n");
+      return 2;
+    }
   }
-  std::printf("fragsim_bench: explosion scene, full physics (beams, contacts, breaking), 1 thread\n");
-  std::printf("%-22s %9s %8s %9s %14s %12s | %% of step: predict geometry broad contacts beams correct\n", "case",
-              "polygons", "steps", "build_s", "poly-steps/s", "ms/step(med)");
-  run_case({"paper disc d=40cm", 40, quick ? 100 : 1000});
-  run_case({"1e5 disc d=382cm", 382, quick ? 10 : 100});
+  if (quick) max_polygons = std::min(max_polygons, 1e5);
+  std::printf("fragsim_bench: full physics (beams, contacts, breaking); disc N: N polygons shaken at ~1 m/s\n");
+  std::printf("%-34s %9s %3s %7s %8s %12s %8s | %% of step: pred  geom broad  cont beams  accu  corr | target\n",
+              "case", "polygons", "thr", "steps", "build_s", "rate/s", "KB/poly");
+  std::vector<Result> results;
+  auto add = [&](const Result& r, const char* target) {
+    print(r, target);
+    results.push_back(r);
+  };
+  const long small_steps = quick ? 300 : 2000;
+  add(isolated([] { return explosion_to_stop(1); }), ">= 2.0e6 polygon-steps/s on one core");
+  const Result r3 = isolated([&] { return disc_case("disc 1e3", 1e3, small_steps, 1); });
+  add(r3, "baseline of the scaling");
+  const Result r4 = isolated([&] { return disc_case("disc 1e4", 1e4, small_steps / 10, 1); });
+  add(r4, "");
+  const Result r5 = isolated([&] { return disc_case("disc 1e5", 1e5, quick ? 10 : 50, 1); });
+  add(r5, ">= 1.5e6 per core");
+  const Result r5t = isolated([&] { return disc_case("disc 1e5, 2 threads", 1e5, quick ? 10 : 50, 2); });
+  add(r5t, ">= 1.7x one thread");
+  Result r6;
+  if (max_polygons >= 1e6) {
+    r6 = isolated([&] { return disc_case("disc 1e6", 1e6, 10, 1); });
+    add(r6, "cost/step <= 1.3x of 1e3; <= 2 KB/polygon");
+  }
+  const Result ours = isolated([&] { return contacts_only(false, 1e4, quick ? 50 : 200); });
+  add(ours, ">= 2x Box2D");
+  const Result box = isolated([&] { return contacts_only(true, 1e4, quick ? 50 : 200); });
+  add(box, "baseline");
+
+  std::printf("\nsummary (this run):\n");
+  std::printf("  paper explosion to stop rule, 1 thread: %.3g polygon-steps/s (target >= 2.0e6)\n", results[0].rate);
+  std::printf("  1e5 polygons, 1 thread: %.3g (target >= 1.5e6)\n", r5.rate);
+  std::printf("  2 threads / 1 thread at 1e5: %.2fx (target >= 1.7x)\n", r5t.rate / r5.rate);
+  if (r6.polygons)
+    std::printf("  cost per polygon-step 1e6 / 1e3: %.2f (target <= 1.3); peak %.2f KB/polygon at 1e6 (target <= 2)\n",
+                r3.rate / r6.rate, r6.peak_kb_per_polygon);
+  std::printf("  contacts only, fragsim / Box2D body-steps per second: %.2fx (target >= 2x)\n", ours.rate / box.rate);
+  if (!csv.empty()) {
+    std::ofstream out(csv);
+    out << "case,polygons,threads,steps,build_s,rate_per_s,peak_kb_per_polygon,predict_pct,geometry_pct,broad_pct,"
+           "contacts_pct,beams_pct,accumulate_pct,correct_pct\n";
+    for (const Result& r : results) {
+      out << '"' << r.name << "\"," << r.polygons << ',' << r.threads << ',' << r.steps << ',' << r.build_s << ','
+          << r.rate << ',' << r.peak_kb_per_polygon;
+      for (double p : r.phase) out << ',' << p;
+      out << '\n';
+    }
+    std::printf("wrote %s\n", csv.c_str());
+  }
   return 0;
 }
