@@ -57,6 +57,7 @@ add_library(fragsim_app STATIC
   app/statistics.cpp
   app/sweep.cpp
   app/plots.cpp
+  app/elastic.cpp
 )
 target_include_directories(fragsim_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${TOMLPLUSPLUS_INCLUDE})
 target_link_libraries(fragsim_app PUBLIC fragsim_sim nlohmann_json::nlohmann_json)

@@ -1,13 +1,883 @@
-// Placeholder until the Box2D cross-check lands.
+// `fragsim check-contacts`: our convex-pair contact (sim/contact.h) against Box2D 2.4.1.
+//
+// Sections: bounds | polygons for Box2D | one pair | random pairs | compressed lattice |
+//           statistics and bounds | dynamic check | printing and the command
+//
+// What is compared, and why the two models differ by design:
+// - Box2D's manifold normal is the outward normal of one polygon's face (the reference face: the
+//   axis of least penetration, b2CollidePolygons). Ours is perpendicular to the contact line
+//   P1P2 joining the two boundary crossings. Both P1 and P2 lie in the overlap, and the overlap
+//   lies between the reference face and the incident polygon's deepest point, a slab of width
+//   d (Box2D's depth on that axis). So the chord is tilted from the face by at most asin(d/|P1P2|),
+//   and so is our normal from Box2D's: that is the bound asserted, pair by pair. A vertex poking
+//   into a face (Box2D: one manifold point) makes a triangle whose base P1P2 lies on the face:
+//   the normals agree to rounding. Two nearly parallel faces (two points) make a thin
+//   quadrilateral whose chord may run corner to corner: the normals differ by ~ d/|P1P2|.
+// - Depth. Ours, A/|P1P2|, is the mean depth over the contact line; Box2D's separations are the
+//   depths of the clipped incident points. For a triangle (one point) the mean is half the
+//   deepest, for a thin trapezoid (two points) it is the mean of the two: compared against those.
+// - Force point. Ours is the midpoint of P1P2; Box2D's contact is the segment between its two
+//   manifold points (each half-way between an incident point and the face). Ours must lie on
+//   that segment; with one Box2D point, Box2D's point must lie over our contact line.
+// - Dynamics. Box2D resolves a contact with one velocity impulse per manifold point (restitution
+//   as a velocity target); ours is a stiff overlap-area force integrated through the collision.
+//   With friction off both transfer momentum along the normal, so post-collision velocities agree
+//   in direction; energies need not (our force is not conservative, README "Model" item 6).
 #include "app/check_contacts.h"
 
-#include <cstdio>
+#include <box2d/b2_distance.h>
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "sim/clip.h"
+#include "sim/lattice.h"
+#include "sim/model.h"
+#include "sim/polygon.h"
+#include "sim/random.h"
+#include "sim/world.h"
 
 namespace fragsim {
+namespace {
 
-int check_contacts_command(const CheckContactsArgs&) {
-  std::fprintf(stderr, "error: fragsim check-contacts is not built yet\n");
-  return 1;
+// ---------------------------------------------------------------- bounds
+
+// Overlap yes/no. Box2D is single precision: vertices of magnitude ~1 carry 6e-8 rounding and
+// its separations a few times that; 1e-5 is ~100 float ulps. We call an overlap of area up to
+// 1e-10 of the smaller polygon touching (kTouchingAreaFraction), which a sharp vertex reaches at a
+// depth of ~1e-5. A pair is "borderline" when Box2D's depth (or gap) is within 1e-5 of zero, or
+// our exact overlap area is below 100 times our touching tolerance: either engine may call it
+// touching. Everything else must agree.
+constexpr double kBorderlineDepth = 1e-5;
+constexpr double kBorderlineAreaFraction = 100 * kTouchingAreaFraction;
+// Box2D 2.4.1's b2CollidePolygons prefers polygon A's face unless B's separation is larger by
+// 0.1 linear slop (5e-4); the incident edge of that face can then miss its side planes and the
+// manifold comes back empty although the polygons overlap (b2Distance: distance 0). Seen in
+// ~1e-4 of the random pairs, never in the lattice; counted apart, accepted up to this fraction.
+constexpr double kBox2dMissedFraction = 1e-3;
+
+// Overlaps up to 5 % of the smaller polygon's equal-area diameter are "small" (the lattice
+// compressed by 1 % overlaps by ~1 %): compared in detail.
+constexpr double kSmallDepthFraction = 0.05;
+// Of those, "thin" ones have a slab depth d at most 1/4 of |P1P2|: a sliver along a contact line,
+// the picture behind the paper's P1P2 (the lattice at 1 % compression has d/|P1P2| ~ 1/100).
+// Where a sharp vertex pokes in about as deep as its contact line is long, only the angle bound
+// applies (and where d >= |P1P2| none).
+constexpr double kThinRatio = 0.25;
+
+// Normal. Asserted for every small overlap: the angle between the lines of the two normals is at
+// most asin(d/|P1P2|) (the slab argument at the top of the file) plus a slack for Box2D's float
+// normal (~1e-7 rad) and depth (~1e-7 absolute, against |P1P2| >= ~1e-2). Thin overlaps must
+// also point the same way (angle < 90 deg): both push b away from a.
+constexpr double kAngleSlack = 1e-5;
+
+// Depth, against Box2D's mean depth over our contact line (see compare_pair). Its error comes
+// from the end pieces of the overlap, each of relative size ~ (d/|P1P2|) cot(angle of the side
+// edge to the face). Thin lattice neighbours (two parallel sides, side edges meeting at the
+// Voronoi vertices at >= ~35 deg) are asserted pair by pair: |error| <= 3 d/|P1P2| (measured up
+// to 1.7). Random thin overlaps have sharper corners (measured up to 5.5 d/|P1P2|): their
+// distribution is asserted, median <= 1 % and 95th percentile <= 10 % (measured 0.04 %, 4 %).
+constexpr double kDepthErrorLattice = 3.0;
+constexpr double kDepthErrorMedian = 0.01;
+constexpr double kDepthError95 = 0.1;
+
+// Force point, for thin face contacts (two Box2D points spanning at least half of |P1P2|). Our
+// contact line is Box2D's segment s plus the end pieces e1, e2 where the incident polygon's side
+// edges rise to the face (e = d cot(angle of the side edge to the face)). With e1, e2 >= 0 and
+// s >= |P1P2|/2 the midpoint of P1P2 lies on the segment. An acute incident vertex makes e < 0
+// and lets the midpoint pass the end by up to |e|: allowed up to 2 d (side edges at >= 27 deg)
+// plus 5 % of s for float, and off the segment's line by at most d.
+constexpr double kPointOvershootSlab = 2.0;
+constexpr double kPointSegmentSlack = 0.05;
+
+constexpr double kFloatLength = 1e-6;  // absolute length slack for Box2D's float geometry
+
+// Mean Y of the paper (dyn/cm^2): only scales our force, not its direction or point.
+constexpr double kY = 1e10;
+
+// ---------------------------------------------------------------- polygons for Box2D
+
+using Polygon = std::vector<Vec2>;
+
+// Rounds to the float values Box2D will hold, so that both engines see the same polygon.
+Polygon to_float_values(const Polygon& p) {
+  Polygon out;
+  out.reserve(p.size());
+  for (const Vec2& v : p) out.emplace_back(static_cast<float>(v.x()), static_cast<float>(v.y()));
+  return out;
+}
+
+// Box2D welds vertices closer than 0.0025 and rebuilds the convex hull (dropping exactly
+// collinear ones). Returns false unless every vertex survives unchanged (Box2D may start the
+// cycle elsewhere) and the polygon has 3..8 vertices.
+bool make_box2d_polygon(const Polygon& p, b2PolygonShape* shape) {
+  const int n = static_cast<int>(p.size());
+  if (n < 3 || n > b2_maxPolygonVertices) return false;
+  if (!(polygon_signed_area(p.data(), n) > 0)) return false;
+  // Keep clear of the weld distance and of degenerate turns, where Set would assert.
+  for (int k = 0; k < n; ++k) {
+    const Vec2 e0 = p[k] - p[(k + n - 1) % n], e1 = p[(k + 1) % n] - p[k];
+    if (e1.norm() < 1.2 * 0.5 * b2_linearSlop) return false;
+    if (!(cross(e0, e1) > 0)) return false;
+  }
+  b2Vec2 vertices[b2_maxPolygonVertices];
+  for (int k = 0; k < n; ++k) vertices[k].Set(static_cast<float>(p[k].x()), static_cast<float>(p[k].y()));
+  shape->Set(vertices, n);
+  shape->m_radius = 0.0f;
+  if (shape->m_count != n) return false;
+  int start = -1;
+  for (int k = 0; k < n && start < 0; ++k)
+    if (shape->m_vertices[k].x == vertices[0].x && shape->m_vertices[k].y == vertices[0].y) start = k;
+  if (start < 0) return false;
+  for (int k = 0; k < n; ++k) {
+    const b2Vec2& v = shape->m_vertices[(start + k) % n];
+    if (v.x != vertices[k].x || v.y != vertices[k].y) return false;
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------- one pair
+
+double angle_between(const Vec2& a, const Vec2& b) { return std::atan2(std::abs(cross(a, b)), a.dot(b)); }
+
+// Distance of p from a CCW convex polygon (0 inside).
+double distance_to_convex(const Vec2* polygon, int n, const Vec2& p) {
+  if (n < 3) return INFINITY;
+  bool inside = true;
+  double best = INFINITY;
+  for (int k = 0; k < n; ++k) {
+    const Vec2 q0 = polygon[k], d = polygon[(k + 1) % n] - q0;
+    if (cross(d, p - q0) < 0) inside = false;
+    const double t = std::clamp((p - q0).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (q0 + t * d - p).norm());
+  }
+  return inside ? 0.0 : best;
+}
+
+// Compares one pair (a, b already float values, CCW, Box2D shapes made from them).
+PairComparison compare_pair(const Polygon& a, const Polygon& b, const b2PolygonShape& shape_a,
+                            const b2PolygonShape& shape_b, const ContactHook& hook) {
+  PairComparison c;
+  c.a = a;
+  c.b = b;
+  const int na = static_cast<int>(a.size()), nb = static_cast<int>(b.size());
+
+  // Ours, as the world calls it (sim/world.cpp accumulate_contacts).
+  const PolygonProperties pa = polygon_properties(a, 1, 1), pb = polygon_properties(b, 1, 1);
+  const double min_area = std::min(pa.area, pb.area);
+  c.ours_overlap = compute_contact(a.data(), na, pa.centroid, pa.equal_area_diameter, b.data(), nb, pb.centroid,
+                                   pb.equal_area_diameter, min_area, kY, &c.contact);
+  if (c.ours_overlap && hook) hook(&c.contact);
+  ConvexOverlap overlap;
+  convex_overlap(a.data(), na, b.data(), nb, &overlap, kTouchingAreaFraction * min_area);
+  const Vec2 p1 = overlap.first_crossing, p2 = overlap.second_crossing;
+  if (c.ours_overlap) {
+    c.crossings = overlap.crossing_count;
+    if (c.crossings == 2) {
+      c.chord_length = (p2 - p1).norm();
+      c.ours_depth = c.chord_length > 0 ? overlap.area / c.chord_length : 0;
+    } else {
+      c.ours_depth = std::sqrt(overlap.area);  // no contact line: a length of the overlap
+    }
+  }
+
+  // Box2D, in the same frame (identity transforms).
+  b2Transform identity;
+  identity.SetIdentity();
+  b2Manifold manifold;
+  b2CollidePolygons(&manifold, &shape_a, identity, &shape_b, identity);
+  c.box2d_points = manifold.pointCount;
+  if (manifold.pointCount > 0) {
+    b2WorldManifold world;
+    world.Initialize(&manifold, identity, 0.0f, identity, 0.0f);
+    c.box2d_face_a = manifold.type == b2Manifold::e_faceA;
+    c.box2d_normal = Vec2(world.normal.x, world.normal.y);
+    double deepest = 0;
+    for (int k = 0; k < manifold.pointCount; ++k) {
+      c.box2d_point[k] = Vec2(world.points[k].x, world.points[k].y);
+      c.box2d_separation[k] = world.separations[k];
+      deepest = std::min(deepest, static_cast<double>(world.separations[k]));
+    }
+    c.box2d_depth = -deepest;
+    // Slab of the reference face: its outward normal and a point on it; the incident polygon's
+    // deepest vertex below it (Box2D's SAT separation on that axis, recomputed in double).
+    const Vec2 outward = c.box2d_face_a ? c.box2d_normal : Vec2(-c.box2d_normal);
+    const Vec2 face_point(manifold.localPoint.x, manifold.localPoint.y);
+    const Polygon& incident = c.box2d_face_a ? b : a;
+    double lowest = 0;
+    for (const Vec2& v : incident) lowest = std::min(lowest, outward.dot(v - face_point));
+    c.slab_depth = -lowest;
+  } else {
+    b2DistanceInput input;
+    input.proxyA.Set(&shape_a, 0);
+    input.proxyB.Set(&shape_b, 0);
+    input.transformA = identity;
+    input.transformB = identity;
+    input.useRadii = false;
+    b2SimplexCache cache;
+    cache.count = 0;
+    b2DistanceOutput output;
+    b2Distance(&output, &cache, &input);
+    c.box2d_depth = -static_cast<double>(output.distance);
+    c.box2d_missed = output.distance <= 0;  // GJK finds them intersecting, the manifold is empty
+  }
+
+  // Overlap yes/no.
+  const bool box2d_overlap = c.box2d_points > 0 && c.box2d_depth > 0;
+  const double exact_area = convex_overlap_area(a.data(), na, b.data(), nb);
+  c.borderline = (!c.box2d_missed && std::abs(c.box2d_depth) <= kBorderlineDepth) ||
+                 (exact_area > 0 && exact_area <= kBorderlineAreaFraction * min_area);
+  c.agree = c.ours_overlap == box2d_overlap;
+  if (c.borderline || !c.ours_overlap || !box2d_overlap) return c;
+
+  c.angle = angle_between(c.contact.normal, c.box2d_normal);
+  c.line_angle = std::min(c.angle, M_PI - c.angle);
+  const double size = std::min(pa.equal_area_diameter, pb.equal_area_diameter);
+  c.small = c.crossings == 2 && c.box2d_depth <= kSmallDepthFraction * size && c.chord_length > 0;
+  if (!c.small) return c;
+  c.thin = c.slab_depth <= kThinRatio * c.chord_length;
+
+  // No bound where the slab is as deep as the contact line is long (a sharp vertex poking in).
+  const double slab_ratio = (c.slab_depth + kFloatLength) / c.chord_length;
+  c.angle_bound = slab_ratio < 1 ? std::asin(slab_ratio) + kAngleSlack : M_PI;
+
+  // Box2D's contact along its face: tangent coordinates of its points and of our force point.
+  const Vec2 tangent = perp(c.box2d_normal);
+  const Vec2 ours = c.contact.point;
+  double low = tangent.dot(c.box2d_point[0]), high = low;
+  if (c.box2d_points == 2) {
+    low = std::min(low, tangent.dot(c.box2d_point[1]));
+    high = std::max(high, tangent.dot(c.box2d_point[1]));
+  }
+  c.segment_length = high - low;
+  c.face_contact = c.thin && c.box2d_points == 2 && c.segment_length >= 0.5 * c.chord_length;
+
+  // Depth. Box2D's incident points have depths d1, d2 and span s along the face; our contact line
+  // spans |P1P2| = s + e1 + e2, the ends e1, e2 being where the incident polygon's side edges rise
+  // to the face (triangles of depth d1, d2). Taking e1 = e2, the overlap's area is
+  // (d1 + d2)/2 * (|P1P2| + s)/2, so the mean depth over our line is
+  // (d1 + d2)/2 * (1 + s/|P1P2|)/2: the mean depth of a trapezoid (s = |P1P2|), half the depth of
+  // a triangle (one point, s = 0). Exact for those two; e1 != e2 errs by (e1-e2)(d1-d2)/4.
+  const double d1 = -c.box2d_separation[0], d2 = c.box2d_points == 2 ? -c.box2d_separation[1] : d1;
+  c.depth_expected = 0.5 * (d1 + d2) * 0.5 * (1 + std::min(1.0, c.segment_length / c.chord_length));
+  c.depth_ratio = c.ours_depth / c.box2d_depth;
+  c.depth_error = c.depth_expected > 0 ? c.ours_depth / c.depth_expected - 1 : INFINITY;
+
+  // Force point.
+  if (c.face_contact) {
+    const double along = tangent.dot(ours);
+    c.point_parameter = (along - low) / c.segment_length;
+    c.point_overshoot = std::max({0.0, low - along, along - high});
+    c.point_offset = std::abs(c.box2d_normal.dot(ours - 0.5 * (c.box2d_point[0] + c.box2d_point[1])));
+    c.point_inside = c.point_overshoot <= kPointOvershootSlab * c.slab_depth + kPointSegmentSlack * c.segment_length &&
+                     c.point_offset <= c.slab_depth + kFloatLength;
+  } else {
+    c.point_tangent_offset = std::abs(tangent.dot(ours) - 0.5 * (low + high)) / c.chord_length;
+  }
+  // Box2D's points (half-way between an incident point and the face) lie in the overlap, up to
+  // the reference polygon's corners cutting the slab: within the slab depth of our overlap.
+  Vec2 polygon[2 * kMaxPolygonVertices + 2];
+  const int count = convex_intersection(a.data(), na, b.data(), nb, polygon);
+  for (int k = 0; k < c.box2d_points; ++k)
+    c.box2d_point_distance = std::max(c.box2d_point_distance, distance_to_convex(polygon, count, c.box2d_point[k]));
+  return c;
+}
+
+// ---------------------------------------------------------------- random pairs
+
+Polygon translated(const Polygon& p, const Vec2& t) {
+  Polygon out(p);
+  for (Vec2& v : out) v += t;
+  return out;
+}
+
+// A random convex polygon of 3..8 vertices, about `diameter` across, centroid at the origin:
+// sorted angles on a circle, then stretched and turned (affine maps keep it convex).
+Polygon random_convex(Random& random, double diameter) {
+  for (;;) {
+    const int n = 3 + static_cast<int>(random.uniform() * 6);
+    std::vector<double> angles(n);
+    for (double& t : angles) t = 2 * M_PI * random.uniform();
+    std::sort(angles.begin(), angles.end());
+    const double aspect = 0.35 + 0.65 * random.uniform();
+    const double turn = 2 * M_PI * random.uniform();
+    const double c = std::cos(turn), s = std::sin(turn);
+    Polygon p;
+    for (double t : angles) p.push_back(rotate(Vec2(0.5 * diameter * std::cos(t), 0.5 * diameter * aspect * std::sin(t)), c, s));
+    bool ok = polygon_signed_area(p.data(), n) > 0.05 * diameter * diameter;
+    for (int k = 0; k < n && ok; ++k) {
+      const Vec2 e0 = p[k] - p[(k + n - 1) % n], e1 = p[(k + 1) % n] - p[k];
+      ok = e1.norm() > 0.02 * diameter && cross(e0, e1) > 1e-3 * e0.norm() * e1.norm();
+    }
+    if (!ok) continue;
+    return translated(p, -polygon_properties(p, 1, 1).centroid);
+  }
+}
+
+// Largest t for which b + t u still overlaps a (both convex, overlapping at t = 0): the
+// intersection of the separating-axis intervals over every edge normal.
+double touching_translation(const Polygon& a, const Polygon& b, const Vec2& u) {
+  double t_max = INFINITY;
+  auto axes_of = [&](const Polygon& p) {
+    const int n = static_cast<int>(p.size());
+    for (int k = 0; k < n; ++k) {
+      const Vec2 axis = perp(p[(k + 1) % n] - p[k]);
+      double a_min = INFINITY, a_max = -INFINITY, b_min = INFINITY, b_max = -INFINITY;
+      for (const Vec2& v : a) a_min = std::min(a_min, axis.dot(v)), a_max = std::max(a_max, axis.dot(v));
+      for (const Vec2& v : b) b_min = std::min(b_min, axis.dot(v)), b_max = std::max(b_max, axis.dot(v));
+      const double rate = axis.dot(u);
+      if (rate > 0) t_max = std::min(t_max, (a_max - b_min) / rate);
+      if (rate < 0) t_max = std::min(t_max, (a_min - b_max) / rate);
+    }
+  };
+  axes_of(a);
+  axes_of(b);
+  return t_max;
+}
+
+// Depth of the placement along u (positive: overlapping), drawn from a mixture that covers
+// separated, touching, small and large overlaps.
+double random_placement_depth(Random& random, double t_touch) {
+  const double r = random.uniform();
+  if (r < 0.15) return -0.1 * random.uniform();                                    // separated
+  if (r < 0.25) return (random.uniform() < 0.5 ? -1 : 1) * std::pow(10.0, -7 + 4 * random.uniform());  // near touching
+  if (r < 0.75) return 0.03 * random.uniform();                                    // small
+  return t_touch * random.uniform();                                                // large, up to concentric
+}
+
+// ---------------------------------------------------------------- statistics and bounds
+
+Distribution distribution(std::vector<double> values) {
+  Distribution d;
+  d.count = static_cast<int>(values.size());
+  if (values.empty()) return d;
+  std::sort(values.begin(), values.end());
+  auto rank = [&](double q) {  // nearest rank
+    const size_t k = static_cast<size_t>(std::ceil(q * static_cast<double>(values.size())));
+    return values[std::min(values.size(), std::max<size_t>(k, 1)) - 1];
+  };
+  d.median = rank(0.5);
+  d.p95 = rank(0.95);
+  d.max = values.back();
+  return d;
+}
+
+struct Accumulator {
+  StaticCheckReport report;
+  std::vector<double> angle_all, angle_one, angle_two, angle_lattice, angle_to_bound, ratio_one, ratio_two, depth_thin,
+      depth_lattice, overshoot, tangent_offset;
+  // Worst cases, (score, pair), per kind.
+  std::vector<std::pair<double, PairComparison>> disagreements, worst_angle, worst_depth, worst_point;
+
+  static void keep(std::vector<std::pair<double, PairComparison>>* list, double score, const PairComparison& c) {
+    constexpr size_t kKept = 3;
+    if (list->size() == kKept && score <= list->back().first) return;
+    list->emplace_back(score, c);
+    std::sort(list->begin(), list->end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    if (list->size() > kKept) list->pop_back();
+  }
+
+  void add(const PairComparison& c) {
+    StaticCheckReport& r = report;
+    ++r.compared;
+    if (c.borderline) {
+      ++r.borderline;
+      return;
+    }
+    if (!c.agree) {
+      ++r.disagree;
+      if (c.box2d_missed && c.ours_overlap) ++r.box2d_missed;
+      keep(&disagreements, std::abs(c.box2d_depth) + c.ours_depth, c);
+      return;
+    }
+    if (!c.ours_overlap) {
+      ++r.both_clear;
+      return;
+    }
+    ++r.both_overlap;
+    if (!c.small) {
+      ++r.large;
+      if (c.angle > M_PI / 2) ++r.opposite_normals_large;
+      return;
+    }
+    ++r.small;
+    angle_all.push_back(c.angle);
+    if (c.box2d_points == 1) {
+      ++r.small_one_point;
+      angle_one.push_back(c.angle);
+      ratio_one.push_back(c.depth_ratio);
+    } else {
+      ++r.small_two_points;
+      angle_two.push_back(c.angle);
+      ratio_two.push_back(c.depth_ratio);
+    }
+    if (c.angle_bound < M_PI) {
+      angle_to_bound.push_back(c.line_angle / c.angle_bound);
+      if (c.line_angle > c.angle_bound) ++r.angle_over_bound;
+    }
+    keep(&worst_angle, c.line_angle / c.angle_bound, c);
+    if (c.shared_side) {
+      ++r.lattice_neighbours;
+      angle_lattice.push_back(c.angle);
+      if (c.thin) {
+        depth_lattice.push_back(std::abs(c.depth_error));
+        if (!(std::abs(c.depth_error) <= kDepthErrorLattice * c.slab_depth / c.chord_length)) ++r.depth_lattice_over_bound;
+      }
+    }
+    if (!c.thin) return;
+    ++r.thin;
+    if (c.angle >= M_PI / 2) ++r.opposite_normals_thin;
+    depth_thin.push_back(std::abs(c.depth_error));
+    keep(&worst_depth, std::abs(c.depth_error), c);
+    if (c.face_contact) {
+      ++r.face_contacts;
+      (c.point_inside ? r.point_inside : r.point_outside) += 1;
+      overshoot.push_back(c.point_overshoot / c.slab_depth);
+      keep(&worst_point, std::max(c.point_overshoot / c.slab_depth, c.point_offset / (c.slab_depth + kFloatLength) - 1), c);
+    } else {
+      tangent_offset.push_back(c.point_tangent_offset);
+    }
+    if (c.box2d_point_distance > c.slab_depth + kFloatLength) ++r.box2d_point_off_overlap;
+  }
+
+  void violation(const char* format, double a, double b = 0) {
+    char line[256];
+    std::snprintf(line, sizeof line, format, a, b);
+    report.violations.push_back(line);
+  }
+
+  StaticCheckReport finish() {
+    StaticCheckReport& r = report;
+    const int decided = r.compared - r.borderline;
+    r.agreement = decided > 0 ? static_cast<double>(decided - r.disagree) / decided : 1.0;
+    r.angle_all = distribution(angle_all);
+    r.angle_one_point = distribution(angle_one);
+    r.angle_two_points = distribution(angle_two);
+    r.angle_lattice = distribution(angle_lattice);
+    r.angle_to_bound = distribution(angle_to_bound);
+    r.depth_ratio_one_point = distribution(ratio_one);
+    r.depth_ratio_two_points = distribution(ratio_two);
+    r.depth_error_thin = distribution(depth_thin);
+    r.depth_error_lattice = distribution(depth_lattice);
+    r.point_overshoot = distribution(overshoot);
+    r.point_tangent_offset = distribution(tangent_offset);
+    for (auto* list : {&disagreements, &worst_angle, &worst_depth, &worst_point})
+      for (auto& entry : *list) r.worst.push_back(entry.second);
+
+    if (r.disagree > r.box2d_missed)
+      violation("%.0f pairs outside the borderline band disagree on overlap", r.disagree - r.box2d_missed);
+    if (r.box2d_missed > kBox2dMissedFraction * decided)
+      violation("Box2D's manifold misses %.0f overlaps, over %.1e of the pairs", r.box2d_missed, kBox2dMissedFraction);
+    if (r.angle_over_bound > 0)
+      violation("%.0f small overlaps have normals further apart than asin(d/|P1P2|) + %.0e rad", r.angle_over_bound,
+                kAngleSlack);
+    if (r.opposite_normals_thin > 0)
+      violation("%.0f thin overlaps have normals pointing apart (over 90 deg)", r.opposite_normals_thin);
+    if (r.depth_lattice_over_bound > 0)
+      violation("%.0f lattice neighbours have a depth error over %.0f d/|P1P2|", r.depth_lattice_over_bound, kDepthErrorLattice);
+    if (!(r.depth_error_thin.median <= kDepthErrorMedian) || !(r.depth_error_thin.p95 <= kDepthError95))
+      violation("thin overlaps: depth error median %.3g, 95th percentile %.3g (bounds 0.01, 0.1)",
+                r.depth_error_thin.median, r.depth_error_thin.p95);
+    if (r.point_outside > 0) violation("%.0f thin face contacts have the force point off Box2D's segment", r.point_outside);
+    if (r.box2d_point_off_overlap > 0)
+      violation("%.0f thin overlaps have a Box2D point off our overlap polygon", r.box2d_point_off_overlap);
+    if (r.small == 0 || r.thin == 0 || r.face_contacts == 0) violation("too few small overlaps were compared (%.0f)", r.small);
+    return r;
+  }
+};
+
+}  // namespace
+
+StaticCheckReport run_static_check(const StaticCheckOptions& options) {
+  Accumulator accumulator;
+  StaticCheckReport& r = accumulator.report;
+
+  // Random convex pairs, ~1 unit across.
+  Random random(options.seed);
+  for (int pair = 0; pair < options.random_pairs; ++pair) {
+    const Polygon a = random_convex(random, 0.6 + 0.8 * random.uniform());
+    const Polygon b0 = random_convex(random, 0.6 + 0.8 * random.uniform());
+    const double direction = 2 * M_PI * random.uniform();
+    const Vec2 u(std::cos(direction), std::sin(direction));
+    const double t_touch = touching_translation(a, b0, u);
+    const Polygon fa = to_float_values(a);
+    const Polygon fb = to_float_values(translated(b0, (t_touch - random_placement_depth(random, t_touch)) * u));
+    b2PolygonShape sa, sb;
+    ++r.random_pairs;
+    if (!make_box2d_polygon(fa, &sa) || !make_box2d_polygon(fb, &sb)) {
+      ++r.skipped_pairs;
+      continue;
+    }
+    PairComparison c = compare_pair(fa, fb, sa, sb, options.hook);
+    c.source = PairComparison::Source::kRandom;
+    c.index = pair;
+    accumulator.add(c);
+  }
+
+  // Every touching or overlapping pair of a disc lattice whose centroids are pulled towards the
+  // centre by `compression` (shapes unchanged), in units of the cell.
+  if (options.lattice_diameter > 0) {
+    LatticeDef lattice;
+    lattice.seed = options.seed;
+    lattice.diameter = options.lattice_diameter;
+    const Model model = build_model(build_lattice(lattice), 5.0, 5e9, kY, lattice.cell);
+    const int n = model.polygon_count;
+    const double unit = lattice.cell;  // cm per Box2D unit
+    r.lattice_polygons = n;
+    std::vector<Vec2> centre(n);
+    std::vector<Polygon> local(n);
+    std::vector<uint8_t> usable(n, 1);
+    for (int k = 0; k < n; ++k) {
+      centre[k] = (1 - options.compression) * model.initial_position[k] / unit;
+      for (int v = model.vertex_begin[k]; v < model.vertex_begin[k + 1]; ++v) local[k].push_back(model.local_vertices[v] / unit);
+      b2PolygonShape probe;
+      if (model.vertex_count(k) > b2_maxPolygonVertices) {
+        usable[k] = 0;
+        ++r.skipped_polygons_over_8;
+      } else if (!make_box2d_polygon(to_float_values(local[k]), &probe)) {
+        usable[k] = 0;
+        ++r.skipped_polygons_welded;
+      }
+    }
+    std::vector<std::pair<int, int>> sides;  // neighbours: the pairs joined by a beam
+    for (int b = 0; b < model.beam_count; ++b) sides.emplace_back(model.beam_i[b], model.beam_j[b]);
+    std::sort(sides.begin(), sides.end());
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) {
+        const double reach = (model.bounding_radius[i] + model.bounding_radius[j]) / unit;
+        if ((centre[j] - centre[i]).squaredNorm() > reach * reach) continue;
+        ++r.lattice_candidate_pairs;
+        if (!usable[i] || !usable[j]) {
+          ++r.skipped_pairs;
+          continue;
+        }
+        const Vec2 origin = 0.5 * (centre[i] + centre[j]);  // pair frame: small coordinates for floats
+        const Polygon fa = to_float_values(translated(local[i], centre[i] - origin));
+        const Polygon fb = to_float_values(translated(local[j], centre[j] - origin));
+        b2PolygonShape sa, sb;
+        if (!make_box2d_polygon(fa, &sa) || !make_box2d_polygon(fb, &sb)) {
+          ++r.skipped_pairs;
+          continue;
+        }
+        PairComparison c = compare_pair(fa, fb, sa, sb, options.hook);
+        c.source = PairComparison::Source::kLattice;
+        c.shared_side = std::binary_search(sides.begin(), sides.end(), std::make_pair(i, j));
+        c.index = i * n + j;
+        accumulator.add(c);
+      }
+  }
+  return accumulator.finish();
+}
+
+// ---------------------------------------------------------------- dynamic check
+
+namespace {
+
+constexpr double kDensity = 5.0;             // g/cm^3, the paper's rho (unit thickness)
+constexpr double kOursStep = 1e-7;           // s; omega*dt of the contact spring ~ 5e-3
+constexpr double kBox2dStep = 1e-5;          // s; 100 cm/s moves 1e-3 cm per step
+constexpr int kBox2dVelocityIterations = 100;
+constexpr int kBox2dPositionIterations = 50;
+// Post-collision velocity directions agree within 0.5 degree at 10 cm/s, a tolerance that grows
+// as (speed / 10 cm/s)^(2/3). Box2D's impulse is instantaneous; our overlap force acts for a time
+// tau while the polygons turn, so the face (and normal) turns and the lever arms change by
+// ~ omega tau. A corner makes an overlap of area ~ depth^2, a force ~ depth^2: tau ~ v^(-1/3),
+// spin ~ v, so omega tau ~ v^(2/3) (measured: 0.27, 1.25, 5.9 deg at 10, 100, 1000 cm/s, the
+// moving polygon in the corner case; face contacts stay under 0.2 deg). The engines converge as
+// the collision becomes impulsive. Box2D's float state adds ~1e-7.
+constexpr double kDirectionTolerance = 0.5 * M_PI / 180;  // rad, at kReferenceSpeed
+constexpr double kReferenceSpeed = 10.0;                   // cm/s
+constexpr double kSpeeds[] = {10.0, 100.0};                // cm/s, the collisions are run at each
+
+struct CollisionSetup {
+  std::string name;
+  Polygon polygon[2];  // cm, world frame, CCW; polygon 0 at rest, polygon 1 moving
+  Vec2 velocity;       // cm/s of polygon 1
+  double spin = 0;     // rad/s of polygon 1
+  Vec2 normal;         // unit, from 0 towards 1 at the contact (for the restitution)
+  double speed = 0;    // cm/s, |velocity|
+};
+
+Polygon rectangle(double x0, double y0, double x1, double y1) {
+  return {Vec2(x0, y0), Vec2(x1, y0), Vec2(x1, y1), Vec2(x0, y1)};
+}
+
+double kinetic_energy(const Vec2* v, const double* w, const double* mass, const double* inertia) {
+  double e = 0;
+  for (int k = 0; k < 2; ++k) e += 0.5 * mass[k] * v[k].squaredNorm() + 0.5 * inertia[k] * w[k] * w[k];
+  return e;
+}
+
+// Ours: two unbonded polygons, beams off, contacts on, integrated until 100 steps after the
+// contact ends.
+void collide_ours(const CollisionSetup& setup, CollisionComparison* out) {
+  Tessellation t;
+  t.cells = {setup.polygon[0], setup.polygon[1]};
+  t.cell_x = {0, 1};
+  t.cell_y = {0, 0};
+  t.on_boundary = {1, 1};
+  PhysicsDef def;
+  def.dt = kOursStep;
+  def.beams_enabled = false;
+  def.breaking_enabled = false;
+  def.contacts_enabled = true;
+  World world(build_model(t, kDensity, 5e9, kY, 1.0), def);
+  world.set_velocity(1, setup.velocity, setup.spin);
+  world.initialize();
+  const double e0 = world.energies().kinetic();
+  bool touched = false;
+  int clear_steps = 0, contact_steps = 0;
+  for (int s = 0; s < 2000000 && clear_steps < 100; ++s) {
+    world.step();
+    if (world.contact_count() > 0) {
+      touched = true;
+      clear_steps = 0;
+      ++contact_steps;
+    } else if (touched) {
+      ++clear_steps;
+    }
+  }
+  out->ours_separated = touched && clear_steps >= 100;
+  out->contact_time = contact_steps * kOursStep;
+  for (int k = 0; k < 2; ++k) {
+    out->ours_velocity[k] = world.velocity(k);
+    out->ours_spin[k] = world.angular_velocity(k);
+  }
+  out->ours_energy_ratio = world.energies().kinetic() / e0;
+  // Normal relative velocity of the centres after / before (the restitution where nothing spins).
+  const Vec2 before = setup.velocity, after = out->ours_velocity[1] - out->ours_velocity[0];
+  out->restitution = -after.dot(setup.normal) / before.dot(setup.normal);
+}
+
+// Box2D: the same polygons (1 unit = 1 cm, density per unit area = rho t), friction 0, the
+// given restitution for every approach speed, no sleeping.
+void collide_box2d(const CollisionSetup& setup, double restitution, CollisionComparison* out) {
+  b2World world(b2Vec2(0.0f, 0.0f));
+  world.SetAllowSleeping(false);
+  b2Body* body[2];
+  double mass[2], inertia[2];
+  for (int k = 0; k < 2; ++k) {
+    const PolygonProperties p = polygon_properties(setup.polygon[k], kDensity, kThickness);
+    b2BodyDef body_def;
+    body_def.type = b2_dynamicBody;
+    body_def.position.Set(static_cast<float>(p.centroid.x()), static_cast<float>(p.centroid.y()));
+    body[k] = world.CreateBody(&body_def);
+    b2Vec2 vertices[b2_maxPolygonVertices];
+    const int n = static_cast<int>(setup.polygon[k].size());
+    for (int v = 0; v < n; ++v) {
+      const Vec2 local = setup.polygon[k][v] - p.centroid;
+      vertices[v].Set(static_cast<float>(local.x()), static_cast<float>(local.y()));
+    }
+    b2PolygonShape shape;
+    shape.Set(vertices, n);
+    shape.m_radius = 0.0f;
+    b2FixtureDef fixture;
+    fixture.shape = &shape;
+    fixture.density = static_cast<float>(kDensity * kThickness);
+    fixture.friction = 0.0f;
+    fixture.restitution = static_cast<float>(restitution);
+    fixture.restitutionThreshold = 0.0f;
+    body[k]->CreateFixture(&fixture);
+    b2MassData data;
+    body[k]->GetMassData(&data);
+    mass[k] = data.mass;
+    inertia[k] = data.I - data.mass * b2Dot(data.center, data.center);  // about the centre of mass
+  }
+  body[1]->SetLinearVelocity(b2Vec2(static_cast<float>(setup.velocity.x()), static_cast<float>(setup.velocity.y())));
+  body[1]->SetAngularVelocity(static_cast<float>(setup.spin));
+  Vec2 v[2] = {Vec2::Zero(), setup.velocity};
+  double w[2] = {0, setup.spin};
+  const double e0 = kinetic_energy(v, w, mass, inertia);
+  bool touched = false;
+  int clear_steps = 0;
+  for (int s = 0; s < 100000 && clear_steps < 100; ++s) {
+    world.Step(static_cast<float>(kBox2dStep), kBox2dVelocityIterations, kBox2dPositionIterations);
+    bool touching = false;
+    for (b2Contact* c = world.GetContactList(); c; c = c->GetNext()) touching = touching || c->IsTouching();
+    if (touching) {
+      touched = true;
+      clear_steps = 0;
+    } else if (touched) {
+      ++clear_steps;
+    }
+  }
+  out->box2d_separated = touched && clear_steps >= 100;
+  for (int k = 0; k < 2; ++k) {
+    const b2Vec2 lv = body[k]->GetLinearVelocity();
+    v[k] = Vec2(lv.x, lv.y);
+    w[k] = body[k]->GetAngularVelocity();
+    out->box2d_velocity[k] = v[k];
+    out->box2d_spin[k] = w[k];
+  }
+  out->box2d_energy_ratio = kinetic_energy(v, w, mass, inertia) / e0;
+}
+
+// The moving polygon 1 arrives at `speed` (cm/s), 1e-3 cm from polygon 0 at rest.
+std::vector<CollisionSetup> collision_setups(double speed) {
+  std::vector<CollisionSetup> setups;
+  const double gap = 1e-3;  // cm
+  const Polygon square = rectangle(-1, -0.5, 0, 0.5), block = rectangle(gap, -0.3, 1 + gap, 0.3);
+  // Head-on: a 1 x 0.6 cm block hits the face of a 1 cm square, centre on centre, along x.
+  setups.push_back({"head-on", {square, block}, speed * Vec2(-1, 0), 0, Vec2(1, 0), speed});
+  // Oblique, face on face: the same block arrives at 45 degrees and slides along the face.
+  setups.push_back({"oblique face", {square, block}, speed * Vec2(-1, -1).normalized(), 0, Vec2(1, 0), speed});
+  // Oblique, corner into face: a 0.8 cm square turned by 30 degrees, its corner 0.2 cm above the
+  // square's centre line, arrives at 30 degrees below the horizontal and spins both polygons.
+  const double angle = 30 * M_PI / 180, c = std::cos(angle), s = std::sin(angle);
+  Polygon turned = rectangle(-0.4, -0.4, 0.4, 0.4);
+  for (Vec2& v : turned) v = rotate(v, c, s);
+  Vec2 corner = turned[0];
+  for (const Vec2& v : turned)
+    if (v.x() < corner.x()) corner = v;
+  turned = translated(turned, Vec2(gap, 0.2) - corner);
+  setups.push_back({"oblique corner", {square, turned}, speed * Vec2(-c, -s), 0, Vec2(1, 0), speed});
+  return setups;
+}
+
+}  // namespace
+
+DynamicCheckReport run_dynamic_check() {
+  DynamicCheckReport report;
+  char line[256];
+  for (double speed : kSpeeds) {
+    const std::vector<CollisionSetup> setups = collision_setups(speed);
+    // Our coefficient of restitution, from the head-on case; Box2D's is set to it.
+    CollisionComparison head_on;
+    collide_ours(setups[0], &head_on);
+    const double restitution = head_on.restitution;
+    const double tolerance = kDirectionTolerance * std::pow(speed / kReferenceSpeed, 2.0 / 3.0);
+    for (const CollisionSetup& setup : setups) {
+      CollisionComparison c;
+      c.name = setup.name;
+      c.speed = speed;
+      c.angle_tolerance = tolerance;
+      collide_ours(setup, &c);
+      c.restitution = restitution;
+      collide_box2d(setup, restitution, &c);
+      for (int k = 0; k < 2; ++k) {
+        c.direction_angle[k] = angle_between(c.ours_velocity[k], c.box2d_velocity[k]);
+        if (!(c.direction_angle[k] <= tolerance)) {
+          std::snprintf(line, sizeof line, "%s at %.0f cm/s: polygon %d's velocity directions differ by %.3f deg (bound %.2f)",
+                        c.name.c_str(), speed, k, c.direction_angle[k] * 180 / M_PI, tolerance * 180 / M_PI);
+          report.violations.push_back(line);
+        }
+      }
+      if (!c.ours_separated || !c.box2d_separated) {
+        std::snprintf(line, sizeof line, "%s at %.0f cm/s: the polygons did not separate", c.name.c_str(), speed);
+        report.violations.push_back(line);
+      }
+      report.collisions.push_back(c);
+    }
+  }
+  return report;
+}
+
+// ---------------------------------------------------------------- printing and the command
+
+namespace {
+
+void print_polygon(std::FILE* out, const char* name, const Polygon& p) {
+  std::fprintf(out, "      %s:", name);
+  for (const Vec2& v : p) std::fprintf(out, " (%.9g, %.9g)", v.x(), v.y());
+  std::fprintf(out, "\n");
+}
+
+void print_pair(std::FILE* out, const PairComparison& c) {
+  std::fprintf(out, "    %s pair %d: ours %s (%d crossings, A/|P1P2| %.3e, |P1P2| %.3e); Box2D %d points (depth %.3e, "
+               "slab %.3e, reference face on %s)\n", c.source == PairComparison::Source::kRandom ? "random" : "lattice",
+               c.index, c.ours_overlap ? "overlap" : "clear", c.crossings, c.ours_depth, c.chord_length, c.box2d_points,
+               c.box2d_depth, c.slab_depth, c.box2d_face_a ? "a" : "b");
+  if (c.small)
+    std::fprintf(out, "      angle %.3e rad (bound %.3e), depth error %+.3f (expected %.3e), segment %.3e, force point "
+                 "overshoot %.3e offset %.3e, Box2D point off overlap %.2e\n", c.angle, c.angle_bound, c.depth_error,
+                 c.depth_expected, c.segment_length, c.point_overshoot, c.point_offset, c.box2d_point_distance);
+  std::fprintf(out, "      ours: normal (%.6f, %.6f) point (%.6f, %.6f); Box2D: normal (%.6f, %.6f)", c.contact.normal.x(),
+               c.contact.normal.y(), c.contact.point.x(), c.contact.point.y(), c.box2d_normal.x(), c.box2d_normal.y());
+  for (int k = 0; k < c.box2d_points; ++k)
+    std::fprintf(out, " point (%.6f, %.6f) separation %.3e", c.box2d_point[k].x(), c.box2d_point[k].y(),
+                 c.box2d_separation[k]);
+  std::fprintf(out, "\n");
+  print_polygon(out, "a", c.a);
+  print_polygon(out, "b", c.b);
+}
+
+void print_distribution(std::FILE* out, const char* name, const Distribution& d, double scale) {
+  std::fprintf(out, "  %-40s %6d %11.3e %11.3e %11.3e\n", name, d.count, d.median * scale, d.p95 * scale, d.max * scale);
+}
+
+}  // namespace
+
+void print_static_report(std::FILE* out, const StaticCheckReport& r, bool verbose) {
+  const double deg = 180 / M_PI;
+  std::fprintf(out, "static check: b2CollidePolygons vs compute_contact\n");
+  std::fprintf(out, "  random pairs %d; lattice: %d polygons (%d over 8 vertices, %d changed by Box2D's welding), "
+               "%d candidate pairs; skipped pairs %d\n", r.random_pairs, r.lattice_polygons, r.skipped_polygons_over_8,
+               r.skipped_polygons_welded, r.lattice_candidate_pairs, r.skipped_pairs);
+  std::fprintf(out, "  compared %d: both overlap %d, both clear %d, borderline %d, disagree %d (of which Box2D's manifold "
+               "is empty while b2Distance finds overlap: %d)\n", r.compared, r.both_overlap, r.both_clear, r.borderline,
+               r.disagree, r.box2d_missed);
+  std::fprintf(out, "  overlap agreement outside the borderline band: %.6f\n", r.agreement);
+  std::fprintf(out, "  small overlaps %d (Box2D one point %d, two points %d; lattice neighbours %d; thin %d)\n",
+               r.small, r.small_one_point, r.small_two_points, r.lattice_neighbours, r.thin);
+  std::fprintf(out, "  %-40s %6s %11s %11s %11s\n", "", "n", "median", "95th", "max");
+  print_distribution(out, "normal angle, small (deg)", r.angle_all, deg);
+  print_distribution(out, "normal angle, one point (deg)", r.angle_one_point, deg);
+  print_distribution(out, "normal angle, two points (deg)", r.angle_two_points, deg);
+  print_distribution(out, "normal angle, lattice neighbours (deg)", r.angle_lattice, deg);
+  print_distribution(out, "normal line angle / asin(d/|P1P2|)", r.angle_to_bound, 1);
+  print_distribution(out, "A/|P1P2| / Box2D deepest, one point", r.depth_ratio_one_point, 1);
+  print_distribution(out, "A/|P1P2| / Box2D deepest, two points", r.depth_ratio_two_points, 1);
+  print_distribution(out, "|depth error|, thin", r.depth_error_thin, 1);
+  print_distribution(out, "|depth error|, thin lattice neighbours", r.depth_error_lattice, 1);
+  print_distribution(out, "face contacts: point overshoot / d", r.point_overshoot, 1);
+  print_distribution(out, "vertex contacts: point offset / |P1P2|", r.point_tangent_offset, 1);
+  std::fprintf(out, "  force point on Box2D's segment (thin face contacts): %d of %d (%.4f)\n", r.point_inside,
+               r.face_contacts, r.face_contacts ? static_cast<double>(r.point_inside) / r.face_contacts : 1.0);
+  std::fprintf(out, "  large overlaps %d, normals over 90 deg apart %d (not asserted)\n", r.large, r.opposite_normals_large);
+  std::fprintf(out, "  over bounds: angle %d, opposite thin %d, lattice depth %d, force point %d, Box2D point off overlap %d\n",
+               r.angle_over_bound, r.opposite_normals_thin, r.depth_lattice_over_bound, r.point_outside,
+               r.box2d_point_off_overlap);
+  if (verbose && !r.worst.empty()) {
+    std::fprintf(out, "  worst cases (disagreements; then normal angle / bound, depth error, force point):\n");
+    for (const PairComparison& c : r.worst) print_pair(out, c);
+  }
+  for (const std::string& v : r.violations) std::fprintf(out, "  BOUND BROKEN: %s\n", v.c_str());
+}
+
+void print_dynamic_report(std::FILE* out, const DynamicCheckReport& r) {
+  std::fprintf(out, "dynamic check: World (dt %.0e s) vs b2World (dt %.0e s, %d velocity iterations), friction 0, "
+               "Box2D's restitution = ours measured head-on\n", kOursStep, kBox2dStep, kBox2dVelocityIterations);
+  for (const CollisionComparison& c : r.collisions) {
+    std::fprintf(out, "  %s at %.0f cm/s: restitution %.6f, our contact lasts %.2e s, kinetic energy after/before: "
+                 "ours %.6f, Box2D %.6f\n", c.name.c_str(), c.speed, c.restitution, c.contact_time,
+                 c.ours_energy_ratio, c.box2d_energy_ratio);
+    for (int k = 0; k < 2; ++k)
+      std::fprintf(out, "    polygon %d: ours v (%9.4f, %9.4f) w %9.4f   Box2D v (%9.4f, %9.4f) w %9.4f   "
+                   "direction %.4f deg (bound %.2f)\n", k, c.ours_velocity[k].x(), c.ours_velocity[k].y(), c.ours_spin[k],
+                   c.box2d_velocity[k].x(), c.box2d_velocity[k].y(), c.box2d_spin[k], c.direction_angle[k] * 180 / M_PI,
+                   c.angle_tolerance * 180 / M_PI);
+  }
+  for (const std::string& v : r.violations) std::fprintf(out, "  BOUND BROKEN: %s\n", v.c_str());
+}
+
+int check_contacts_command(const CheckContactsArgs& args) {
+  StaticCheckOptions options;
+  options.random_pairs = args.pairs;
+  options.seed = args.seed;
+  options.lattice_diameter = args.lattice_diameter;
+  options.compression = args.compression;
+  const StaticCheckReport report = run_static_check(options);
+  print_static_report(stdout, report, args.verbose);
+  bool passed = report.passed();
+  if (args.dynamic) {
+    const DynamicCheckReport dynamic = run_dynamic_check();
+    print_dynamic_report(stdout, dynamic);
+    passed = passed && dynamic.passed();
+  }
+  std::printf("%s\n", passed ? "check-contacts: all bounds hold" : "check-contacts: FAILED");
+  return passed ? 0 : 1;
 }
 
 }  // namespace fragsim

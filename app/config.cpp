@@ -102,16 +102,21 @@ Key int_key(const char* name, const char* unit, const char* description, Field f
 
 const std::vector<Key>& keys() {
   static const std::vector<Key> table = {
-      {"scene.kind", Type::kString, "", "initial condition: \"explosion\" (disc blown from inside) or \"impact\" (block hit from below)",
+      {"scene.kind", Type::kString, "", "initial condition: \"explosion\" (disc blown from inside), \"impact\" (block hit from below) or \"uniaxial\" (block pulled or pushed, elastic moduli)",
        [](SceneDef& d, const Value& v) {
          const auto& s = std::get<std::string>(v);
          if (s == "explosion") d.kind = SceneKind::kExplosion;
          else if (s == "impact") d.kind = SceneKind::kImpact;
-         else return std::string("must be \"explosion\" or \"impact\"");
+         else if (s == "uniaxial") d.kind = SceneKind::kUniaxial;
+         else return std::string("must be \"explosion\", \"impact\" or \"uniaxial\"");
          return std::string();
        },
-       [](const SceneDef& d) { return Value(std::string(d.kind == SceneKind::kExplosion ? "explosion" : "impact")); }},
-      {"solid.shape", Type::kString, "", "\"disc\" (default for explosion) or \"block\" (default for impact)",
+       [](const SceneDef& d) {
+         return Value(std::string(d.kind == SceneKind::kExplosion ? "explosion"
+                                  : d.kind == SceneKind::kImpact  ? "impact"
+                                                                  : "uniaxial"));
+       }},
+      {"solid.shape", Type::kString, "", "\"disc\" (default for explosion) or \"block\" (default for impact and uniaxial)",
        [](SceneDef& d, const Value& v) {
          const auto& s = std::get<std::string>(v);
          if (s == "disc") d.lattice.shape = SolidShape::kDisc;
@@ -157,6 +162,18 @@ const std::vector<Key>& keys() {
       number_key("damping.beam_ratio", "", "beam stretch damping as a fraction of critical", [](SceneDef& d) -> double& { return d.physics.beam_damping_ratio; }, non_negative),
       number_key("explosion.energy", "erg", "explosion energy E0 given to the explosive's neighbours", [](SceneDef& d) -> double& { return d.explosion_energy; }),
       number_key("impact.speed", "cm/s", "speed of the projectile polygon (4e4 cm/s = 400 m/s)", [](SceneDef& d) -> double& { return d.impact_speed; }),
+      {"uniaxial.mode", Type::kString, "", "\"elongation\" (layers pulled apart) or \"compression\" (pushed together)",
+       [](SceneDef& d, const Value& v) {
+         const auto& s = std::get<std::string>(v);
+         if (s == "elongation") d.uniaxial_compression = false;
+         else if (s == "compression") d.uniaxial_compression = true;
+         else return std::string("must be \"elongation\" or \"compression\"");
+         return std::string();
+       },
+       [](const SceneDef& d) { return Value(std::string(d.uniaxial_compression ? "compression" : "elongation")); }},
+      number_key("uniaxial.speed", "cm/s", "final speed of each driven boundary layer", [](SceneDef& d) -> double& { return d.uniaxial_speed; }),
+      number_key("uniaxial.ramp_time", "s", "time over which the layers accelerate from rest", [](SceneDef& d) -> double& { return d.uniaxial_ramp_time; }, non_negative),
+      number_key("uniaxial.layer", "cm", "thickness of each driven boundary layer (top and bottom)", [](SceneDef& d) -> double& { return d.uniaxial_layer; }),
       number_key("run.dt", "s", "time step", [](SceneDef& d) -> double& { return d.physics.dt; }),
       number_key("run.t_max", "s", "safety stop: the run ends at this time at the latest", [](SceneDef& d) -> double& { return d.t_max; }),
       int_key("run.quiet_steps", "steps", "stop rule: end after this many successive steps without a break (breaking on)", [](SceneDef& d) -> int& { return d.quiet_steps; }, 1),
@@ -176,6 +193,10 @@ SceneDef defaults_for(SceneKind kind) {
   d.kind = kind;
   if (kind == SceneKind::kImpact) {
     d.name = "impact";
+    d.lattice.shape = SolidShape::kBlock;
+  }
+  if (kind == SceneKind::kUniaxial) {
+    d.name = "uniaxial";
     d.lattice.shape = SolidShape::kBlock;
   }
   return d;
@@ -229,6 +250,11 @@ void validate(const SceneDef& d, const std::string& source) {
                         " polygons; the limit is 5e7");
   if (d.t_max < d.physics.dt)
     fail("run.t_max = " + format_number(d.t_max) + " s is shorter than run.dt = " + format_number(d.physics.dt) + " s");
+  if (d.kind == SceneKind::kUniaxial && d.lattice.shape != SolidShape::kBlock)
+    fail("scene.kind = \"uniaxial\" needs solid.shape = \"block\"");
+  if (d.kind == SceneKind::kUniaxial && 2 * d.uniaxial_layer >= d.lattice.height)
+    fail("uniaxial.layer = " + format_number(d.uniaxial_layer) + " cm leaves nothing between the driven layers (solid.height = " +
+         format_number(d.lattice.height) + " cm)");
   if (!d.physics.beams_enabled && !d.physics.contacts_enabled)
     fail("beams.enabled and contacts.enabled are both false: the polygons would not interact");
 }

@@ -1,4 +1,4 @@
-// fragsim: the command-line tool. Subcommands: run, sweep, reproduce, render, figures, check-contacts, keys.
+// fragsim: the command-line tool. Subcommands: run, sweep, reproduce, elastic, render, figures, check-contacts, keys.
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -11,6 +11,7 @@
 
 #include "app/check_contacts.h"
 #include "app/config.h"
+#include "app/elastic.h"
 #include "app/output.h"
 #include "app/render_command.h"
 #include "app/run.h"
@@ -96,6 +97,12 @@ int main(int argc, char** argv) {
   reproduce->add_option("--seeds", reproduce_options.seeds, "seeds per point (default: the sweep files', 8)");
   reproduce->add_option("--threads", reproduce_options.threads, "parallel runs (default: all cores)");
 
+  fragsim::ElasticArgs elastic_args;
+  CLI::App* elastic = app.add_subcommand("elastic", "elastic moduli K and nu against E by uniaxial loading (paper Figs. 3-5)");
+  elastic->add_option("--out", elastic_args.out_dir, "output folder (default: out/elastic)");
+  elastic->add_option("--set", elastic_args.sets, "override a key in every run: section.key=value (repeatable)");
+  elastic->add_flag("--quiet", elastic_args.quiet, "no per-run lines");
+
   fragsim::RenderArgs render_args;
   CLI::App* render = app.add_subcommand("render", "run a scene and write a numbered PNG frame sequence (offscreen)");
   render->add_option("config", render_args.config, "scene config file or scene name")->required();
@@ -138,6 +145,7 @@ int main(int argc, char** argv) {
       reproduce_options.progress = !sweep_quiet;
       return fragsim::run_reproduction(reproduce_options) ? 1 : 0;
     }
+    if (app.got_subcommand("elastic")) return fragsim::elastic_command(elastic_args);
     if (app.got_subcommand("render")) return fragsim::render_command(render_args);
     if (app.got_subcommand("figures")) return fragsim::figures_command(figures_args);
     if (app.got_subcommand("check-contacts")) return fragsim::check_contacts_command(check_args);

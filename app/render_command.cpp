@@ -23,6 +23,7 @@
 
 #include "app/config.h"
 #include "app/output.h"
+#include "app/plots.h"
 #include "render/offscreen_renderer.h"
 #include "render/png_encoder.h"
 #include "sim/snapshot.h"
@@ -197,8 +198,7 @@ SequenceResult render_sequence(const Config& config, const SequenceSettings& set
       }
       PngEncoderQueue::Job job;
       job.name = frame_name(result.frames);
-      const FrameGeometry frame = renderer.render(*s, draw, &job.image);
-      if (first && draw.mode == ColourMode::kSpeed) draw.speed_scale = frame.speed_scale;  // same scale for all frames
+      renderer.render(*s, draw, &job.image);
       first = false;
       job.text = frame_metadata(*s, config, colour_mode_name(draw.mode), hash);
       result.draw_s += seconds_since(t0);
@@ -229,8 +229,8 @@ SequenceResult render_sequence(const Config& config, const SequenceSettings& set
 int render_command(const RenderArgs& args) {
   SequenceSettings settings;
   parse_frame_size(args.size, &settings.width, &settings.height);
-  if (!parse_colour_mode(args.mode, &settings.draw.mode))
-    throw std::invalid_argument("--mode '" + args.mode + "': expected ratio, strain, fragments, speed or plain");
+  if (args.mode != "auto" && !parse_colour_mode(args.mode, &settings.draw.mode))
+    throw std::invalid_argument("--mode '" + args.mode + "': expected auto, ratio, strain, fragments, speed or plain");
   settings.view = parse_view(args.view);
   if (args.strain_scale < 0 || args.speed_scale < 0 || !(args.mp4_rate > 0))
     throw std::invalid_argument("--strain-scale, --speed-scale and --mp4-rate must be positive");
@@ -242,6 +242,8 @@ int render_command(const RenderArgs& args) {
   }
 
   const Config config = load_config(resolve_scene_path(args.config), args.sets);
+  if (args.mode == "auto")
+    settings.draw.mode = config.scene.physics.breaking_enabled ? ColourMode::kRatio : ColourMode::kStrain;
   settings.every = frame_every(args.every, args.fps, config.scene.physics.dt);
   settings.out_dir = args.out_dir.empty() ? "out/" + config.scene.name + "-frames" : args.out_dir;
   settings.draw.strain_scale = args.strain_scale > 0 ? args.strain_scale : default_strain_scale(config.scene);
@@ -252,7 +254,7 @@ int render_command(const RenderArgs& args) {
   const SequenceResult r = render_sequence(config, settings);
   const int frames = std::max(1, r.frames);
   std::printf("%s: %d frames %dx%d (%s) in %s/, one every %d steps; %lld steps, t = %.6g s, stopped by %s\n",
-              config.scene.name.c_str(), r.frames, settings.width, settings.height, args.mode.c_str(),
+              config.scene.name.c_str(), r.frames, settings.width, settings.height, colour_mode_name(settings.draw.mode),
               settings.out_dir.c_str(), settings.every, static_cast<long long>(r.run.steps), r.run.sim_time_s,
               r.run.stop_reason.c_str());
   std::printf("timing: simulation %.2f s (waited %.2f s for the renderer), drawing %.1f ms/frame, PNG %.1f ms/frame, "
@@ -322,28 +324,43 @@ Image side_by_side(const std::vector<Image>& panels) {
   return out;
 }
 
-// Energies against time from series.csv (columns: app/run.cpp), with gnuplot's pngcairo.
-bool plot_energies(const std::string& gnuplot, const std::string& dir, const std::string& title) {
+// Removes the panels of an earlier `fragsim figures` run (their names depend on where that run
+// stopped), so that the folder holds only this run's.
+void remove_old_panels(const std::string& dir, const std::string& id) {
+  const std::regex pattern(id + "[a-z]_t.*\\.png");
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (std::regex_match(entry.path().filename().string(), pattern)) fs::remove(entry.path(), ec);
+}
+
+// Energies against time from series.csv (columns: app/run.cpp), with gnuplot's pngcairo. The
+// script is kept beside the plot (energies.gp) so that it can be edited and rerun.
+bool plot_energies(const std::string& dir, const std::string& title) {
   const std::string absolute = fs::absolute(dir).string();
-  if (absolute.find_first_of("'\"\\") != std::string::npos) return false;
+  const auto quoted = [](const std::string& s) {
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+    return out + "'";
+  };
   std::ostringstream script;
-  script << "# Energies against time, from series.csv (written by fragsim figures; run: gnuplot energies.gp)\n"
+  script << "# Energies against time, from series.csv (written by fragsim figures; rerun: gnuplot energies.gp)\n"
          << "set terminal pngcairo size 1200,800 enhanced font 'DejaVu Sans,16' linewidth 2\n"
-         << "set output '" << absolute << "/energies.png'\n"
+         << "set output " << quoted(absolute + "/energies.png") << "\n"
          << "set datafile separator ','\n"
-         << "set title '" << title << "'\n"
+         << "set title " << quoted(title) << " noenhanced\n"
          << "set xlabel 'time t (ms)'\n"
          << "set ylabel 'energy (10^9 erg)'\n"
          << "set key outside right top\n"
          << "set grid\n"
-         << "csv = '" << absolute << "/series.csv'\n"
+         << "set autoscale xfix\n"
+         << "csv = " << quoted(absolute + "/series.csv") << "\n"
          << "plot csv skip 1 using ($2*1e3):($3/1e9) with lines title 'kinetic', \\\n"
          << "     csv skip 1 using ($2*1e3):($6/1e9) with lines title 'beams (elastic)', \\\n"
          << "     csv skip 1 using ($2*1e3):($7/1e9) with lines title 'contact work', \\\n"
          << "     csv skip 1 using ($2*1e3):($8/1e9) with lines title 'broken beams', \\\n"
          << "     csv skip 1 using ($2*1e3):($9/1e9) with lines dashtype 2 lc rgb 'black' title 'total'\n";
   write_file_atomic(dir, "energies.gp", script.str());
-  return run_program({gnuplot, absolute + "/energies.gp"}) == 0;
+  return run_gnuplot(script.str());
 }
 
 }  // namespace
@@ -353,7 +370,7 @@ int figures_command(const FiguresArgs& args) {
   parse_frame_size(args.size, &width, &height);
   const std::string out = args.out_dir.empty() ? "out/figures" : args.out_dir;
   prepare_output_dir(out);
-  const std::string gnuplot = find_on_path("gnuplot");
+  const bool gnuplot = gnuplot_available();
   OffscreenRenderer renderer(width, height);
   if (!args.quiet) std::printf("renderer: %s\n", renderer.description().c_str());
 
@@ -380,12 +397,16 @@ int figures_command(const FiguresArgs& args) {
     RunOptions options;
     options.out_dir = out + "/" + figure.id;
     options.progress = !args.quiet && isatty(STDERR_FILENO);
+    prepare_output_dir(options.out_dir);
+    remove_old_panels(options.out_dir, figure.id);
     const RunResult run = run_headless(config, options, hooks);
 
     DrawOptions draw;
     draw.mode = figure.mode;
     draw.strain_scale = default_strain_scale(config.scene);
-    draw.view = model_bounds(*last->model, 0.06);
+    // One view for the three panels, as in the paper: the solid and, at the last time, all but
+    // the farthest 1 % of the polygons.
+    draw.view = union_of(model_bounds(*last->model, 0.04), robust_bounds(*last, 0.99, 0.02));
     std::vector<Image> panels;
     for (size_t p = 0; p < figure.times.size(); ++p) {
       const char letter = static_cast<char>('a' + p);
@@ -399,7 +420,8 @@ int figures_command(const FiguresArgs& args) {
         std::printf("%s%c: the run stopped at t = %.4g ms (%s), before the paper's %.4g ms: drawing its last state\n",
                     figure.id.c_str(), letter, s->time * 1e3, run.stop_reason.c_str(), figure.times[p] * 1e3);
       }
-      draw.title = figure.caption + " (" + letter + ")";
+      draw.title = figure.caption;
+      draw.title.insert(draw.title.find(':'), std::string("(") + letter + ")");
       Image image;
       renderer.render(*s, draw, &image);
       PngText text = frame_metadata(*s, config, colour_mode_name(draw.mode), config_hash(config.scene));
@@ -411,14 +433,14 @@ int figures_command(const FiguresArgs& args) {
     write_file_atomic(options.out_dir, figure.id + ".png",
                       encode_png(side_by_side(panels), {{"Title", figure.caption}, {"Software", std::string("fragsim ") + FRAGSIM_VERSION}}, 6));
     if (!args.quiet) std::printf("wrote %s/%s.png (panels side by side)\n", options.out_dir.c_str(), figure.id.c_str());
-    if (!gnuplot.empty()) {
-      if (plot_energies(gnuplot, options.out_dir, figure.caption))
+    if (gnuplot) {
+      if (plot_energies(options.out_dir, figure.caption))
         std::printf("wrote %s/energies.png\n", options.out_dir.c_str());
       else
         std::fprintf(stderr, "warning: gnuplot could not plot %s/energies.png\n", options.out_dir.c_str());
     }
   }
-  if (gnuplot.empty())
+  if (!gnuplot)
     std::fprintf(stderr, "note: gnuplot is not on the PATH (Debian: gnuplot-nox): energy plots skipped\n");
   std::printf("F(m) and p(s/l) plots: not yet (they come with the fragment statistics)\n");
   return 0;

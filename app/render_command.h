@@ -24,13 +24,14 @@ struct RenderArgs {
   int every = 0;                    // --every N: a frame every N steps (0: use fps)
   double fps = 0;                   // --fps F: frames per second of simulated time (5e4: every 20 us)
   std::string size = "1000x1000";   // --size WxH
-  std::string mode = "ratio";       // --mode: ratio | strain | fragments | speed | plain
+  std::string mode = "auto";        // --mode: auto | ratio | strain | fragments | speed | plain
+                                    // (auto: strain when breaking is off, else ratio)
   bool mp4 = false;                 // --mp4: also write frames.mp4 when ffmpeg is on the PATH
   bool quiet = false;
   // Not yet on the command line (main.cpp):
   std::string view = "initial";     // --view: initial | fit | X0,Y0,X1,Y1 (cm)
   double strain_scale = 0;          // --strain-scale: |eps| at the colour bar's ends (0: automatic)
-  double speed_scale = 0;           // --speed-scale: m/s at the colour bar's top (0: from the first frame)
+  double speed_scale = 0;           // --speed-scale: m/s at the colour bar's top (0: each frame's 99th percentile)
   double mp4_rate = 25;             // --mp4-rate: frames per second of the video
 };
 
@@ -63,7 +64,7 @@ struct SequenceSettings {
   std::string out_dir;
   int width = 1000, height = 1000;
   int every = 20;                   // steps between frames
-  DrawOptions draw;                 // its view and speed_scale are resolved from `view` and the first frame
+  DrawOptions draw;                 // its view is resolved from `view` and the first frame
   ViewChoice view;
   bool progress = false;            // run_headless's progress bar
   int encoder_threads = 1;

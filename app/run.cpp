@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/elastic.h"
 #include "app/output.h"
 #include "app/statistics.h"
 #include "sim/fragments.h"
@@ -18,9 +19,19 @@ using Clock = std::chrono::steady_clock;
 
 const char* kSeriesHeader =
     "step,time_s,kinetic_erg,translational_erg,rotational_erg,beam_erg,contact_work_erg,broken_erg,total_erg,"
-    "intact_beams,broken_beams,contacts,max_breaking_ratio\n";
+    "intact_beams,broken_beams,contacts,max_breaking_ratio";
 
-void append_series_row(std::string* out, const World& world) {
+const char* kUniaxialHeader = ",force_dyn,length_cm,width_cm,stress_dyn_per_cm2,strain,lateral_strain";
+
+void append_uniaxial(std::string* out, const UniaxialSample& u) {
+  std::ostringstream row;
+  row << ',' << format_exact(u.force) << ',' << format_exact(u.length) << ',' << format_exact(u.width) << ','
+      << format_exact(u.stress) << ',' << format_exact(u.strain) << ',' << format_exact(u.lateral_strain);
+  *out += row.str();
+}
+
+void append_series_row(std::string* out, const World& world, const UniaxialMonitor* uniaxial,
+                       std::vector<UniaxialSample>* samples) {
   const Energies e = world.energies();
   double max_ratio = 0;
   const auto& ratio = world.beam_ratio();
@@ -33,8 +44,13 @@ void append_series_row(std::string* out, const World& world) {
       << format_exact(e.translational) << ',' << format_exact(e.rotational) << ',' << format_exact(e.beam) << ','
       << format_exact(e.contact_work) << ',' << format_exact(e.broken) << ',' << format_exact(e.total()) << ','
       << world.intact_beam_count() << ',' << beams - world.intact_beam_count() << ',' << world.contact_count() << ','
-      << format_exact(max_ratio) << '\n';
+      << format_exact(max_ratio);
   *out += row.str();
+  if (uniaxial) {
+    samples->push_back(uniaxial->sample(world));
+    append_uniaxial(out, samples->back());
+  }
+  *out += '\n';
 }
 
 void print_progress(double fraction, double elapsed, double sim_time) {
@@ -122,9 +138,12 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
   const bool measure_wave = def.kind == SceneKind::kExplosion;
   WaveMonitor wave(world.model(), scene.source, 2 * def.lattice.cell, 3 * def.lattice.cell);
 
-  std::string series = kSeriesHeader;
+  std::unique_ptr<UniaxialMonitor> uniaxial;
+  std::vector<UniaxialSample> uniaxial_samples;
+  if (def.kind == SceneKind::kUniaxial) uniaxial = std::make_unique<UniaxialMonitor>(scene);
+  std::string series = std::string(kSeriesHeader) + (uniaxial ? kUniaxialHeader : "") + "\n";
   std::string breaks = "step,time_s,beam,i,j,strain,theta_i_rad,theta_j_rad,stretch_term,bend_term,x_cm,y_cm\n";
-  append_series_row(&series, world);
+  append_series_row(&series, world, uniaxial.get(), &uniaxial_samples);
   if (measure_wave) wave.record(world);
   const bool frames = hooks.every > 0 && hooks.on_frame;
   if (frames) hooks.on_frame(world);
@@ -147,7 +166,7 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
       breaks += row.str();
     }
     if (measure_wave) wave.record(world);
-    if (world.state().step % def.series_every == 0) append_series_row(&series, world);
+    if (world.state().step % def.series_every == 0) append_series_row(&series, world, uniaxial.get(), &uniaxial_samples);
     if (frames && world.state().step % hooks.every == 0) hooks.on_frame(world);
     if (!world.last_breaks().empty()) {
       any_break = true;
@@ -165,7 +184,7 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
       }
     }
   }
-  if (world.state().step % def.series_every != 0) append_series_row(&series, world);
+  if (world.state().step % def.series_every != 0) append_series_row(&series, world, uniaxial.get(), &uniaxial_samples);
   if (frames && world.state().step % hooks.every != 0) hooks.on_frame(world);
   result.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   result.steps = world.state().step;
@@ -237,6 +256,18 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
   summary["broken_fraction_p0"] = model.beam_count ? (model.beam_count - world.intact_beam_count()) /
                                                          static_cast<double>(model.beam_count)
                                                    : 0.0;
+  if (uniaxial) {
+    // Fit after the layers reached their speed and the ramp's transient had a ramp time to settle.
+    const ElasticFit fit = fit_elastic(uniaxial_samples, 2 * def.uniaxial_ramp_time);
+    auto number_or_null = [&fit](double v) { return fit.valid ? nlohmann::json(v) : nlohmann::json(nullptr); };
+    summary["uniaxial"] = {{"mode", def.uniaxial_compression ? "compression" : "elongation"},
+                           {"K_dyn_per_cm2", number_or_null(fit.K)},
+                           {"K_r2", number_or_null(fit.K_r2)},
+                           {"nu", number_or_null(fit.nu)},
+                           {"max_strain", fit.max_strain},
+                           {"fit_from_s", 2 * def.uniaxial_ramp_time},
+                           {"samples", fit.samples}};
+  }
   if (def.kind == SceneKind::kImpact) {
     // The layer opposite the impact: fragments whose initial centre lies within two cells of the
     // top face. Their mean upward speed against that of the whole block (MODEL.md section 5).

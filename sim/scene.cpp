@@ -85,6 +85,20 @@ Scene build_scene(const SceneDef& def, int threads) {
       scene.kicked.push_back(s.j);
     }
     scene.input_energy = def.explosion_energy;
+  } else if (def.kind == SceneKind::kUniaxial) {
+    const double half_width = 0.5 * def.lattice.width, half_height = 0.5 * def.lattice.height;
+    for (int k = 0; k < m.polygon_count; ++k) {
+      const Vec2 p = m.initial_position[k];
+      if (p.y() < -half_height + def.uniaxial_layer) scene.bottom.push_back(k);
+      else if (p.y() > half_height - def.uniaxial_layer) scene.top.push_back(k);
+      else if (m.on_boundary[k] && p.x() < -half_width + def.lattice.cell) scene.left.push_back(k);
+      else if (m.on_boundary[k] && p.x() > half_width - def.lattice.cell) scene.right.push_back(k);
+    }
+    if (scene.bottom.empty() || scene.top.empty() || scene.left.empty() || scene.right.empty())
+      throw std::invalid_argument("the uniaxial sample is too small for its driven layers (uniaxial.layer)");
+    const double v = def.uniaxial_compression ? -def.uniaxial_speed : def.uniaxial_speed;
+    world.drive_y(scene.bottom, -v, def.uniaxial_ramp_time);
+    world.drive_y(scene.top, v, def.uniaxial_ramp_time);
   } else {
     // The boundary polygon nearest the middle of the lower side moves into the block.
     const double half_height =

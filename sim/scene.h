@@ -12,7 +12,7 @@
 
 namespace fragsim {
 
-enum class SceneKind { kExplosion, kImpact };
+enum class SceneKind { kExplosion, kImpact, kUniaxial };
 
 struct MaterialDef {
   double density = 5.0;  // g/cm^3, rho
@@ -28,6 +28,12 @@ struct SceneDef {
   PhysicsDef physics;
   double explosion_energy = 5e9;  // erg, E0 given to the neighbours of the explosive polygon
   double impact_speed = 4e4;      // cm/s, speed of the projectile polygon (400 m/s)
+  // Uniaxial loading along y (elastic moduli, paper Figs. 3-5): the boundary layers within
+  // uniaxial_layer of the top and bottom sides are driven apart (or together).
+  bool uniaxial_compression = false;
+  double uniaxial_speed = 100;       // cm/s, final speed of each driven layer
+  double uniaxial_ramp_time = 1e-4;  // s, from rest to that speed
+  double uniaxial_layer = 1.0;       // cm, thickness of each driven layer
   double t_max = 0.02;            // s, safety stop
   int quiet_steps = 300;          // stop after this many successive steps without a break
   int series_every = 10;          // steps between rows of series.csv
@@ -39,6 +45,8 @@ struct Scene {
   int driven_polygon = -1;      // the projectile (impact); -1 for the explosion
   std::vector<int> kicked;      // polygons given the initial velocity
   double input_energy = 0;      // erg, kinetic energy given at t = 0
+  // Uniaxial: the driven layers (World groups 0 = bottom, 1 = top) and the free lateral sides.
+  std::vector<int> bottom, top, left, right;
 };
 
 // Builds the lattice, removes the explosive polygon (explosion), sets the initial velocities

@@ -106,6 +106,42 @@ void World::set_velocity(int k, const Vec2& v, double omega) {
   state_.phi[1][k] = omega * state_.dt;
 }
 
+void World::drive_y(const std::vector<int>& polygons, double speed, double ramp_time) {
+  DrivenGroup g;
+  g.polygons = polygons;
+  for (int k : polygons) g.start_y.push_back(state_.y[0][k]);
+  g.speed = speed;
+  g.ramp_time = ramp_time;
+  driven_.push_back(std::move(g));
+  apply_driving();
+}
+
+double World::driven_force_y(int group) const {
+  double f = 0;
+  for (int k : driven_[group].polygons) f += force_y_[k];
+  return f;
+}
+
+// Overwrites the y Gear derivatives of driven polygons with the prescribed motion at state_.time
+// (+dt after a step): y = y0 + v t^2/(2 t_r) during the ramp, y0 + v (t - t_r/2) after it.
+void World::apply_driving() {
+  const double dt = state_.dt;
+  for (const DrivenGroup& g : driven_) {
+    const double t = state_.time;
+    const bool ramping = t < g.ramp_time && g.ramp_time > 0;
+    const double a = ramping ? g.speed / g.ramp_time : 0.0;
+    const double v = ramping ? a * t : g.speed;
+    const double offset = ramping ? 0.5 * a * t * t : g.speed * (t - 0.5 * g.ramp_time);
+    for (size_t q = 0; q < g.polygons.size(); ++q) {
+      const int k = g.polygons[q];
+      state_.y[0][k] = g.start_y[q] + offset;
+      state_.y[1][k] = v * dt;
+      state_.y[2][k] = 0.5 * a * dt * dt;
+      state_.y[3][k] = state_.y[4][k] = state_.y[5][k] = 0;
+    }
+  }
+}
+
 void World::set_physics(const PhysicsDef& def) {
   // Rescale the Gear derivatives when the step changes: r_k ~ dt^k.
   if (def.dt != state_.dt && state_.dt > 0) {
@@ -217,9 +253,10 @@ void World::step() {
   evaluate_forces();
   t0 = Clock::now();
   correct();
-  profile_.correct += seconds_since(t0);
   state_.time += state_.dt;
   state_.step += 1;
+  if (!driven_.empty()) apply_driving();
+  profile_.correct += seconds_since(t0);
 }
 
 void World::predict() {

@@ -100,6 +100,13 @@ class World {
   // Positions from the model, zero velocities, all beams intact.
   void reset();
   void set_velocity(int polygon, const Vec2& v, double omega);
+  // Kinematic driving along y (uniaxial loading): the listed polygons' y velocity is prescribed,
+  // rising linearly from 0 to `speed` (cm/s, signed) over `ramp_time` (s) and constant after;
+  // their x and angle stay free. The y force the rest of the solid exerts on each group is
+  // available from driven_force_y(group) after every step.
+  void drive_y(const std::vector<int>& polygons, double speed, double ramp_time);
+  int driven_group_count() const { return static_cast<int>(driven_.size()); }
+  double driven_force_y(int group) const;  // dyn
   // Evaluates forces at the current state and sets the Gear acceleration terms. Call after
   // setting initial velocities and before the first step.
   void initialize();
@@ -196,6 +203,13 @@ class World {
   std::vector<double> beam_strain_, beam_theta_i_, beam_theta_j_, beam_ratio_;
   std::vector<Vec2> beam_direction0_;       // unit vector of psi0
   std::vector<BreakEvent> last_breaks_;
+  struct DrivenGroup {
+    std::vector<int> polygons;
+    std::vector<double> start_y;  // cm, y at t = 0
+    double speed = 0, ramp_time = 0;
+  };
+  std::vector<DrivenGroup> driven_;
+  void apply_driving();
   int intact_beams_ = 0;
   int contact_count_ = 0;
   double contact_power_ = 0;                // erg/s, power of overlap forces at the last evaluation

@@ -14,6 +14,7 @@ add_executable(fragsim_tests
   test_fragments.cpp
   test_statistics.cpp
   test_sweep.cpp
+  test_elastic.cpp
   test_config.cpp
 )
 target_link_libraries(fragsim_tests PRIVATE fragsim_app GTest::gtest_main)

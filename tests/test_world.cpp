@@ -232,3 +232,35 @@ TEST(World, BreakRecordsEventAndEnergy) {
 
 }  // namespace
 }  // namespace fragsim
+
+namespace fragsim {
+namespace {
+
+// Performance issue acceptance: the state after N steps is bit-identical with 1 and 2 threads
+// (and 3: uneven ranges), on a breaking explosion with contacts, with the parallel grain lowered
+// so that every phase really runs split over the threads.
+TEST(World, BitIdenticalAcrossThreadCounts) {
+  LatticeDef lattice;
+  lattice.diameter = 24;
+  const Model model = build_model(build_lattice(lattice), 5.0, 5e9, 1e10, lattice.cell);
+  std::vector<uint64_t> hashes;
+  for (int threads : {1, 2, 3}) {
+    World world(model, PhysicsDef{}, threads);
+    world.set_parallel_grain(8);
+    ASSERT_EQ(world.thread_count(), threads);
+    // A violent kick so that beams break and polygons collide within the test.
+    Random rng(5);
+    for (int k = 0; k < model.polygon_count; ++k)
+      world.set_velocity(k, Vec2(4e3 * (rng.uniform() - 0.5), 4e3 * (rng.uniform() - 0.5)), 0);
+    world.initialize();
+    for (int s = 0; s < 400; ++s) world.step();
+    EXPECT_LT(world.intact_beam_count(), model.beam_count);  // something broke
+    EXPECT_GT(world.contact_count(), 0);
+    hashes.push_back(state_hash(world.state()));
+  }
+  EXPECT_EQ(hashes[0], hashes[1]);
+  EXPECT_EQ(hashes[0], hashes[2]);
+}
+
+}  // namespace
+}  // namespace fragsim

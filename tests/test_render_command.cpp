@@ -1,0 +1,173 @@
+// app/render_command: the frame-sequence pipeline (simulation thread -> snapshots -> drawing ->
+// encoder threads), its argument checks, and the `fragsim render` command line.
+#include "app/render_command.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "app/config.h"
+#include "render/png_io.h"
+
+namespace fragsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string work_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("fragsim_render_tests_" + std::to_string(getpid())) / name;
+  fs::remove_all(dir);
+  return dir.string();
+}
+
+// A small explosion disc (8 cm, ~44 polygons), 60 steps.
+Config small_explosion() {
+  return load_config(resolve_scene_path("explosion"), {"solid.diameter=8", "run.t_max=6e-5"});
+}
+
+TEST(RenderSequence, WritesNumberedFramesWithIncreasingTimeStamps) {
+  const Config config = small_explosion();
+  SequenceSettings settings;
+  settings.out_dir = work_dir("sequence");
+  settings.width = 96;
+  settings.height = 80;
+  settings.every = 20;
+  settings.draw.mode = ColourMode::kStrain;
+  settings.encoder_threads = 2;
+  settings.snapshot_capacity = 1;  // the simulation waits for the renderer: still lossless
+  const SequenceResult r = render_sequence(config, settings);
+
+  // Frames after steps 0, 20, 40 and 60.
+  ASSERT_EQ(r.frames, 4);
+  EXPECT_EQ(r.run.steps, 60);
+  EXPECT_FALSE(fs::exists(settings.out_dir + "/frame_000004.png"));
+  double previous_time = -1;
+  const std::string hash = config_hash(config.scene);
+  for (int i = 0; i < 4; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/frame_%06d.png", i);
+    const DecodedPng png = read_png_file(settings.out_dir + name);  // throws if not a valid PNG
+    EXPECT_EQ(png.image.width, 96);
+    EXPECT_EQ(png.image.height, 80);
+    const double time = std::stod(png_text_value(png.text, "time_s"));
+    EXPECT_GT(time, previous_time) << name;
+    EXPECT_NEAR(time, 20e-6 * i, 1e-12) << name;
+    previous_time = time;
+    EXPECT_EQ(png_text_value(png.text, "step"), std::to_string(20 * i));
+    EXPECT_EQ(png_text_value(png.text, "config_hash"), hash);
+    EXPECT_EQ(png_text_value(png.text, "mode"), "strain");
+  }
+  // The run's usual outputs sit beside the frames, and the frame index.
+  EXPECT_TRUE(fs::exists(settings.out_dir + "/summary.json"));
+  EXPECT_TRUE(fs::exists(settings.out_dir + "/series.csv"));
+  std::ifstream index(settings.out_dir + "/frames.csv");
+  std::stringstream text;
+  text << index.rdbuf();
+  EXPECT_EQ(text.str().substr(0, 23), "frame,file,step,time_s\n");
+  EXPECT_NE(text.str().find("3,frame_000003.png,60,"), std::string::npos) << text.str();
+
+  // A second, shorter run into the same folder leaves no stale frames behind.
+  SequenceSettings shorter = settings;
+  shorter.every = 30;
+  EXPECT_EQ(render_sequence(config, shorter).frames, 3);
+  EXPECT_FALSE(fs::exists(settings.out_dir + "/frame_000003.png"));
+}
+
+TEST(RenderSequence, FrameStepFromEveryOrFps) {
+  EXPECT_EQ(frame_every(7, 0, 1e-6), 7);
+  EXPECT_EQ(frame_every(0, 5e4, 1e-6), 20);
+  EXPECT_EQ(frame_every(0, 0, 1e-6), 20);   // default: every 20 us of simulated time
+  EXPECT_EQ(frame_every(0, 1e9, 1e-6), 1);  // at most one frame a step
+  EXPECT_THROW(frame_every(5, 5e4, 1e-6), std::invalid_argument);
+  EXPECT_THROW(frame_every(-1, 0, 1e-6), std::invalid_argument);
+}
+
+TEST(RenderSequence, ArgumentErrorsNameTheValue) {
+  int w = 0, h = 0;
+  parse_frame_size("640x480", &w, &h);
+  EXPECT_EQ(w, 640);
+  EXPECT_EQ(h, 480);
+  for (const char* bad : {"640", "0x480", "640x", "x", "99999x10", "640x480x3", "-5x5"}) {
+    try {
+      parse_frame_size(bad, &w, &h);
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("'") + bad + "'"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(parse_view("fit").kind, ViewChoice::kFit);
+  const ViewChoice fixed = parse_view("-20,-10,20,10.5");
+  EXPECT_EQ(fixed.kind, ViewChoice::kFixed);
+  EXPECT_DOUBLE_EQ(fixed.rect.y1, 10.5);
+  EXPECT_THROW(parse_view("20,10,-20,-10"), std::invalid_argument);
+  EXPECT_THROW(parse_view("zoom"), std::invalid_argument);
+}
+
+#ifdef FRAGSIM_EXECUTABLE
+// `fragsim render` end to end: exit status and the one-line error naming the bad value.
+struct CommandResult {
+  int status;
+  std::string errors;
+};
+
+CommandResult fragsim(const std::string& arguments) {
+  const std::string log = work_dir("log") + ".txt";
+  fs::create_directories(fs::path(log).parent_path());
+  const int status = std::system(("'" FRAGSIM_EXECUTABLE "' " + arguments + " >/dev/null 2>'" + log + "'").c_str());
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  return {status, text.str()};
+}
+
+TEST(RenderCommand, SmallRunWritesFrames) {
+  const std::string out = work_dir("cli");
+  const CommandResult r = fragsim("render explosion --set solid.diameter=8 --set run.t_max=4e-5 --every 20 --size 64x48 "
+                                  "--mode fragments --quiet --out '" + out + "'");
+  EXPECT_EQ(r.status, 0) << r.errors;
+  EXPECT_TRUE(fs::exists(out + "/frame_000002.png"));
+  EXPECT_FALSE(fs::exists(out + "/frame_000003.png"));
+}
+
+TEST(RenderCommand, BadValuesGiveOneLineErrors) {
+  const std::string out = work_dir("bad");
+  fs::create_directories(out);
+  std::ofstream(out + "/blocker") << "a file, not a folder";
+  const std::string small = "render explosion --set solid.diameter=8 --set run.t_max=2e-5 --quiet ";
+  const std::pair<std::string, std::string> cases[] = {
+      {small + "--size 12x --out '" + out + "/a'", "'12x'"},
+      {small + "--size 20000x100 --out '" + out + "/a'", "'20000x100'"},
+      {small + "--mode rainbow --out '" + out + "/a'", "'rainbow'"},
+      {small + "--every 5 --fps 1000 --out '" + out + "/a'", "--every 5 and --fps 1000"},
+      {small + "--out '" + out + "/blocker/frames'", out + "/blocker/frames"},
+  };
+  for (const auto& [arguments, expected] : cases) {
+    const CommandResult r = fragsim(arguments);
+    EXPECT_NE(r.status, 0) << arguments;
+    EXPECT_NE(r.errors.find(expected), std::string::npos) << arguments << "\n" << r.errors;
+    EXPECT_EQ(std::count(r.errors.begin(), r.errors.end(), '\n'), 1) << r.errors;
+  }
+}
+
+// The offscreen executable links Mesa's libOSMesa (which provides GL) and never libGL: one GL
+// provider per process.
+TEST(RenderCommand, ExecutableLinksOsmesaButNotLibGL) {
+  if (std::system("command -v readelf >/dev/null 2>&1") != 0) GTEST_SKIP() << "readelf is not installed";
+  const std::string listing = work_dir("needed") + ".txt";
+  fs::create_directories(fs::path(listing).parent_path());
+  ASSERT_EQ(std::system(("readelf -d '" FRAGSIM_EXECUTABLE "' > '" + listing + "'").c_str()), 0);
+  std::ifstream in(listing);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("[libOSMesa.so"), std::string::npos) << text.str();
+  for (const char* gl : {"[libGL.so", "[libGLX", "[libOpenGL.so", "[libEGL"})
+    EXPECT_EQ(text.str().find(gl), std::string::npos) << gl << " in\n" << text.str();
+}
+#endif
+
+}  // namespace
+}  // namespace fragsim
