@@ -58,6 +58,7 @@ add_library(fragsim_app STATIC
   app/sweep.cpp
   app/plots.cpp
   app/elastic.cpp
+  app/checkpoint.cpp
 )
 target_include_directories(fragsim_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${TOMLPLUSPLUS_INCLUDE})
 target_link_libraries(fragsim_app PUBLIC fragsim_sim nlohmann_json::nlohmann_json)

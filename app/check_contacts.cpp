@@ -17,8 +17,10 @@
 //   depths of the clipped incident points. For a triangle (one point) the mean is half the
 //   deepest, for a thin trapezoid (two points) it is the mean of the two: compared against those.
 // - Force point. Ours is the midpoint of P1P2; Box2D's contact is the segment between its two
-//   manifold points (each half-way between an incident point and the face). Ours must lie on
-//   that segment; with one Box2D point, Box2D's point must lie over our contact line.
+//   manifold points (each half-way between an incident point and the face). Where the overlap is a
+//   thin strip along a face (two points), ours must lie on that segment; where a vertex pokes in
+//   (one point), ours sits on the face between the crossings, Box2D's at the vertex: reported.
+//   Box2D's points must lie in (within the slab depth of) our overlap polygon.
 // - Dynamics. Box2D resolves a contact with one velocity impulse per manifold point (restitution
 //   as a velocity target); ours is a stiff overlap-area force integrated through the collision.
 //   With friction off both transfer momentum along the normal, so post-collision velocities agree
@@ -30,7 +32,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
+#include <string>
+#include <utility>
 
 #include "sim/clip.h"
 #include "sim/lattice.h"
@@ -55,7 +58,7 @@ constexpr double kBorderlineAreaFraction = 100 * kTouchingAreaFraction;
 // Box2D 2.4.1's b2CollidePolygons prefers polygon A's face unless B's separation is larger by
 // 0.1 linear slop (5e-4); the incident edge of that face can then miss its side planes and the
 // manifold comes back empty although the polygons overlap (b2Distance: distance 0). Seen in
-// ~1e-4 of the random pairs, never in the lattice; counted apart, accepted up to this fraction.
+// 15 of 3e5 random pairs (30 seeds), never in the lattice; counted apart, accepted up to 1e-3.
 constexpr double kBox2dMissedFraction = 1e-3;
 
 // Overlaps up to 5 % of the smaller polygon's equal-area diameter are "small" (the lattice
@@ -87,8 +90,8 @@ constexpr double kDepthError95 = 0.1;
 // contact line is Box2D's segment s plus the end pieces e1, e2 where the incident polygon's side
 // edges rise to the face (e = d cot(angle of the side edge to the face)). With e1, e2 >= 0 and
 // s >= |P1P2|/2 the midpoint of P1P2 lies on the segment. An acute incident vertex makes e < 0
-// and lets the midpoint pass the end by up to |e|: allowed up to 2 d (side edges at >= 27 deg)
-// plus 5 % of s for float, and off the segment's line by at most d.
+// and lets the midpoint pass the end by up to |e|: allowed up to 2 d (side edges at >= 27 deg;
+// measured at most 0.99 d over 30 seeds) plus 5 % of s, and off the segment's line by at most d.
 constexpr double kPointOvershootSlab = 2.0;
 constexpr double kPointSegmentSlack = 0.05;
 
@@ -268,11 +271,10 @@ PairComparison compare_pair(const Polygon& a, const Polygon& b, const b2PolygonS
   // Force point.
   if (c.face_contact) {
     const double along = tangent.dot(ours);
-    c.point_parameter = (along - low) / c.segment_length;
     c.point_overshoot = std::max({0.0, low - along, along - high});
     c.point_offset = std::abs(c.box2d_normal.dot(ours - 0.5 * (c.box2d_point[0] + c.box2d_point[1])));
-    c.point_inside = c.point_overshoot <= kPointOvershootSlab * c.slab_depth + kPointSegmentSlack * c.segment_length &&
-                     c.point_offset <= c.slab_depth + kFloatLength;
+    const double allowed = kPointOvershootSlab * c.slab_depth + kPointSegmentSlack * c.segment_length;
+    c.point_inside = c.point_overshoot <= allowed && c.point_offset <= c.slab_depth + kFloatLength;
   } else {
     c.point_tangent_offset = std::abs(tangent.dot(ours) - 0.5 * (low + high)) / c.chord_length;
   }
@@ -305,7 +307,8 @@ Polygon random_convex(Random& random, double diameter) {
     const double turn = 2 * M_PI * random.uniform();
     const double c = std::cos(turn), s = std::sin(turn);
     Polygon p;
-    for (double t : angles) p.push_back(rotate(Vec2(0.5 * diameter * std::cos(t), 0.5 * diameter * aspect * std::sin(t)), c, s));
+    for (double t : angles)
+      p.push_back(rotate(0.5 * diameter * Vec2(std::cos(t), aspect * std::sin(t)), c, s));
     bool ok = polygon_signed_area(p.data(), n) > 0.05 * diameter * diameter;
     for (int k = 0; k < n && ok; ++k) {
       const Vec2 e0 = p[k] - p[(k + n - 1) % n], e1 = p[(k + 1) % n] - p[k];
@@ -341,10 +344,13 @@ double touching_translation(const Polygon& a, const Polygon& b, const Vec2& u) {
 // separated, touching, small and large overlaps.
 double random_placement_depth(Random& random, double t_touch) {
   const double r = random.uniform();
-  if (r < 0.15) return -0.1 * random.uniform();                                    // separated
-  if (r < 0.25) return (random.uniform() < 0.5 ? -1 : 1) * std::pow(10.0, -7 + 4 * random.uniform());  // near touching
-  if (r < 0.75) return 0.03 * random.uniform();                                    // small
-  return t_touch * random.uniform();                                                // large, up to concentric
+  if (r < 0.15) return -0.1 * random.uniform();  // separated
+  if (r < 0.25) {                                 // near touching: +-1e-7 .. 1e-3
+    const double sign = random.uniform() < 0.5 ? -1 : 1;
+    return sign * std::pow(10.0, -7 + 4 * random.uniform());
+  }
+  if (r < 0.75) return 0.03 * random.uniform();  // small
+  return t_touch * random.uniform();             // large, up to concentric
 }
 
 // ---------------------------------------------------------------- statistics and bounds
@@ -366,10 +372,10 @@ Distribution distribution(std::vector<double> values) {
 
 struct Accumulator {
   StaticCheckReport report;
-  std::vector<double> angle_all, angle_one, angle_two, angle_lattice, angle_to_bound, ratio_one, ratio_two, depth_thin,
-      depth_lattice, overshoot, tangent_offset;
+  std::vector<double> angle_all, angle_one, angle_two, angle_lattice, angle_to_bound;
+  std::vector<double> ratio_one, ratio_two, depth_thin, depth_lattice, overshoot, tangent_offset;
   // Worst cases, (score, pair), per kind.
-  std::vector<std::pair<double, PairComparison>> disagreements, worst_angle, worst_depth, worst_point;
+  std::vector<std::pair<double, PairComparison>> disagreements, worst_angle, worst_lattice, worst_depth, worst_point;
 
   static void keep(std::vector<std::pair<double, PairComparison>>* list, double score, const PairComparison& c) {
     constexpr size_t kKept = 3;
@@ -421,9 +427,11 @@ struct Accumulator {
     if (c.shared_side) {
       ++r.lattice_neighbours;
       angle_lattice.push_back(c.angle);
+      keep(&worst_lattice, c.angle, c);
       if (c.thin) {
         depth_lattice.push_back(std::abs(c.depth_error));
-        if (!(std::abs(c.depth_error) <= kDepthErrorLattice * c.slab_depth / c.chord_length)) ++r.depth_lattice_over_bound;
+        const double bound = kDepthErrorLattice * c.slab_depth / c.chord_length;
+        if (!(std::abs(c.depth_error) <= bound)) ++r.depth_lattice_over_bound;
       }
     }
     if (!c.thin) return;
@@ -435,7 +443,8 @@ struct Accumulator {
       ++r.face_contacts;
       (c.point_inside ? r.point_inside : r.point_outside) += 1;
       overshoot.push_back(c.point_overshoot / c.slab_depth);
-      keep(&worst_point, std::max(c.point_overshoot / c.slab_depth, c.point_offset / (c.slab_depth + kFloatLength) - 1), c);
+      const double offset_excess = c.point_offset / (c.slab_depth + kFloatLength) - 1;
+      keep(&worst_point, std::max(c.point_overshoot / c.slab_depth, offset_excess), c);
     } else {
       tangent_offset.push_back(c.point_tangent_offset);
     }
@@ -463,7 +472,7 @@ struct Accumulator {
     r.depth_error_lattice = distribution(depth_lattice);
     r.point_overshoot = distribution(overshoot);
     r.point_tangent_offset = distribution(tangent_offset);
-    for (auto* list : {&disagreements, &worst_angle, &worst_depth, &worst_point})
+    for (auto* list : {&disagreements, &worst_angle, &worst_lattice, &worst_depth, &worst_point})
       for (auto& entry : *list) r.worst.push_back(entry.second);
 
     if (r.disagree > r.box2d_missed)
@@ -476,14 +485,17 @@ struct Accumulator {
     if (r.opposite_normals_thin > 0)
       violation("%.0f thin overlaps have normals pointing apart (over 90 deg)", r.opposite_normals_thin);
     if (r.depth_lattice_over_bound > 0)
-      violation("%.0f lattice neighbours have a depth error over %.0f d/|P1P2|", r.depth_lattice_over_bound, kDepthErrorLattice);
+      violation("%.0f lattice neighbours have a depth error over %.0f d/|P1P2|", r.depth_lattice_over_bound,
+                kDepthErrorLattice);
     if (!(r.depth_error_thin.median <= kDepthErrorMedian) || !(r.depth_error_thin.p95 <= kDepthError95))
       violation("thin overlaps: depth error median %.3g, 95th percentile %.3g (bounds 0.01, 0.1)",
                 r.depth_error_thin.median, r.depth_error_thin.p95);
-    if (r.point_outside > 0) violation("%.0f thin face contacts have the force point off Box2D's segment", r.point_outside);
+    if (r.point_outside > 0)
+      violation("%.0f thin face contacts have the force point off Box2D's segment", r.point_outside);
     if (r.box2d_point_off_overlap > 0)
       violation("%.0f thin overlaps have a Box2D point off our overlap polygon", r.box2d_point_off_overlap);
-    if (r.small == 0 || r.thin == 0 || r.face_contacts == 0) violation("too few small overlaps were compared (%.0f)", r.small);
+    if (r.small == 0 || r.thin == 0 || r.face_contacts == 0)
+      violation("too few small overlaps were compared (%.0f)", r.small);
     return r;
   }
 };
@@ -531,7 +543,8 @@ StaticCheckReport run_static_check(const StaticCheckOptions& options) {
     std::vector<uint8_t> usable(n, 1);
     for (int k = 0; k < n; ++k) {
       centre[k] = (1 - options.compression) * model.initial_position[k] / unit;
-      for (int v = model.vertex_begin[k]; v < model.vertex_begin[k + 1]; ++v) local[k].push_back(model.local_vertices[v] / unit);
+      for (int v = model.vertex_begin[k]; v < model.vertex_begin[k + 1]; ++v)
+        local[k].push_back(model.local_vertices[v] / unit);
       b2PolygonShape probe;
       if (model.vertex_count(k) > b2_maxPolygonVertices) {
         usable[k] = 0;
@@ -564,7 +577,8 @@ StaticCheckReport run_static_check(const StaticCheckOptions& options) {
         PairComparison c = compare_pair(fa, fb, sa, sb, options.hook);
         c.source = PairComparison::Source::kLattice;
         c.shared_side = std::binary_search(sides.begin(), sides.end(), std::make_pair(i, j));
-        c.index = i * n + j;
+        c.index = i;
+        c.index_b = j;
         accumulator.add(c);
       }
   }
@@ -685,7 +699,8 @@ void collide_box2d(const CollisionSetup& setup, double restitution, CollisionCom
     mass[k] = data.mass;
     inertia[k] = data.I - data.mass * b2Dot(data.center, data.center);  // about the centre of mass
   }
-  body[1]->SetLinearVelocity(b2Vec2(static_cast<float>(setup.velocity.x()), static_cast<float>(setup.velocity.y())));
+  body[1]->SetLinearVelocity(
+      b2Vec2(static_cast<float>(setup.velocity.x()), static_cast<float>(setup.velocity.y())));
   body[1]->SetAngularVelocity(static_cast<float>(setup.spin));
   Vec2 v[2] = {Vec2::Zero(), setup.velocity};
   double w[2] = {0, setup.spin};
@@ -785,9 +800,13 @@ void print_polygon(std::FILE* out, const char* name, const Polygon& p) {
 }
 
 void print_pair(std::FILE* out, const PairComparison& c) {
-  std::fprintf(out, "    %s pair %d: ours %s (%d crossings, A/|P1P2| %.3e, |P1P2| %.3e); Box2D %d points (depth %.3e, "
-               "slab %.3e, reference face on %s)\n", c.source == PairComparison::Source::kRandom ? "random" : "lattice",
-               c.index, c.ours_overlap ? "overlap" : "clear", c.crossings, c.ours_depth, c.chord_length, c.box2d_points,
+  char name[64];
+  if (c.source == PairComparison::Source::kRandom)
+    std::snprintf(name, sizeof name, "random pair %d", c.index);
+  else
+    std::snprintf(name, sizeof name, "lattice %s %d-%d", c.shared_side ? "neighbours" : "pair", c.index, c.index_b);
+  std::fprintf(out, "    %s: ours %s (%d crossings, A/|P1P2| %.3e, |P1P2| %.3e); Box2D %d points (depth %.3e, "
+               "slab %.3e, reference face on %s)\n", name, c.ours_overlap ? "overlap" : "clear", c.crossings, c.ours_depth, c.chord_length, c.box2d_points,
                c.box2d_depth, c.slab_depth, c.box2d_face_a ? "a" : "b");
   if (c.small)
     std::fprintf(out, "      angle %.3e rad (bound %.3e), depth error %+.3f (expected %.3e), segment %.3e, force point "
@@ -840,7 +859,8 @@ void print_static_report(std::FILE* out, const StaticCheckReport& r, bool verbos
                r.angle_over_bound, r.opposite_normals_thin, r.depth_lattice_over_bound, r.point_outside,
                r.box2d_point_off_overlap);
   if (verbose && !r.worst.empty()) {
-    std::fprintf(out, "  worst cases (disagreements; then normal angle / bound, depth error, force point):\n");
+    std::fprintf(out, "  worst cases (disagreements; then normal angle / bound, lattice neighbours' normal angle, depth error, "
+                 "force point):\n");
     for (const PairComparison& c : r.worst) print_pair(out, c);
   }
   for (const std::string& v : r.violations) std::fprintf(out, "  BOUND BROKEN: %s\n", v.c_str());

@@ -34,7 +34,7 @@ using ContactHook = std::function<void(Contact*)>;
 // One compared pair. Lengths in Box2D units (the lattice cell, or ~1 for random pairs).
 struct PairComparison {
   enum class Source { kRandom, kLattice } source = Source::kRandom;
-  int index = 0;                       // random pair number, or i * polygon_count + j
+  int index = 0, index_b = -1;         // random pair number; lattice: polygons i and j
   bool shared_side = false;            // lattice neighbours (a beam in the model)
   std::vector<Vec2> a, b;              // CCW vertices exactly as Box2D got them (float values)
   // Ours.
@@ -65,7 +65,6 @@ struct PairComparison {
   double depth_ratio = 0;              // ours_depth / box2d_depth
   double segment_length = 0;           // Box2D's contact segment along its face (0: one point)
   bool face_contact = false;           // thin, two Box2D points spanning >= half of |P1P2|
-  double point_parameter = 0;          // face contacts: our force point along Box2D's segment (0..1)
   double point_offset = 0;             // face contacts: its distance from the segment's line
   double point_overshoot = 0;          // face contacts: how far beyond the segment's ends
   bool point_inside = false;           // face contacts: on the segment within tolerance

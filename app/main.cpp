@@ -1,4 +1,5 @@
-// fragsim: the command-line tool. Subcommands: run, sweep, reproduce, elastic, render, figures, check-contacts, keys.
+// fragsim: the command-line tool. Subcommands: run, resume, sweep, reproduce, elastic, render, figures, check-contacts, keys.
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/check_contacts.h"
+#include "app/checkpoint.h"
 #include "app/config.h"
 #include "app/elastic.h"
 #include "app/output.h"
@@ -19,18 +21,21 @@
 
 namespace {
 
-int run_command(const std::string& config_name, const std::vector<std::string>& sets, std::string out_dir,
-                bool quiet, int threads) {
-  using namespace fragsim;
-  const Config config = load_config(resolve_scene_path(config_name), sets);
-  if (out_dir.empty()) out_dir = "out/" + config.scene.name;
-  RunOptions options;
-  options.out_dir = out_dir;
-  options.progress = !quiet && isatty(STDERR_FILENO);
-  options.threads = threads;
-  const RunResult r = run_headless(config, options);
-  std::printf("%s: %lld steps, t = %.6g s, %.2f s wall, stopped by %s\n", config.scene.name.c_str(),
-              static_cast<long long>(r.steps), r.sim_time_s, r.wall_s, r.stop_reason.c_str());
+// SIGINT/SIGTERM: the run ends after the current step and writes its outputs, incomplete.
+volatile std::sig_atomic_t g_interrupt = 0;
+extern "C" void on_signal(int) { g_interrupt = 1; }
+
+void install_signal_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+void print_run(const std::string& name, const fragsim::RunResult& r, const std::string& out_dir) {
+  std::printf("%s: %lld steps, t = %.6g s, %.2f s wall, stopped by %s\n", name.c_str(), static_cast<long long>(r.steps),
+              r.sim_time_s, r.wall_s, r.stop_reason.c_str());
   if (r.wave_measured) {
     if (r.wave.valid)
       std::printf("wave: compression front reaches the boundary (r = %.2f cm) at %.4g s, front speed %.1f m/s\n",
@@ -38,8 +43,46 @@ int run_command(const std::string& config_name, const std::vector<std::string>& 
     else
       std::printf("wave: the compression front did not reach the boundary before the run ended\n");
   }
-  std::printf("outputs in %s/ (summary.json, series.csv, breaks.csv, fragments.csv, histogram.csv, broken_fraction.csv, beams.csv, config.toml)\n", out_dir.c_str());
-  return 0;
+  std::printf("outputs in %s/ (summary.json, series.csv, breaks.csv, fragments.csv, histogram.csv, broken_fraction.csv, "
+              "beams.csv, config.toml)\n", out_dir.c_str());
+  if (!r.complete)
+    std::printf("interrupted: the outputs are marked \"complete\": false; continue with: fragsim resume %s\n",
+                out_dir.c_str());
+}
+
+int resume_command(const std::string& dir, int threads, double checkpoint_every, bool quiet) {
+  using namespace fragsim;
+  const std::string path = dir + "/" + kCheckpointFile;
+  const Checkpoint checkpoint = read_checkpoint(path);
+  Config config = parse_config(checkpoint.config_toml, path);
+  config.scene.name = checkpoint.scene_name;
+  RunOptions options;
+  options.out_dir = dir;
+  options.progress = !quiet && isatty(STDERR_FILENO);
+  options.threads = threads;
+  options.checkpoint_every = checkpoint_every;
+  options.interrupt = &g_interrupt;
+  install_signal_handlers();
+  const RunResult r = run_headless(config, options, {}, &checkpoint);
+  print_run(config.scene.name, r, dir);
+  return r.complete ? 0 : 130;
+}
+
+int run_command(const std::string& config_name, const std::vector<std::string>& sets, std::string out_dir,
+                bool quiet, int threads, double checkpoint_every) {
+  using namespace fragsim;
+  const Config config = load_config(resolve_scene_path(config_name), sets);
+  if (out_dir.empty()) out_dir = "out/" + config.scene.name;
+  RunOptions options;
+  options.out_dir = out_dir;
+  options.progress = !quiet && isatty(STDERR_FILENO);
+  options.threads = threads;
+  options.checkpoint_every = checkpoint_every;
+  options.interrupt = &g_interrupt;
+  install_signal_handlers();
+  const RunResult r = run_headless(config, options);
+  print_run(config.scene.name, r, out_dir);
+  return r.complete ? 0 : 130;
 }
 
 int sweep_command(const std::string& name, fragsim::SweepOptions options) {
@@ -77,7 +120,16 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "override a key: section.key=value (repeatable)");
   run->add_option("--out", out_dir, "output folder (default: out/<scene name>)");
   run->add_flag("--quiet", quiet, "no progress bar");
+  double checkpoint_every = 0;
+  run->add_option("--checkpoint-every", checkpoint_every, "write DIR/checkpoint.bin every T s of simulated time");
   run->add_option("--threads", threads, "threads of the step (default 0: all cores; results are identical for any count)");
+
+  std::string resume_dir;
+  CLI::App* resume = app.add_subcommand("resume", "continue a run from DIR/checkpoint.bin (bit-identical to an uninterrupted run)");
+  resume->add_option("dir", resume_dir, "the run's output folder")->required();
+  resume->add_option("--threads", threads, "threads of the step (default 0: all cores)");
+  resume->add_option("--checkpoint-every", checkpoint_every, "keep writing checkpoints every T s of simulated time");
+  resume->add_flag("--quiet", quiet, "no progress bar");
 
   std::string sweep_file;
   fragsim::SweepOptions sweep_options;
@@ -136,7 +188,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   try {
-    if (app.got_subcommand("run")) return run_command(config_name, sets, out_dir, quiet, threads);
+    if (app.got_subcommand("run")) return run_command(config_name, sets, out_dir, quiet, threads, checkpoint_every);
+    if (app.got_subcommand("resume")) return resume_command(resume_dir, threads, checkpoint_every, quiet);
     if (app.got_subcommand("sweep")) {
       sweep_options.progress = !sweep_quiet;
       return sweep_command(sweep_file, sweep_options);

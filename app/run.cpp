@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/checkpoint.h"
 #include "app/elastic.h"
 #include "app/output.h"
 #include "app/statistics.h"
@@ -120,7 +121,8 @@ void check_stability(const World& world, const std::string& source) {
   }
 }
 
-RunResult run_headless(const Config& config, const RunOptions& options, const RunHooks& hooks) {
+RunResult run_headless(const Config& config, const RunOptions& options, const RunHooks& hooks,
+                       const Checkpoint* resume) {
   const SceneDef& def = config.scene;
   prepare_output_dir(options.out_dir);
   remove_output(options.out_dir, "summary.json");
@@ -129,7 +131,7 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
   Scene scene = build_scene(def, options.threads);
   World& world = *scene.world;
   const double build_s = std::chrono::duration<double>(Clock::now() - build_start).count();
-  check_stability(world, config.source);
+  if (!options.allow_unstable_dt) check_stability(world, config.source);
   const Stability stability = world.stability();
   if (stability.upper_omega_dt() > kGearStableOmegaDt)
     std::fprintf(stderr, "warning: omega*dt may reach %.3g (bound), above the Gear limit %.2g\n",
@@ -143,20 +145,100 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
   if (def.kind == SceneKind::kUniaxial) uniaxial = std::make_unique<UniaxialMonitor>(scene);
   std::string series = std::string(kSeriesHeader) + (uniaxial ? kUniaxialHeader : "") + "\n";
   std::string breaks = "step,time_s,beam,i,j,strain,theta_i_rad,theta_j_rad,stretch_term,bend_term,x_cm,y_cm\n";
-  append_series_row(&series, world, uniaxial.get(), &uniaxial_samples);
-  if (measure_wave) wave.record(world);
+  int64_t quiet = 0;
+  bool any_break = false;
   const bool frames = hooks.every > 0 && hooks.on_frame;
-  if (frames) hooks.on_frame(world);
+  if (resume) {
+    world.restore(resume->state, resume->counters);
+    series = resume->series;
+    breaks = resume->breaks;
+    quiet = resume->quiet;
+    any_break = resume->any_break;
+    wave.restore(resume->wave_times, resume->wave_samples);
+    uniaxial_samples = resume->uniaxial;
+  } else {
+    append_series_row(&series, world, uniaxial.get(), &uniaxial_samples);
+    if (measure_wave) wave.record(world);
+    if (frames) hooks.on_frame(world);
+  }
+
+  // The last good state, kept at every series row, for the checkpoint a blow-up leaves.
+  struct Good {
+    State state;
+    World::Counters counters;
+    size_t series_size = 0, breaks_size = 0, wave_size = 0, uniaxial_size = 0;
+    int64_t quiet = 0;
+    bool any_break = false;
+  } good;
+  auto remember = [&] {
+    good.state = world.state();
+    good.counters = world.counters();
+    good.series_size = series.size(), good.breaks_size = breaks.size();
+    good.wave_size = wave.times().size(), good.uniaxial_size = uniaxial_samples.size();
+    good.quiet = quiet, good.any_break = any_break;
+  };
+  auto checkpoint_of = [&](const State& state, const World::Counters& counters, size_t series_size,
+                           size_t breaks_size, size_t wave_size, size_t uniaxial_size, int64_t q, bool any) {
+    Checkpoint c;
+    c.config_toml = resolved_config_toml(def);
+    c.scene_name = def.name;
+    c.state = state;
+    c.counters = counters;
+    c.series = series.substr(0, series_size);
+    c.breaks = breaks.substr(0, breaks_size);
+    c.quiet = q;
+    c.any_break = any;
+    c.wave_times.assign(wave.times().begin(), wave.times().begin() + static_cast<std::ptrdiff_t>(wave_size));
+    c.wave_samples.assign(wave.samples().begin(), wave.samples().begin() + static_cast<std::ptrdiff_t>(wave_size));
+    c.uniaxial.assign(uniaxial_samples.begin(), uniaxial_samples.begin() + static_cast<std::ptrdiff_t>(uniaxial_size));
+    return c;
+  };
+  auto checkpoint_now = [&] {
+    write_checkpoint(options.out_dir, checkpoint_of(world.state(), world.counters(), series.size(), breaks.size(),
+                                                    wave.times().size(), uniaxial_samples.size(), quiet, any_break));
+  };
+  remember();
+  // Blow-up guard: a non-finite state, or kinetic + elastic energy above 10x what was put in
+  // (driven uniaxial runs take work from the driver, so they have the first test only).
+  const double energy_limit = def.kind == SceneKind::kUniaxial ? INFINITY : 10 * scene.input_energy;
+  auto blow_up = [&](const std::string& what) {
+    write_checkpoint(options.out_dir, checkpoint_of(good.state, good.counters, good.series_size, good.breaks_size,
+                                                    good.wave_size, good.uniaxial_size, good.quiet, good.any_break));
+    std::ostringstream m;
+    m << config.source << ": the run blew up at step " << world.state().step << " (t = " << world.state().time
+      << " s): " << what << "; the last good state (step " << good.state.step << ") is in " << options.out_dir << "/"
+      << kCheckpointFile << " (try a smaller run.dt)";
+    nlohmann::ordered_json failed;
+    failed["complete"] = false;
+    failed["error"] = m.str();
+    write_file_atomic(options.out_dir, "summary.json", failed.dump(2) + "\n");
+    throw BlowUpError(m.str());
+  };
 
   RunResult result;
   const auto start = Clock::now();
   auto last_print = start;
-  int64_t quiet = 0;
-  bool any_break = false;
   const int64_t max_steps = static_cast<int64_t>(std::ceil(def.t_max / def.physics.dt - 1e-9));
+  const int64_t checkpoint_steps =
+      options.checkpoint_every > 0 ? std::max<int64_t>(1, std::llround(options.checkpoint_every / def.physics.dt)) : 0;
   result.stop_reason = "t_max";
   while (world.state().step < max_steps) {
     world.step();
+    {
+      const State& st = world.state();
+      double sum = 0;
+      for (const auto* a : {&st.x[0], &st.y[0], &st.phi[0]})
+        for (double v : *a) sum += v;
+      if (!std::isfinite(sum)) {
+        int worst = 0;
+        for (int k = 0; k < world.model().polygon_count; ++k)
+          if (!std::isfinite(st.x[0][k] + st.y[0][k] + st.phi[0][k])) {
+            worst = k;
+            break;
+          }
+        blow_up("polygon " + std::to_string(worst) + " has a non-finite position or angle");
+      }
+    }
     for (const BreakEvent& b : world.last_breaks()) {
       std::ostringstream row;
       row << b.step << ',' << format_exact(b.time) << ',' << b.beam << ',' << world.model().beam_i[b.beam] << ','
@@ -166,13 +248,33 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
       breaks += row.str();
     }
     if (measure_wave) wave.record(world);
-    if (world.state().step % def.series_every == 0) append_series_row(&series, world, uniaxial.get(), &uniaxial_samples);
+    if (world.state().step % def.series_every == 0) {
+      append_series_row(&series, world, uniaxial.get(), &uniaxial_samples);
+      const Energies e = world.energies();
+      if (e.kinetic() + e.beam > energy_limit) {
+        int worst = 0;
+        double fastest = 0;
+        for (int k = 0; k < world.model().polygon_count; ++k)
+          if (world.velocity(k).norm() > fastest) fastest = world.velocity(k).norm(), worst = k;
+        std::ostringstream what;
+        what << "kinetic + elastic energy " << e.kinetic() + e.beam << " erg is over 10x the input "
+             << scene.input_energy << " erg (fastest: polygon " << worst << " at " << fastest << " cm/s)";
+        blow_up(what.str());
+      }
+    }
     if (frames && world.state().step % hooks.every == 0) hooks.on_frame(world);
     if (!world.last_breaks().empty()) {
       any_break = true;
       quiet = 0;
     } else if (++quiet >= def.quiet_steps && any_break && def.physics.breaking_enabled) {
       result.stop_reason = "quiet_steps";
+      break;
+    }
+    if (world.state().step % def.series_every == 0) remember();
+    if (checkpoint_steps && world.state().step % checkpoint_steps == 0) checkpoint_now();
+    if (options.interrupt && *options.interrupt) {
+      result.stop_reason = "interrupted";
+      result.complete = false;
       break;
     }
     if (options.progress && (world.state().step & 63) == 0) {
@@ -184,6 +286,8 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
       }
     }
   }
+  // An interrupted run can be resumed from here (before the final rows are added).
+  if (!result.complete) checkpoint_now();
   if (world.state().step % def.series_every != 0) append_series_row(&series, world, uniaxial.get(), &uniaxial_samples);
   if (frames && world.state().step % hooks.every != 0) hooks.on_frame(world);
   result.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
@@ -197,7 +301,7 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
   const Model& model = world.model();
   const Energies energies = world.energies();
   nlohmann::ordered_json summary;
-  summary["complete"] = true;
+  summary["complete"] = result.complete;
   summary["scene"] = def.name;
   summary["config_hash"] = config_hash(def);
   summary["seed"] = def.lattice.seed;

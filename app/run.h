@@ -1,6 +1,7 @@
 // Headless runs: build a scene from a config, step it to the stop rule, write the outputs.
 #pragma once
 
+#include <csignal>
 #include <functional>
 #include <string>
 
@@ -14,19 +15,32 @@ struct RunOptions {
   bool progress = false;   // progress bar with ETA on stderr
   int bootstrap = 200;     // bootstrap resamples of the power-law fit
   int threads = 1;         // threads of the step (<= 0: all cores); results do not depend on it
+  double checkpoint_every = 0;  // s of simulated time between checkpoints (0: none)
+  bool allow_unstable_dt = false;  // skip check_stability (tests of the blow-up guard)
+  // Set (by a signal handler) to end the run after the current step: outputs are written with
+  // "complete": false, with a checkpoint to resume from.
+  const volatile std::sig_atomic_t* interrupt = nullptr;
 };
 
 struct RunResult {
+  bool complete = true;     // false when interrupted
   int64_t steps = 0;
   double sim_time_s = 0;
   double wall_s = 0;
-  std::string stop_reason;  // "quiet_steps" or "t_max"
+  std::string stop_reason;  // "quiet_steps", "t_max" or "interrupted"
   WaveResult wave;
   bool wave_measured = false;
 };
 
 // Raised when the time step is clearly unstable; the message gives the estimate.
 class StabilityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The run blew up (non-finite state, or energy far above its input); the message gives the
+// step, the time and the worst polygon, and the last good state was written as a checkpoint.
+class BlowUpError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
@@ -41,6 +55,9 @@ struct RunHooks {
   std::function<void(const World&)> on_frame;
 };
 
-RunResult run_headless(const Config& config, const RunOptions& options, const RunHooks& hooks = {});
+struct Checkpoint;
+// resume: continue from a checkpoint of this config (fragsim resume) instead of the start.
+RunResult run_headless(const Config& config, const RunOptions& options, const RunHooks& hooks = {},
+                       const Checkpoint* resume = nullptr);
 
 }  // namespace fragsim

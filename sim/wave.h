@@ -29,6 +29,13 @@ class WaveMonitor {
   // fraction of each ring's peak radial velocity that marks the front (0 < fraction < 1).
   WaveResult analyse(double fraction = 0.1) const;
   int ring_count() const { return static_cast<int>(ring_members_.size()); }
+  // The recorded samples (checkpoints): times (s) and per-sample ring velocities (cm/s).
+  const std::vector<double>& times() const { return time_; }
+  const std::vector<std::vector<double>>& samples() const { return radial_velocity_; }
+  void restore(std::vector<double> times, std::vector<std::vector<double>> samples) {
+    time_ = std::move(times);
+    radial_velocity_ = std::move(samples);
+  }
 
  private:
   Vec2 source_;

@@ -106,6 +106,14 @@ void World::set_velocity(int k, const Vec2& v, double omega) {
   state_.phi[1][k] = omega * state_.dt;
 }
 
+void World::restore(const State& state, const Counters& counters) {
+  state_ = state;
+  contact_work_ = counters.contact_work;
+  broken_energy_ = counters.broken_energy;
+  pairs_valid_ = false;  // the pair list is a cache: any valid list gives the same forces
+  last_breaks_.clear();
+}
+
 void World::drive_y(const std::vector<int>& polygons, double speed, double ramp_time) {
   DrivenGroup g;
   g.polygons = polygons;

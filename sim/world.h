@@ -138,6 +138,16 @@ class World {
   // Breaks of the last step.
   const std::vector<BreakEvent>& last_breaks() const { return last_breaks_; }
 
+  // Running sums kept outside State (checkpointed with it).
+  struct Counters {
+    double contact_work = 0;   // erg
+    double broken_energy = 0;  // erg
+  };
+  Counters counters() const { return {contact_work_, broken_energy_}; }
+  // Continues from a saved state (a checkpoint of this same model): the next step() gives
+  // bit-for-bit what the uninterrupted run gave.
+  void restore(const State& state, const Counters& counters);
+
   // Energies of the current (corrected) state.
   Energies energies() const;
   Stability stability() const;

@@ -15,6 +15,7 @@ add_executable(fragsim_tests
   test_statistics.cpp
   test_sweep.cpp
   test_elastic.cpp
+  test_run.cpp
   test_config.cpp
 )
 target_link_libraries(fragsim_tests PRIVATE fragsim_app GTest::gtest_main)
@@ -43,3 +44,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/render_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/box2d_tests.cmake)
 
 add_subdirectory(bench)
+
+# Reliability: SIGKILL + resume and SIGTERM + resume give the uninterrupted run's outputs.
+add_test(NAME cli.resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_resume.sh $<TARGET_FILE:fragsim>
+  ${CMAKE_CURRENT_BINARY_DIR}/cli_resume)

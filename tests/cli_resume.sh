@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Reliability issue acceptance: a run killed with SIGKILL and resumed gives final outputs
+# bit-identical to an uninterrupted run (summary.json compared without its timing fields);
+# SIGTERM ends a run with "complete": false, a non-zero exit and a checkpoint to resume from.
+#   cli_resume.sh FRAGSIM WORKDIR
+set -euo pipefail
+fragsim=$1
+work=$2
+rm -rf "$work"
+mkdir -p "$work"
+# Breaking off: the run always goes to t_max (~4000 steps of ~700 polygons, about a second).
+args=(run explosion --set solid.diameter=30 --set breaking.enabled=false --set run.t_max=4e-3 --quiet)
+
+compare() {  # compare DIR_A DIR_B
+  for f in series.csv breaks.csv fragments.csv histogram.csv broken_fraction.csv beams.csv config.toml; do
+    cmp -s "$1/$f" "$2/$f" || { echo "FAIL: $f differs between $1 and $2"; exit 1; }
+  done
+  python3 - "$1/summary.json" "$2/summary.json" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+for k in ("wall_s", "build_s", "polygon_steps_per_s", "profile_s"):
+    a.pop(k, None); b.pop(k, None)
+sys.exit(0 if a == b else "FAIL: summary.json differs: %s" % sorted(k for k in a if a.get(k) != b.get(k)))
+PY
+}
+
+"$fragsim" "${args[@]}" --out "$work/whole" > /dev/null
+
+# SIGKILL as soon as the first checkpoint is on disk, then resume.
+"$fragsim" "${args[@]}" --checkpoint-every 5e-4 --out "$work/killed" > /dev/null &
+pid=$!
+for _ in $(seq 1 2000); do [ -f "$work/killed/checkpoint.bin" ] && break; sleep 0.005; done
+kill -9 "$pid" 2> /dev/null || true
+wait "$pid" 2> /dev/null || true
+[ -f "$work/killed/checkpoint.bin" ] || { echo "FAIL: no checkpoint was written"; exit 1; }
+if [ -f "$work/killed/summary.json" ]; then
+  echo "FAIL: the run finished before it could be killed; make it longer"; exit 1
+fi
+"$fragsim" resume "$work/killed" --quiet > /dev/null
+compare "$work/whole" "$work/killed"
+echo "SIGKILL + resume: outputs identical"
+
+# SIGTERM: incomplete outputs, exit 130, then resume.
+"$fragsim" "${args[@]}" --out "$work/term" > "$work/term.log" &
+pid=$!
+sleep 0.3  # well into the stepping: the handlers are installed before the lattice is built
+kill -TERM "$pid"
+set +e
+wait "$pid"
+rc=$?
+set -e
+[ "$rc" -ne 0 ] || { echo "FAIL: SIGTERM gave exit code 0"; exit 1; }
+python3 -c "import json,sys; s=json.load(open('$work/term/summary.json')); sys.exit(0 if s['complete'] is False and s['stop_reason']=='interrupted' else 'FAIL: summary after SIGTERM: %s' % s['complete'])"
+"$fragsim" resume "$work/term" --quiet > /dev/null
+compare "$work/whole" "$work/term"
+echo "SIGTERM (exit $rc) + resume: outputs identical"

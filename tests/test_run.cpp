@@ -1,0 +1,134 @@
+// Headless runs (app/run.h): the blow-up guard, checkpoints and resume, interrupts.
+#include "app/run.h"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/checkpoint.h"
+#include "app/output.h"
+#include "app/config.h"
+
+namespace fragsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string temp(const std::string& name) {
+  const std::string dir = fs::temp_directory_path().string() + "/fragsim_test_run_" + name;
+  fs::remove_all(dir);
+  return dir;
+}
+
+// A 10x time step (omega*dt ~ 1.2, far beyond the Gear limit) blows up; the guard stops the
+// run with the step, time and polygon, leaves a checkpoint of the last good state and a
+// summary that says the run is not complete.
+TEST(Run, BlowUpIsCaughtWithCheckpoint) {
+  const Config c = load_config(resolve_scene_path("explosion"),
+                               {"solid.diameter=16", "run.dt=1e-5", "run.t_max=0.02", "breaking.enabled=false"});
+  RunOptions o;
+  o.out_dir = temp("blowup");
+  o.allow_unstable_dt = true;
+  try {
+    run_headless(c, o);
+    FAIL() << "no blow-up detected";
+  } catch (const BlowUpError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("blew up at step"), std::string::npos) << m;
+    EXPECT_NE(m.find("polygon"), std::string::npos) << m;
+    EXPECT_NE(m.find("checkpoint.bin"), std::string::npos) << m;
+  }
+  const auto summary = nlohmann::json::parse(read(o.out_dir + "/summary.json"));
+  EXPECT_FALSE(summary["complete"].get<bool>());
+  const Checkpoint good = read_checkpoint(o.out_dir + "/" + kCheckpointFile);
+  for (double v : good.state.x[0]) ASSERT_TRUE(std::isfinite(v));
+  EXPECT_GT(good.state.step, 0);
+  fs::remove_all(o.out_dir);
+}
+
+// The time step a user asks for is refused when clearly unstable, with the estimate.
+TEST(Run, UnstableStepIsRefused) {
+  const Config c = load_config(resolve_scene_path("explosion"), {"solid.diameter=16", "run.dt=1e-5"});
+  RunOptions o;
+  o.out_dir = temp("refused");
+  try {
+    run_headless(c, o);
+    FAIL() << "dt = 1e-5 s was accepted";
+  } catch (const StabilityError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("run.dt = 1e-05"), std::string::npos) << m;
+    EXPECT_NE(m.find("omega*dt"), std::string::npos) << m;
+  }
+  EXPECT_FALSE(fs::exists(o.out_dir + "/summary.json"));
+  fs::remove_all(o.out_dir);
+}
+
+// An interrupt ends the run after the current step with "complete": false and a checkpoint;
+// resuming from it gives the same outputs as an uninterrupted run (timing fields aside).
+TEST(Run, InterruptThenResumeIsBitIdentical) {
+  const std::vector<std::string> sets = {"solid.diameter=16", "run.t_max=3e-3"};
+  const Config c = load_config(resolve_scene_path("explosion"), sets);
+  RunOptions whole;
+  whole.out_dir = temp("whole");
+  run_headless(c, whole);
+
+  // Interrupt at the 400th step, from the frame hook (as a signal handler would set the flag).
+  volatile std::sig_atomic_t flag = 0;
+  RunOptions cut;
+  cut.out_dir = temp("cut");
+  cut.interrupt = &flag;
+  RunHooks hooks;
+  hooks.every = 400;
+  hooks.on_frame = [&flag](const World& w) {
+    if (w.state().step == 400) flag = 1;
+  };
+  const RunResult r = run_headless(c, cut, hooks);
+  EXPECT_FALSE(r.complete);
+  EXPECT_EQ(r.stop_reason, "interrupted");
+  EXPECT_EQ(r.steps, 400);
+  EXPECT_FALSE(nlohmann::json::parse(read(cut.out_dir + "/summary.json"))["complete"].get<bool>());
+
+  const Checkpoint checkpoint = read_checkpoint(cut.out_dir + "/" + kCheckpointFile);
+  EXPECT_EQ(checkpoint.state.step, 400);
+  Config again = parse_config(checkpoint.config_toml, "checkpoint");
+  again.scene.name = checkpoint.scene_name;
+  RunOptions resumed;
+  resumed.out_dir = cut.out_dir;
+  const RunResult r2 = run_headless(again, resumed, {}, &checkpoint);
+  EXPECT_TRUE(r2.complete);
+  for (const char* f : {"series.csv", "breaks.csv", "fragments.csv", "histogram.csv", "broken_fraction.csv",
+                        "beams.csv", "config.toml"})
+    EXPECT_EQ(read(whole.out_dir + "/" + f), read(cut.out_dir + "/" + f)) << f;
+  auto a = nlohmann::json::parse(read(whole.out_dir + "/summary.json"));
+  auto b = nlohmann::json::parse(read(cut.out_dir + "/summary.json"));
+  for (const char* k : {"wall_s", "build_s", "polygon_steps_per_s", "profile_s"}) a.erase(k), b.erase(k);
+  EXPECT_EQ(a, b);
+  fs::remove_all(whole.out_dir);
+  fs::remove_all(cut.out_dir);
+}
+
+TEST(Run, CorruptCheckpointIsAnError) {
+  const std::string dir = temp("corrupt");
+  fs::create_directories(dir);
+  std::ofstream(dir + "/checkpoint.bin") << "FRAGCKP1 but then garbage";
+  EXPECT_THROW(read_checkpoint(dir + "/checkpoint.bin"), OutputError);
+  std::ofstream(dir + "/other.bin") << "not a checkpoint at all";
+  EXPECT_THROW(read_checkpoint(dir + "/other.bin"), OutputError);
+  EXPECT_THROW(read_checkpoint(dir + "/missing.bin"), OutputError);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace fragsim
