@@ -48,3 +48,5 @@ add_subdirectory(bench)
 # Reliability: SIGKILL + resume and SIGTERM + resume give the uninterrupted run's outputs.
 add_test(NAME cli.resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_resume.sh $<TARGET_FILE:fragsim>
   ${CMAKE_CURRENT_BINARY_DIR}/cli_resume)
+add_test(NAME cli.bad_config_corpus COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_corpus.sh $<TARGET_FILE:fragsim>
+  ${CMAKE_CURRENT_SOURCE_DIR}/configs/bad ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_corpus)
