@@ -11,14 +11,20 @@ endif()
 
 option(FRAGSIM_WERROR "Treat warnings as errors" OFF)
 option(FRAGSIM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(FRAGSIM_TSAN "Build with the thread sanitizer" OFF)
+option(FRAGSIM_FUZZ "Build the libFuzzer targets only (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(FRAGSIM_WERROR)
   add_compile_options(-Werror)
 endif()
 if(FRAGSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(FRAGSIM_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -78,6 +84,10 @@ target_link_libraries(fragsim_box2d INTERFACE ${BOX2D_LIBRARY})
 
 add_executable(fragsim app/main.cpp app/render_command.cpp app/check_contacts.cpp)
 target_link_libraries(fragsim PRIVATE fragsim_app fragsim_render fragsim_box2d CLI11::CLI11)
+
+if(FRAGSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 # ---- tests and benchmarks (own option: CGAL's package config resets BUILD_TESTING)
 option(FRAGSIM_BUILD_TESTS "Build the tests and benchmarks" ON)

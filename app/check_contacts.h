@@ -42,7 +42,7 @@ struct PairComparison {
   Contact contact;                     // after the hook
   int crossings = 0;
   double chord_length = 0;             // |P1P2|
-  double ours_depth = 0;               // A / |P1P2| (two crossings), else 0
+  double ours_depth = 0;               // A / |P1P2| (two crossings), else sqrt(A); 0: no overlap
   // Box2D.
   int box2d_points = 0;                // manifold points with separation <= 0
   bool box2d_face_a = true;            // reference face on a (else on b)
@@ -65,7 +65,7 @@ struct PairComparison {
   double depth_ratio = 0;              // ours_depth / box2d_depth
   double segment_length = 0;           // Box2D's contact segment along its face (0: one point)
   bool face_contact = false;           // thin, two Box2D points spanning >= half of |P1P2|
-  double point_offset = 0;             // face contacts: its distance from the segment's line
+  double point_offset = 0;             // face contacts: our force point off the segment's line
   double point_overshoot = 0;          // face contacts: how far beyond the segment's ends
   bool point_inside = false;           // face contacts: on the segment within tolerance
   double point_tangent_offset = 0;     // vertex contacts: |our point - Box2D's| along the face / |P1P2|

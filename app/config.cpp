@@ -45,11 +45,13 @@ std::string format_number(double v) {
   return text;
 }
 
+std::string one_line(std::string_view text);
+
 std::string format_value(const Value& v) {
   if (auto b = std::get_if<bool>(&v)) return *b ? "true" : "false";
   if (auto i = std::get_if<int64_t>(&v)) return std::to_string(*i);
   if (auto d = std::get_if<double>(&v)) return format_number(*d);
-  return "\"" + std::get<std::string>(v) + "\"";
+  return "\"" + one_line(std::get<std::string>(v)) + "\"";
 }
 
 struct Key {
@@ -224,11 +226,24 @@ std::optional<Value> to_value(const toml::node& node, Type type) {
 
 std::string node_text(const toml::node& node) {
   std::ostringstream s;
-  if (node.is_string()) s << '"' << node.as_string()->get() << '"';
+  if (node.is_string()) s << '"' << one_line(node.as_string()->get()) << '"';
   else if (node.is_table()) s << "(a table)";
   else if (node.is_array()) s << "(an array)";
   else node.visit([&s](auto&& n) { s << n; });
   return s.str();
+}
+
+// Control characters (a newline quoted back from the input) escaped: messages stay one line.
+std::string one_line(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) out += '?';
+    else out += c;
+  }
+  return out;
 }
 
 std::string where(const std::string& source, const toml::source_region& region) {
@@ -271,19 +286,19 @@ void apply(SceneDef& d, const Key& key, const Value& v, const std::string& at) {
 Config build(const toml::table& table, const std::string& source, const std::vector<std::string>& overrides);
 
 Config parse_table_text(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+  check_toml_input(text, source);
   toml::table table;
   try {
     table = toml::parse(text, source);
   } catch (const toml::parse_error& e) {
-    std::string description(e.description());
-    throw ConfigError(where(source, e.source()) + ": TOML syntax error: " + description);
+    throw ConfigError(where(source, e.source()) + ": TOML syntax error: " + one_line(e.description()));
   }
   return build(table, source, overrides);
 }
 
 // Splits "section.key=value"; the value is parsed as a TOML value, or taken as a bare string.
 std::pair<const Key*, Value> parse_override(const std::string& text) {
-  const std::string at = "--set " + text;
+  const std::string at = "--set " + one_line(text);
   const size_t eq = text.find('=');
   if (eq == std::string::npos) throw ConfigError(at + ": expected section.key=value");
   const std::string name = text.substr(0, eq);
@@ -291,6 +306,7 @@ std::pair<const Key*, Value> parse_override(const std::string& text) {
   const Key* key = find_key(name);
   if (!key) throw ConfigError(at + ": unknown key '" + name + "' (`fragsim keys` lists them)");
   std::optional<Value> value;
+  check_toml_input(raw, at);
   try {
     const toml::table t = toml::parse("v = " + raw);
     if (const toml::node* node = t.get("v")) value = to_value(*node, key->type);
@@ -298,7 +314,7 @@ std::pair<const Key*, Value> parse_override(const std::string& text) {
     if (key->type == Type::kString) value = Value(raw);
   }
   if (!value && key->type == Type::kString) value = Value(raw);
-  if (!value) throw ConfigError(at + ": " + name + " needs a " + type_name(key->type) + ", got '" + raw + "'");
+  if (!value) throw ConfigError(at + ": " + name + " needs a " + type_name(key->type) + ", got '" + one_line(raw) + "'");
   return {key, *value};
 }
 
@@ -326,13 +342,13 @@ Config build(const toml::table& table, const std::string& source, const std::vec
   config.scene = defaults_for(kind);
 
   for (const auto& [section_key, section_node] : table) {
-    const std::string section(section_key.str());
+    const std::string section = one_line(section_key.str());
     const auto* section_table = section_node.as_table();
     if (!section_table)
       throw ConfigError(where(source, section_key.source()) + ": '" + section +
                         "' must be a [section]; keys are written section.key (`fragsim keys` lists them)");
     for (const auto& [k, node] : *section_table) {
-      const std::string name = section + "." + std::string(k.str());
+      const std::string name = one_line(section + "." + std::string(k.str()));
       const std::string at = where(source, k.source());
       const Key* key = find_key(name);
       if (!key) throw ConfigError(at + ": unknown key '" + name + "' (`fragsim keys` lists them)");
@@ -356,6 +372,29 @@ Config build(const toml::table& table, const std::string& source, const std::vec
 }  // namespace
 
 // ---------------------------------------------------------------- public entry points
+
+void check_toml_input(const std::string& text, const std::string& source) {
+  // toml++ 3.3.0 (Debian 12) reaches __builtin_unreachable on some non-ASCII characters outside
+  // comments (upstream tomlplusplus issue #295, found here by tests/fuzz/fuzz_config.cpp), so
+  // those never reach it. Every key and value fragsim reads is ASCII; comments may be anything.
+  int line = 1;
+  bool in_comment = false, in_string = false;
+  for (size_t k = 0; k < text.size(); ++k) {
+    const unsigned char c = static_cast<unsigned char>(text[k]);
+    if (c == '\n') {
+      ++line;
+      in_comment = in_string = false;
+      continue;
+    }
+    if (in_comment) continue;
+    if (c == '"' || c == '\'') in_string = !in_string;
+    else if (c == '#' && !in_string) in_comment = true;
+    else if (c >= 0x80)
+      throw ConfigError(source + ":" + std::to_string(line) + ": non-ASCII character (byte 0x" +
+                        "0123456789abcdef"[c >> 4] + "0123456789abcdef"[c & 15] +
+                        "); keys and values must be ASCII (comments may hold any text)");
+  }
+}
 
 std::string resolve_scene_path(const std::string& name) {
   if (name.find('/') != std::string::npos || name.find(".toml") != std::string::npos) return name;

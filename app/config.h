@@ -33,6 +33,10 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
 Config parse_config(const std::string& text, const std::string& source,
                     const std::vector<std::string>& overrides = {});
 
+// Rejects input the TOML library cannot be trusted with (non-ASCII outside comments), with a
+// ConfigError naming source and line. parse_config and load_sweep call it.
+void check_toml_input(const std::string& text, const std::string& source);
+
 // Every key with its resolved value, as TOML that load_config accepts and that reproduces the run.
 std::string resolved_config_toml(const SceneDef& def);
 // 64-bit FNV-1a hash of resolved_config_toml, as 16 hex digits.

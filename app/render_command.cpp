@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -37,6 +38,12 @@ using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 std::string frame_name(int index) {
   char buffer[32];
@@ -168,6 +175,7 @@ SequenceResult render_sequence(const Config& config, const SequenceSettings& set
 
   std::exception_ptr simulation_error;
   std::thread simulation([&] {
+    const double cpu0 = thread_cpu_seconds();
     try {
       RunOptions options;
       options.out_dir = settings.out_dir;
@@ -181,6 +189,7 @@ SequenceResult render_sequence(const Config& config, const SequenceSettings& set
     } catch (...) {
       simulation_error = std::current_exception();
     }
+    result.simulation_cpu_s = thread_cpu_seconds() - cpu0;
     snapshots.close();
   });
 

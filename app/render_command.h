@@ -78,6 +78,7 @@ struct SequenceResult {
   double wall_s = 0;                // s, the whole pipeline
   double draw_s = 0;                // s, main thread: geometry, GL drawing and read-back
   double encode_s = 0;              // s, encoder threads: PNG encoding and writing
+  double simulation_cpu_s = 0;      // s, CPU time of the simulation thread
   double simulation_blocked_s = 0;  // s, the simulation waited for the renderer
   double draw_blocked_s = 0;        // s, the renderer waited for the encoder
   std::string renderer;             // GL renderer description

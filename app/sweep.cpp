@@ -225,7 +225,12 @@ SweepDef load_sweep(const std::string& path) {
   def.source = path;
   toml::table table;
   try {
-    table = toml::parse_file(path);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw ConfigError(path + ": cannot open the sweep file");
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    check_toml_input(buffer.str(), path);
+    table = toml::parse(buffer.str(), path);
   } catch (const toml::parse_error& e) {
     const auto line = e.source().begin.line;
     throw ConfigError(path + (line ? ":" + std::to_string(line) : std::string()) + ": " +

@@ -5,8 +5,9 @@
 namespace fragsim {
 
 double polygon_signed_area(const Vec2* v, int n) {
+  // Relative to the first vertex: no cancellation for small polygons far from the origin.
   double twice = 0;
-  for (int k = 0; k < n; ++k) twice += cross(v[k], v[(k + 1) % n]);
+  for (int k = 1; k + 1 < n; ++k) twice += cross(v[k] - v[0], v[k + 1] - v[0]);
   return 0.5 * twice;
 }
 

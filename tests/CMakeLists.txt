@@ -16,6 +16,7 @@ add_executable(fragsim_tests
   test_sweep.cpp
   test_elastic.cpp
   test_run.cpp
+  test_snapshot.cpp
   test_config.cpp
 )
 target_link_libraries(fragsim_tests PRIVATE fragsim_app GTest::gtest_main)

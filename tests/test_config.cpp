@@ -116,3 +116,21 @@ TEST(Config, MissingFileIsAnError) {
 
 }  // namespace
 }  // namespace fragsim
+
+namespace fragsim {
+namespace {
+
+// Non-ASCII outside comments is refused before the TOML library sees it (toml++ 3.3.0 has
+// undefined behaviour on some of it: upstream issue #295, found by tests/fuzz/fuzz_config.cpp
+// with the input kept in tests/fuzz/corpus_config/regression_tomlpp_295_nonascii_key).
+TEST(Config, NonAsciiOutsideCommentsIsRefused) {
+  const std::string e = error_of("[run]\n\xc9\x8b_max = 1\n");
+  EXPECT_NE(e.find("test.toml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("non-ASCII"), std::string::npos) << e;
+  EXPECT_NE(error_of("", {"breaking.mode=\xc3\xa9"}).find("non-ASCII"), std::string::npos);
+  // Comments may hold any text.
+  EXPECT_EQ(error_of("# d\xc3\xa9j\xc3\xa0 vu: 40 cm \xe2\x80\x94 the paper's disc\n[solid]\ndiameter = 40 # \xc3\xb8\n"), "");
+}
+
+}  // namespace
+}  // namespace fragsim

@@ -54,8 +54,8 @@ TEST(FrameGeometry, ViewFitsTheRegionWithYUp) {
 TEST(FrameGeometry, DrawsPolygonsAndOnlyIntactBeams) {
   auto s = resting_snapshot(square_row_model(2), 0.5, 0.0);
   const DrawOptions o = bare(ColourMode::kRatio);
-  // Two squares: 2 fill triangles + 4 outline bars (2 triangles) each; one beam bar.
-  const size_t polygons = 2 * (2 * 3 + 4 * 6), beam = 6;
+  // Two squares: an outline fan and an inset fill fan of 2 triangles each; one beam bar.
+  const size_t polygons = 2 * (2 * 2 * 3), beam = 6;
   EXPECT_EQ(build_frame(*s, o, nullptr, 200, 100).shapes.size(), polygons + beam);
   s->beam_intact[0] = 0;
   EXPECT_EQ(build_frame(*s, o, nullptr, 200, 100).shapes.size(), polygons);

@@ -1,0 +1,16 @@
+# libFuzzer targets (clang only: cmake -DCMAKE_CXX_COMPILER=clang++ -DFRAGSIM_FUZZ=ON).
+# Run: fuzz_clip tests/fuzz/corpus_clip -max_total_time=60 (CI does, with a fresh copy of the corpus).
+set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer -g -O1)
+add_executable(fuzz_clip fuzz_clip.cpp ${PROJECT_SOURCE_DIR}/sim/clip.cpp ${PROJECT_SOURCE_DIR}/sim/contact.cpp
+  ${PROJECT_SOURCE_DIR}/sim/polygon.cpp)
+target_include_directories(fuzz_clip PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(fuzz_clip PRIVATE Eigen3::Eigen)
+add_executable(fuzz_config fuzz_config.cpp ${PROJECT_SOURCE_DIR}/app/config.cpp)
+target_include_directories(fuzz_config PRIVATE ${PROJECT_SOURCE_DIR} ${TOMLPLUSPLUS_INCLUDE})
+target_link_libraries(fuzz_config PRIVATE Eigen3::Eigen)
+target_compile_definitions(fuzz_config PRIVATE FRAGSIM_VERSION="${PROJECT_VERSION}"
+  FRAGSIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+foreach(t fuzz_clip fuzz_config)
+  target_compile_options(${t} PRIVATE ${fuzz_flags})
+  target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()

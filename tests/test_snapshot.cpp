@@ -1,0 +1,78 @@
+// Snapshot hand-off (sim/snapshot.h): lossless bounded queue and latest-only mailbox between a
+// simulation thread and a reader. Run under ThreadSanitizer in CI.
+#include "sim/snapshot.h"
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "sim/scene.h"
+
+namespace fragsim {
+namespace {
+
+// A producer stepping a World and a slow consumer: every snapshot arrives, in order, none is
+// lost or torn (each carries a consistent step and time), and the producer was held back.
+TEST(Snapshot, QueueIsLosslessAndOrdered) {
+  SceneDef def;
+  def.lattice.diameter = 12;
+  Scene scene = build_scene(def);
+  SnapshotQueue queue(2);
+  std::thread producer([&] {
+    for (int s = 0; s < 60; ++s) {
+      scene.world->step();
+      queue.push(make_snapshot(*scene.world));
+    }
+    queue.close();
+  });
+  int64_t expected = 1;
+  while (auto snapshot = queue.pop()) {
+    EXPECT_EQ(snapshot->step, expected);
+    EXPECT_NEAR(snapshot->time, expected * def.physics.dt, 1e-15);  // time is a running sum of dt
+    EXPECT_EQ(snapshot->x.size(), static_cast<size_t>(snapshot->model->polygon_count));
+    EXPECT_GE(snapshot->fragment_count, 1);
+    ++expected;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  producer.join();
+  EXPECT_EQ(expected, 61);
+  EXPECT_GT(queue.blocked_seconds(), 0.0);
+}
+
+// After close(), push refuses and pop drains then returns null.
+TEST(Snapshot, CloseWakesAndDrains) {
+  SnapshotQueue queue(4);
+  auto s = std::make_shared<Snapshot>();
+  EXPECT_TRUE(queue.push(s));
+  queue.close();
+  EXPECT_FALSE(queue.push(s));
+  EXPECT_NE(queue.pop(), nullptr);
+  EXPECT_EQ(queue.pop(), nullptr);
+}
+
+// The mailbox: readers always see a whole snapshot, the newest or an older one, never a torn one.
+TEST(Snapshot, LatestSnapshotMailbox) {
+  LatestSnapshot box;
+  EXPECT_EQ(box.latest(), nullptr);
+  std::thread writer([&] {
+    for (int k = 1; k <= 2000; ++k) {
+      auto s = std::make_shared<Snapshot>();
+      s->step = k;
+      s->x.assign(16, static_cast<double>(k));
+      box.publish(std::move(s));
+    }
+  });
+  int64_t last = 0;
+  for (int r = 0; r < 2000; ++r) {
+    const auto s = box.latest();
+    if (!s) continue;
+    EXPECT_GE(s->step, last);  // never goes back
+    last = s->step;
+    for (double v : s->x) ASSERT_EQ(v, static_cast<double>(s->step));
+  }
+  writer.join();
+  EXPECT_EQ(box.latest()->step, 2000);
+}
+
+}  // namespace
+}  // namespace fragsim
