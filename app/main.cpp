@@ -50,29 +50,11 @@ void print_run(const std::string& name, const fragsim::RunResult& r, const std::
                 out_dir.c_str());
 }
 
-int resume_command(const std::string& dir, int threads, double checkpoint_every, bool quiet) {
+// Runs a config (from the start, or from a checkpoint) with the CLI's options and signal
+// handling; exit code 0, or 130 when interrupted.
+int run_config(const fragsim::Config& config, const std::string& out_dir, bool quiet, int threads,
+               double checkpoint_every, const fragsim::Checkpoint* resume) {
   using namespace fragsim;
-  const std::string path = dir + "/" + kCheckpointFile;
-  const Checkpoint checkpoint = read_checkpoint(path);
-  Config config = parse_config(checkpoint.config_toml, path);
-  config.scene.name = checkpoint.scene_name;
-  RunOptions options;
-  options.out_dir = dir;
-  options.progress = !quiet && isatty(STDERR_FILENO);
-  options.threads = threads;
-  options.checkpoint_every = checkpoint_every;
-  options.interrupt = &g_interrupt;
-  install_signal_handlers();
-  const RunResult r = run_headless(config, options, {}, &checkpoint);
-  print_run(config.scene.name, r, dir);
-  return r.complete ? 0 : 130;
-}
-
-int run_command(const std::string& config_name, const std::vector<std::string>& sets, std::string out_dir,
-                bool quiet, int threads, double checkpoint_every) {
-  using namespace fragsim;
-  const Config config = load_config(resolve_scene_path(config_name), sets);
-  if (out_dir.empty()) out_dir = "out/" + config.scene.name;
   RunOptions options;
   options.out_dir = out_dir;
   options.progress = !quiet && isatty(STDERR_FILENO);
@@ -80,9 +62,26 @@ int run_command(const std::string& config_name, const std::vector<std::string>& 
   options.checkpoint_every = checkpoint_every;
   options.interrupt = &g_interrupt;
   install_signal_handlers();
-  const RunResult r = run_headless(config, options);
+  const RunResult r = run_headless(config, options, {}, resume);
   print_run(config.scene.name, r, out_dir);
   return r.complete ? 0 : 130;
+}
+
+int resume_command(const std::string& dir, int threads, double checkpoint_every, bool quiet) {
+  using namespace fragsim;
+  const std::string path = dir + "/" + kCheckpointFile;
+  const Checkpoint checkpoint = read_checkpoint(path);
+  Config config = parse_config(checkpoint.config_toml, path);
+  config.scene.name = checkpoint.scene_name;
+  return run_config(config, dir, quiet, threads, checkpoint_every, &checkpoint);
+}
+
+int run_command(const std::string& config_name, const std::vector<std::string>& sets, std::string out_dir,
+                bool quiet, int threads, double checkpoint_every) {
+  using namespace fragsim;
+  const Config config = load_config(resolve_scene_path(config_name), sets);
+  if (out_dir.empty()) out_dir = "out/" + config.scene.name;
+  return run_config(config, out_dir, quiet, threads, checkpoint_every, nullptr);
 }
 
 int sweep_command(const std::string& name, fragsim::SweepOptions options) {
