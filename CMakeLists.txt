@@ -82,6 +82,9 @@ add_library(fragsim_box2d INTERFACE)
 target_include_directories(fragsim_box2d INTERFACE ${BOX2D_INCLUDE})
 target_link_libraries(fragsim_box2d INTERFACE ${BOX2D_LIBRARY})
 
+# ---- fragsim-gui: the desktop app (its own executable: libGL through GLFW, never OSMesa).
+add_subdirectory(app/gui)
+
 add_executable(fragsim app/main.cpp app/render_command.cpp app/check_contacts.cpp)
 target_link_libraries(fragsim PRIVATE fragsim_app fragsim_render fragsim_box2d CLI11::CLI11)
 

@@ -1,0 +1,1 @@
+# Tests of the desktop app (included from tests/CMakeLists.txt).
