@@ -65,12 +65,21 @@ add_library(fragsim_app STATIC
   app/plots.cpp
   app/elastic.cpp
   app/checkpoint.cpp
+  app/mpi_dispatch.cpp
 )
 target_include_directories(fragsim_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${TOMLPLUSPLUS_INCLUDE})
 target_link_libraries(fragsim_app PUBLIC fragsim_sim nlohmann_json::nlohmann_json)
 target_compile_definitions(fragsim_app PUBLIC
   FRAGSIM_VERSION="${PROJECT_VERSION}"
   FRAGSIM_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
+
+# MPI farming of sweeps: on whenever an MPI is found (Debian: libopenmpi-dev openmpi-bin).
+find_package(MPI COMPONENTS CXX)
+option(FRAGSIM_MPI "Build sweeps with MPI (mpirun -np N fragsim sweep ...)" ${MPI_CXX_FOUND})
+if(FRAGSIM_MPI)
+  target_link_libraries(fragsim_app PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(fragsim_app PUBLIC FRAGSIM_HAVE_MPI=1)
+endif()
 
 # ---- render: snapshot drawing (OpenGL), offscreen OSMesa context, PNG sequences.
 add_subdirectory(render)

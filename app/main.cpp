@@ -14,6 +14,7 @@
 #include "app/checkpoint.h"
 #include "app/config.h"
 #include "app/elastic.h"
+#include "app/mpi_dispatch.h"
 #include "app/output.h"
 #include "app/render_command.h"
 #include "app/run.h"
@@ -105,6 +106,7 @@ void print_keys() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const fragsim::MpiSession mpi(&argc, &argv);  // only under mpirun
   CLI::App app{"fragsim: fragmentation of brittle solids, the discrete element model of Kun & Herrmann (1996)"};
   app.set_version_flag("--version", std::string("fragsim ") + FRAGSIM_VERSION);
   app.require_subcommand(1);
@@ -138,6 +140,8 @@ int main(int argc, char** argv) {
   sweep->add_option("--seeds", sweep_options.seeds, "seeds per point (overrides the file)");
   sweep->add_option("--threads", sweep_options.threads, "parallel runs (default: all cores)");
   sweep->add_option("--set", sweep_options.sets, "override a key in every run: section.key=value (repeatable)");
+  sweep->add_option("--only-seed", sweep_options.only_seed, "run only this seed's runs (one task of a job array)");
+  sweep->add_flag("--merge", sweep_options.merge, "run nothing: pool the finished runs and write the report");
   bool sweep_quiet = false;
   sweep->add_flag("--quiet", sweep_quiet, "no per-run progress lines");
 

@@ -8,10 +8,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
 #include <filesystem>
 #include <map>
@@ -27,6 +27,7 @@
 #include "app/plots.h"
 #include "render/offscreen_renderer.h"
 #include "render/png_encoder.h"
+#include "render/thread_priority.h"
 #include "sim/snapshot.h"
 
 extern char** environ;
@@ -153,6 +154,15 @@ ViewChoice parse_view(const std::string& text) {
 
 double default_strain_scale(const SceneDef& scene) { return scene.physics.t_eps; }
 
+size_t snapshot_queue_capacity(const SceneDef& scene) {
+  const LatticeDef& l = scene.lattice;
+  const double area = l.shape == SolidShape::kDisc ? M_PI * 0.25 * l.diameter * l.diameter : l.width * l.height;
+  const double polygons = std::max(1.0, area / (l.cell * l.cell));
+  // Per polygon: x, y, phi, vx, vy, omega, fragment; about 3 beams: intact, ratio, strain, 2 angles.
+  const double bytes = polygons * (6 * 8 + 4 + 3 * (1 + 4 * 8));
+  return static_cast<size_t>(std::clamp(256e6 / bytes, 4.0, 1024.0));
+}
+
 // ---------------------------------------------------------------------------------------------
 // render_sequence
 
@@ -161,18 +171,13 @@ SequenceResult render_sequence(const Config& config, const SequenceSettings& set
   prepare_output_dir(settings.out_dir);
   remove_old_frames(settings.out_dir);
   remove_output(settings.out_dir, "frames.csv");
+  remove_output(settings.out_dir, "frames.mp4");
 
-  // The context first: a machine without OSMesa fails before the run.
-  OffscreenRenderer renderer(settings.width, settings.height);
   SequenceResult result;
-  result.renderer = renderer.description();
+  SnapshotQueue snapshots(settings.snapshot_capacity ? settings.snapshot_capacity
+                                                    : snapshot_queue_capacity(config.scene));
 
-  const std::string hash = config_hash(config.scene);
-  const std::string dir = settings.out_dir;
-  PngEncoderQueue encoder([dir](const std::string& name, const std::string& png) { write_file_atomic(dir, name, png); },
-                          settings.encoder_capacity, settings.encoder_threads);
-  SnapshotQueue snapshots(settings.snapshot_capacity);
-
+  // The simulation thread first, at the caller's priority; it inherits it from this thread.
   std::exception_ptr simulation_error;
   std::thread simulation([&] {
     const double cpu0 = thread_cpu_seconds();
@@ -193,9 +198,20 @@ SequenceResult render_sequence(const Config& config, const SequenceSettings& set
     snapshots.close();
   });
 
+  // Then this thread draws, at a lower priority (as do llvmpipe's and the encoder's threads,
+  // which inherit it): when the cores are busy, the simulation gets them first.
+  lower_thread_priority(kRenderNiceIncrement);
   std::string index = "frame,file,step,time_s\n";
   std::exception_ptr render_error;
+  std::unique_ptr<PngEncoderQueue> encoder;
   try {
+    OffscreenRenderer renderer(settings.width, settings.height);  // fails at once without OSMesa
+    result.renderer = renderer.description();
+    const std::string hash = config_hash(config.scene);
+    const std::string dir = settings.out_dir;
+    encoder = std::make_unique<PngEncoderQueue>(
+        [dir](const std::string& name, const std::string& png) { write_file_atomic(dir, name, png); },
+        settings.encoder_capacity, settings.encoder_threads);
     DrawOptions draw = settings.draw;
     bool first = true;
     while (std::shared_ptr<const Snapshot> s = snapshots.pop()) {
@@ -204,19 +220,19 @@ SequenceResult render_sequence(const Config& config, const SequenceSettings& set
         if (settings.view.kind == ViewChoice::kInitial) draw.view = model_bounds(*s->model, 0.06);
         if (settings.view.kind == ViewChoice::kFixed) draw.view = settings.view.rect;
         if (settings.view.kind == ViewChoice::kFit) draw.view = ViewRect{};
+        first = false;
       }
       PngEncoderQueue::Job job;
       job.name = frame_name(result.frames);
       renderer.render(*s, draw, &job.image);
-      first = false;
       job.text = frame_metadata(*s, config, colour_mode_name(draw.mode), hash);
       result.draw_s += seconds_since(t0);
       index += std::to_string(result.frames) + "," + job.name + "," + std::to_string(s->step) + "," +
                format_exact(s->time) + "\n";
-      encoder.push(std::move(job));
+      encoder->push(std::move(job));
       ++result.frames;
     }
-    encoder.finish();
+    encoder->finish();
   } catch (...) {
     render_error = std::current_exception();
     snapshots.close();  // the simulation's next push fails and ends the run
@@ -225,8 +241,8 @@ SequenceResult render_sequence(const Config& config, const SequenceSettings& set
   if (render_error) std::rethrow_exception(render_error);
   if (simulation_error) std::rethrow_exception(simulation_error);
   write_file_atomic(settings.out_dir, "frames.csv", index);
-  result.encode_s = encoder.encode_seconds();
-  result.draw_blocked_s = encoder.blocked_seconds();
+  result.encode_s = encoder->encode_seconds();
+  result.draw_blocked_s = encoder->blocked_seconds();
   result.simulation_blocked_s = snapshots.blocked_seconds();
   result.wall_s = seconds_since(start);
   return result;

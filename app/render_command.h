@@ -4,9 +4,12 @@
 //   simulation  runs run_headless; every N steps its RunHooks.on_frame copies the World into a
 //               Snapshot and pushes it into a bounded SnapshotQueue (blocks only when the
 //               renderer is that far behind)
-//   main        owns the OSMesa context: pops snapshots, draws them, reads the pixels back and
-//               pushes them to the PNG encoder queue
+//   main        (the caller) owns the OSMesa context: pops snapshots, draws them, reads the
+//               pixels back and pushes them to the PNG encoder queue
 //   encoder(s)  encode PNGs and write them atomically (PngEncoderQueue)
+// The drawing side runs at a lower priority (nice +10: the caller after it has started the
+// simulation thread, llvmpipe's and the encoder's threads), so that on busy cores rendering
+// never takes CPU time from the simulation; the caller keeps that priority afterwards.
 #pragma once
 
 #include <string>
@@ -59,6 +62,10 @@ struct ViewChoice {
 ViewChoice parse_view(const std::string& text);
 // Default strain colour scale for a scene: the stretching threshold t_eps.
 double default_strain_scale(const SceneDef& scene);
+// How many snapshots the simulation may run ahead of the renderer: about 256 MB of them
+// (estimated from the solid's size; 4 to 1024), so that a slower renderer delays only the end
+// of the pipeline, not the simulation.
+size_t snapshot_queue_capacity(const SceneDef& scene);
 
 struct SequenceSettings {
   std::string out_dir;
@@ -68,7 +75,8 @@ struct SequenceSettings {
   ViewChoice view;
   bool progress = false;            // run_headless's progress bar
   int encoder_threads = 1;
-  size_t snapshot_capacity = 4;     // frames the simulation may run ahead of the renderer
+  size_t snapshot_capacity = 0;     // frames the simulation may run ahead of the renderer
+                                    // (0: snapshot_queue_capacity(scene))
   size_t encoder_capacity = 4;      // frames waiting for the encoder
 };
 

@@ -19,6 +19,7 @@
 #include <toml++/toml.h>
 
 #include "app/config.h"
+#include "app/mpi_dispatch.h"
 #include "app/output.h"
 #include "app/plots.h"
 #include "app/run.h"
@@ -297,40 +298,97 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
     for (size_t e = 0; e < k && !shared; ++e) shared = runs[e].dir == runs[k].dir;
     if (!shared && !finished(runs[k])) todo.push_back(k);
   }
+  if (options.only_seed >= 0) {
+    std::vector<size_t> subset;
+    for (size_t k : todo)
+      if (runs[k].seed == options.only_seed) subset.push_back(k);
+    todo.swap(subset);
+  }
+  if (options.merge) todo.clear();
+  const bool mpi = mpi_size() > 1;
+  const bool master = mpi_rank() == 0;
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int threads = std::max(1, std::min<int>(options.threads > 0 ? options.threads : hardware,
                                                 static_cast<int>(std::max<size_t>(1, todo.size()))));
-  std::printf("sweep %s: %zu runs, %zu to run now on %d threads (the others are done or shared)\n", def.title.c_str(),
-              runs.size(), todo.size(), threads);
-  std::fflush(stdout);
+  if (master) {
+    if (mpi)
+      std::printf("sweep %s: %zu runs, %zu to run now on %d MPI workers (the others are done or shared)\n",
+                  def.title.c_str(), runs.size(), todo.size(), mpi_size() - 1);
+    else
+      std::printf("sweep %s: %zu runs, %zu to run now on %d threads (the others are done or shared)\n",
+                  def.title.c_str(), runs.size(), todo.size(), threads);
+    std::fflush(stdout);
+  }
 
-  std::atomic<size_t> next{0};
-  std::mutex mutex;
-  std::map<size_t, std::string> failures;
-  size_t done = 0;
-  auto worker = [&]() {
-    for (size_t t = next++; t < todo.size(); t = next++) {
-      const PlannedRun& r = runs[todo[t]];
-      std::string error;
-      try {
-        RunOptions o;
-        o.out_dir = r.dir;
-        o.bootstrap = 50;  // per-run fits are indicative; the pooled fit is the result
-        run_headless(r.config, o);
-      } catch (const std::exception& e) {
-        error = e.what();
-      }
-      std::lock_guard<std::mutex> lock(mutex);
-      ++done;
-      if (!error.empty()) failures[todo[t]] = error;
-      if (options.progress)
-        std::fprintf(stderr, "  [%zu/%zu] %s%s\n", done, todo.size(), r.dir.c_str(),
-                     error.empty() ? "" : (": FAILED: " + error).c_str());
+  // The ledger (DIR/ledger.csv) records each run handed out and each run finished, so that runs
+  // held by a worker that was killed are known to the next attempt, which reports them.
+  const std::string ledger_path = options.out_dir + "/ledger.csv";
+  std::vector<std::string> lost;
+  std::ofstream ledger;
+  if (master) {
+    std::ifstream previous(ledger_path);
+    std::map<std::string, int> open;
+    std::string line;
+    while (std::getline(previous, line)) {
+      const size_t comma = line.find(',');
+      if (comma == std::string::npos) continue;
+      const std::string what = line.substr(0, comma), rest = line.substr(comma + 1);
+      const std::string dir = rest.substr(0, rest.find(','));
+      if (what == "started") ++open[dir];
+      else if (what == "finished") --open[dir];
     }
+    for (const auto& [dir, count] : open)
+      if (count > 0) lost.push_back(dir);
+    ledger.open(ledger_path, std::ios::trunc);
+  }
+  std::mutex mutex;
+  size_t done = 0;
+  auto on_start = [&](size_t t) {
+    ledger << "started," << runs[todo[t]].dir << "\n" << std::flush;
   };
-  std::vector<std::thread> pool_threads;
-  for (int k = 0; k < threads; ++k) pool_threads.emplace_back(worker);
-  for (auto& t : pool_threads) t.join();
+  auto on_finish = [&](size_t t, const std::string& error) {
+    ledger << "finished," << runs[todo[t]].dir << "," << (error.empty() ? "ok" : "failed") << "\n" << std::flush;
+    ++done;
+    if (options.progress)
+      std::fprintf(stderr, "  [%zu/%zu] %s%s\n", done, todo.size(), runs[todo[t]].dir.c_str(),
+                   error.empty() ? "" : (": FAILED: " + error).c_str());
+  };
+  auto execute = [&](size_t k) {
+    const PlannedRun& r = runs[k];
+    try {
+      RunOptions o;
+      o.out_dir = r.dir;
+      o.bootstrap = 50;  // per-run fits are indicative; the pooled fit is the result
+      run_headless(r.config, o);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+
+  std::map<size_t, std::string> failures;  // run index -> message
+  if (mpi) {
+    const auto by_todo = mpi_dispatch(todo, execute, on_start, on_finish);
+    if (!master) return 0;  // workers have written their runs; rank 0 pools and reports
+    for (const auto& [t, message] : by_todo) failures[todo[t]] = message;
+  } else {
+    std::atomic<size_t> next{0};
+    auto worker = [&]() {
+      for (size_t t = next++; t < todo.size(); t = next++) {
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          on_start(t);
+        }
+        const std::string error = execute(todo[t]);
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error.empty()) failures[todo[t]] = error;
+        on_finish(t, error);
+      }
+    };
+    std::vector<std::thread> pool_threads;
+    for (int k = 0; k < threads; ++k) pool_threads.emplace_back(worker);
+    for (auto& t : pool_threads) t.join();
+  }
 
   // ---------------------------------------------------------------- pooling and report
   fs::create_directories(options.out_dir + "/pooled");
@@ -345,6 +403,7 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
   std::ostringstream plots_md;
   double run_seconds = 0;
   int failed_points = 0;
+  std::vector<std::string> missing;
   for (size_t s = 0; s < def.series.size(); ++s) {
     const SweepSeries& series = def.series[s];
     std::vector<PlotCurve> curves, fraction_curves;
@@ -356,12 +415,13 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
           bool run_failed = false;
           for (const auto& [f, message] : failures) run_failed = run_failed || runs[f].dir == runs[k].dir;
           if (run_failed) failed = true;
+          else if (!finished(runs[k])) missing.push_back(runs[k].dir), failed = true;
           else point.push_back(&runs[k]);
         }
       const std::string label = series.vary + " = " + value_text(series.values[v]);
       if (failed || point.empty()) {
         ++failed_points;
-        table << "| " << series.name << " | " << value_text(series.values[v]) << " | failed runs: see below |\n";
+        table << "| " << series.name << " | " << value_text(series.values[v]) << " | incomplete: failed or missing runs, see below |\n";
         continue;
       }
       const Pooled p = pool(point, def.bootstrap);
@@ -446,15 +506,27 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
     for (const auto& [k, message] : failures) report << "- `" << runs[k].dir << "`: " << message << "\n";
     report << "\nRerun the same command to retry them; finished runs are kept.\n\n";
   }
+  if (!missing.empty()) {
+    report << "## Missing runs\n\nNot run yet (or killed before they finished); their points are left out above:\n\n";
+    for (const auto& dir : missing) report << "- `" << dir << "`\n";
+    report << "\nRerun the same command (or the job array's tasks) to finish them; finished runs are kept.\n\n";
+  }
+  if (!lost.empty()) {
+    report << "## Runs lost by an earlier attempt\n\nThese runs were handed out by an earlier attempt and never "
+              "reported back (a worker was killed or the sweep interrupted); this attempt ";
+    report << (options.merge ? "did not run them (merge only)" : "ran those still unfinished again") << ":\n\n";
+    for (const auto& dir : lost) report << "- `" << dir << "`\n";
+    report << "\n";
+  }
   report << "## Run time\n\n" << runs.size() << " runs (" << todo.size() << " run now, " << threads
          << " threads); this command took " << fixed(wall, 1) << " s; the runs' own wall times add up to "
          << fixed(run_seconds, 1) << " s.\n";
   write_file_atomic(options.out_dir, "results.csv", results.str());
   write_file_atomic(options.out_dir, "report.md", report.str());
-  std::printf("sweep %s: %zu failed runs; report in %s/report.md\n", def.title.c_str(), failures.size(),
-              options.out_dir.c_str());
+  std::printf("sweep %s: %zu failed and %zu missing runs; report in %s/report.md\n", def.title.c_str(),
+              failures.size(), missing.size(), options.out_dir.c_str());
   (void)failed_points;
-  return static_cast<int>(failures.size());
+  return static_cast<int>(failures.size() + missing.size());
 }
 
 }  // namespace fragsim

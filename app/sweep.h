@@ -39,6 +39,8 @@ struct SweepOptions {
   int seeds = 0;                     // > 0: override the file's seed count
   std::vector<std::string> sets;     // extra overrides for every run (after the file's)
   bool progress = false;
+  int only_seed = -1;                // >= 0: run only this seed's runs (one task of a job array)
+  bool merge = false;                // run nothing: pool and report what is finished
 };
 
 struct SweepPoint {
@@ -48,7 +50,8 @@ struct SweepPoint {
 };
 
 // Runs (or resumes) the sweep and writes DIR/report.md, DIR/results.csv and DIR/pooled/*.csv.
-// Returns the number of runs that failed (their messages are in the report).
+// Under mpirun (app/mpi_dispatch.h) rank 0 hands the runs to the other ranks and reports.
+// Returns the number of runs that failed or are missing (listed in the report).
 int run_sweep(const SweepDef& def, const SweepOptions& options);
 
 }  // namespace fragsim

@@ -52,3 +52,11 @@ add_test(NAME cli.resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_resume.sh 
   ${CMAKE_CURRENT_BINARY_DIR}/cli_resume)
 add_test(NAME cli.bad_config_corpus COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_corpus.sh $<TARGET_FILE:fragsim>
   ${CMAKE_CURRENT_SOURCE_DIR}/configs/bad ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_corpus)
+
+# Sweeps on MPI ranks: identical numbers to serial and threads; a killed worker loses nothing.
+find_program(MPIRUN mpirun)
+if(FRAGSIM_MPI AND MPIRUN)
+  add_test(NAME cli.sweep_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_mpi.sh $<TARGET_FILE:fragsim>
+    ${CMAKE_CURRENT_SOURCE_DIR}/sweeps/tiny.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_mpi)
+  set_tests_properties(cli.sweep_mpi PROPERTIES TIMEOUT 300)
+endif()

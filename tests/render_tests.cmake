@@ -21,7 +21,7 @@ target_compile_definitions(fragsim_render_tests PRIVATE
   FRAGSIM_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   FRAGSIM_EXECUTABLE="$<TARGET_FILE:fragsim>")
 add_dependencies(fragsim_render_tests fragsim)
-gtest_discover_tests(fragsim_render_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(fragsim_render_tests TEST_PREFIX "render." DISCOVERY_TIMEOUT 60)
 
 # Benchmark (prints figures; not a test): render + encode time of a 1000 x 1000 frame of the
 # paper's disc, and the simulation's slowdown with 100 frames rendered.

@@ -77,6 +77,17 @@ TEST(RenderSequence, WritesNumberedFramesWithIncreasingTimeStamps) {
   EXPECT_FALSE(fs::exists(settings.out_dir + "/frame_000003.png"));
 }
 
+TEST(RenderSequence, SnapshotQueueHoldsAbout256MegabytesOfSnapshots) {
+  SceneDef disc;  // the paper's disc: ~1100 polygons, ~0.2 MB a snapshot
+  EXPECT_EQ(snapshot_queue_capacity(disc), 1024u);
+  SceneDef block;
+  block.lattice.shape = SolidShape::kBlock;
+  block.lattice.width = block.lattice.height = 400;  // 140,000 polygons
+  const size_t n = snapshot_queue_capacity(block);
+  EXPECT_GE(n, 4u);
+  EXPECT_LT(n, 30u);
+}
+
 TEST(RenderSequence, FrameStepFromEveryOrFps) {
   EXPECT_EQ(frame_every(7, 0, 1e-6), 7);
   EXPECT_EQ(frame_every(0, 5e4, 1e-6), 20);

@@ -1,6 +1,9 @@
 // A seeded scene drawn offscreen and compared with the reference image tests/reference/
-// render_explosion_small.png: a 12 cm explosion disc (seed 1) after 40 steps, ratio mode, all
-// overlays, 240 x 240 px.
+// render_explosion_small.png: the 12 cm explosion disc of lattice seed 1, ratio mode, all
+// overlays, 240 x 240 px. So that only the lattice and the renderer decide the picture (not
+// the dynamics, which other work changes), the state is made up: polygons pushed outwards by
+// 4 % of their radius, beam ratios rising from 0 at the centre to 1 at the rim, and the beams
+// in one ring broken.
 //
 // Tolerances, per colour channel over all pixels, in 8-bit levels: RMS <= 2.0 and largest
 // difference <= 64. On the reference's platform (Debian 12, Mesa 22.3 llvmpipe, DejaVu 2.37)
@@ -10,7 +13,9 @@
 // Regenerate the reference on purpose, never silently:
 //   fragsim_render_tests --update-reference --gtest_filter='RenderReference.*'
 // It is never written by a normal run; a missing reference is a failure.
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -54,8 +59,20 @@ Difference compare(const Image& a, const Image& b) {
 Image draw_seeded_scene(ColourMode mode) {
   const Config config = load_config(resolve_scene_path("explosion"), {"solid.diameter=12", "solid.seed=1"});
   Scene scene = build_scene(config.scene);
-  for (int k = 0; k < 40; ++k) scene.world->step();
-  const auto snapshot = make_snapshot(*scene.world);
+  auto snapshot = std::make_shared<Snapshot>(*make_snapshot(*scene.world));
+  const Model& m = *snapshot->model;
+  const double radius = 6.0;  // cm
+  for (int k = 0; k < m.polygon_count; ++k) {
+    snapshot->x[k] *= 1.04;
+    snapshot->y[k] *= 1.04;
+    snapshot->phi[k] = 0.02 * (k % 5 - 2);  // rad
+  }
+  for (int b = 0; b < m.beam_count; ++b) {
+    const Vec2 middle = 0.5 * (m.initial_position[m.beam_i[b]] + m.initial_position[m.beam_j[b]]);
+    const double r = middle.norm() / radius;
+    snapshot->beam_ratio[b] = std::min(1.0, r);
+    snapshot->beam_intact[b] = r > 0.45 && r < 0.55 ? 0 : 1;
+  }
   static OffscreenRenderer renderer(240, 240);
   renderer.resize(240, 240);
   DrawOptions options;

@@ -125,7 +125,9 @@ int main(int argc, char** argv) {
     settings.every = static_cast<int>(std::max<int64_t>(1, base.steps / 99));
     settings.draw.mode = ColourMode::kRatio;
     settings.encoder_threads = std::thread::hardware_concurrency() > 2 ? 2 : 1;  // as `fragsim render`
-    frames = render_sequence(config, settings);
+    // On its own thread: render_sequence lowers its caller's priority, which must not carry
+    // over to the next no-rendering run on this thread.
+    std::thread([&] { frames = render_sequence(config, settings); }).join();
     frames_wall = std::min(frames_wall, frames.run.wall_s);
     frames_cpu = std::min(frames_cpu, frames.simulation_cpu_s);
     pipeline_wall = std::min(pipeline_wall, frames.wall_s);

@@ -1,0 +1,187 @@
+// The desktop app's UI: panels (scene, run controls, parameters, colouring, output), the
+// solid's view with zoom, pan and picking, the inspector, live plots and F(m), screenshots and
+// PNG sequences, and the command-line automation the smoke test and the frame-rate measurement
+// use. Runs on the UI thread; the simulation runs on SimController's thread, and the UI only
+// reads what it publishes (sim_controller.h states the rules).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/gui/fragment_report.h"
+#include "app/gui/recorder.h"
+#include "app/gui/sim_controller.h"
+#include "render/frame_geometry.h"
+
+namespace fragsim {
+
+class SolidView;
+
+struct GuiOptions {
+  std::string config = "explosion";   // scene name (assets/scenes) or config path
+  std::vector<std::string> sets;      // "section.key=value" overrides of the first config
+  int threads = 0;                    // worker threads of the step (0: cores - 1, at least 1)
+  std::string mode;                   // colour mode; "": ratio, or strain when breaking is off
+  int steps_per_frame = 1;
+  bool unpaced = false;               // run the simulation flat out (not one batch per frame)
+  int samples = 4;                    // multisampling of the solid's view (0: none)
+  std::string out_dir = "out/gui";    // screenshots, sequences and saved configs
+  // --- automation
+  bool run = false;                   // start running at once
+  int64_t run_steps = -1;             // run (unpaced) to this step, then pause
+  std::string screenshot;             // save the window here once run_steps are done
+  bool analyse = false;               // compute F(m) before the screenshot
+  int select_polygon = -1, select_beam = -1;  // show one in the inspector
+  double measure_seconds = 0;         // measure the UI frame rate for this long while running
+  bool exit = false;                  // quit when the above are done
+  double timeout = 0;                 // s; quit with status 3 if not done by then (0: never)
+};
+
+class GuiApp {
+ public:
+  explicit GuiApp(const GuiOptions& options);  // needs the GL context and ImGui set up
+  ~GuiApp();
+  GuiApp(const GuiApp&) = delete;
+  GuiApp& operator=(const GuiApp&) = delete;
+
+  // One UI frame, between ImGui::NewFrame() and ImGui::Render(): reads what the simulation
+  // published, lays out the panels, redraws the solid's view if needed.
+  void frame(int width, int height);
+  // After ImGui's draw data is in the back buffer, before the swap: screenshots and recording.
+  void after_render(int width, int height);
+  bool should_exit() const { return exit_requested_; }
+  int exit_code() const { return exit_code_; }
+
+ private:
+  struct History {
+    uint64_t generation = 0;
+    std::vector<double> time_ms, kinetic, beam, broken, contact, total, intact, fragments, max_ratio;
+    void clear();
+    void add(const SeriesSample& s);
+  };
+  struct Message {
+    std::string text;
+    bool error = false;
+  };
+
+  // sections of gui_app.cpp
+  void read_simulation();
+  void left_panel(float width, float height);
+  void scene_section();
+  void run_section();
+  void view_section();
+  void parameters_section();
+  void output_section();
+  void messages_section();
+  void right_panel(float x, float width, float height);
+  void inspector_section();
+  void plots_section();
+  void mass_plot();
+  void status_bar(float y, float width, float height);
+  void view_window(float x, float y, float width, float height);
+  void draw_selection(const float origin[2]);
+  void error_modal();
+  void automation();
+  void measure_frame_rate();
+
+  void load_scene(const std::string& name_or_path, const std::vector<std::string>& sets);
+  void apply_parameters();
+  void start_analysis();
+  void take_screenshot_now(int width, int height);
+  void post(const std::string& text, bool error);
+  PngText png_text() const;
+  std::string default_mode_for(const SceneDef& def) const;
+
+  GuiOptions options_;
+  std::unique_ptr<SimController> controller_;
+  std::unique_ptr<SolidView> view_;
+  SequenceRecorder recorder_;
+
+  // What the simulation published, as of this frame.
+  std::shared_ptr<const SimStatus> status_;
+  std::shared_ptr<const Snapshot> snapshot_;
+  uint64_t seen_error_serial_ = 0;
+  uint64_t generation_ = 0;
+  bool was_finished_ = false;
+  History history_;
+
+  // Parameters being edited (applied with Reset).
+  SceneDef pending_;
+  bool have_pending_ = false;
+  std::string pending_problem_;       // check_scene(pending_)
+  std::vector<std::string> scene_names_;
+  int scene_index_ = -1;
+  std::string open_path_;
+  int steps_per_frame_ = 1;
+  bool paced_ = true;
+  bool stop_rule_ = true;
+
+  // Drawing.
+  DrawOptions draw_;
+  int samples_ = 4;
+  bool follow_ = false;
+  bool view_drew_new_step_ = false;   // this frame's view shows a step not drawn before
+  int64_t last_drawn_step_ = -1;
+  uint64_t last_drawn_generation_ = 0;
+  double view_interval_ = 0;          // s, least time between redraws for new steps (adaptive)
+  double last_view_draw_ = 0;         // s, steady clock
+  double view_cost_ = 0;              // s, smoothed cost of a redraw
+  float view_origin_[2] = {0, 0};     // px, screen position of the view texture
+  bool dragging_ = false;
+  float drag_distance_ = 0;
+  double mouse_world_[2] = {0, 0};
+  bool mouse_in_view_ = false;
+
+  // Selection (ids into the current world).
+  int selected_polygon_ = -1, selected_beam_ = -1;
+
+  // F(m).
+  std::future<FragmentReport> analysis_job_;
+  bool analysing_ = false;
+  std::optional<FragmentReport> report_;
+  uint64_t report_generation_ = 0;
+  std::vector<double> plot_mass_, plot_density_multi_, plot_mass_all_, plot_density_all_, fit_mass_, fit_density_;
+
+  // Output.
+  std::string output_dir_;
+  std::string config_name_;
+  bool record_view_only_ = false;
+  bool screenshot_requested_ = false;
+  std::string last_saved_config_;
+
+  // Messages: the last one is the status line; errors also open a modal.
+  std::deque<Message> messages_;
+  std::string modal_text_;
+  bool open_modal_ = false;
+
+  // Frame rate.
+  std::deque<double> frame_stamps_;   // s, the last second's frame starts
+  std::vector<float> frame_ms_;       // ring of the last 120 frame times (ms)
+  size_t frame_ms_next_ = 0;
+  double last_frame_start_ = 0;
+  double ui_fps_ = 0;
+  std::deque<double> view_stamps_;    // s, the last second's redraws
+  double fps_window_start_ = 0;
+
+  // Automation.
+  double started_ = 0;
+  bool automation_started_ = false;
+  bool automation_done_ = false;
+  int settle_frames_ = 0;
+  bool measuring_ = false;
+  double measure_start_ = 0;
+  double measure_warmup_until_ = 0;
+  std::vector<double> measured_frame_s_;
+  long measure_view_draws_ = 0;
+  int64_t measure_step_start_ = 0;
+  bool measure_done_ = false;
+  bool exit_requested_ = false;
+  int exit_code_ = 0;
+};
+
+}  // namespace fragsim

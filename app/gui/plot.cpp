@@ -1,0 +1,248 @@
+// Sections: ticks | ranges | drawing.
+#include "app/gui/plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace fragsim {
+
+// ---------------------------------------------------------------------------------------------
+// Ticks
+
+std::string format_tick(double v) {
+  if (v == 0) return "0";
+  char buffer[32];
+  const double a = std::abs(v);
+  if (a >= 1e-3 && a < 1e5) {
+    std::snprintf(buffer, sizeof buffer, "%.4g", v);
+    return buffer;
+  }
+  const int exponent = static_cast<int>(std::floor(std::log10(a)));
+  double mantissa = v / std::pow(10.0, exponent);
+  if (std::abs(std::abs(mantissa) - 10) < 1e-9) mantissa /= 10;
+  if (std::abs(mantissa - std::round(mantissa)) < 1e-9)
+    std::snprintf(buffer, sizeof buffer, "%de%d", static_cast<int>(std::round(mantissa)), exponent);
+  else
+    std::snprintf(buffer, sizeof buffer, "%.2ge%d", mantissa, exponent);
+  return buffer;
+}
+
+namespace {
+
+// Round tick positions (1, 2, 5 times a power of ten) covering [lo, hi], about `target` of them.
+std::vector<double> linear_ticks(double lo, double hi, int target) {
+  std::vector<double> ticks;
+  if (!(hi > lo)) return ticks;
+  const double raw = (hi - lo) / std::max(1, target);
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = p;
+  for (double f : {1.0, 2.0, 5.0, 10.0})
+    if (f * p >= raw) {
+      step = f * p;
+      break;
+    }
+  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * step; t += step)
+    ticks.push_back(std::abs(t) < 1e-12 * step ? 0.0 : t);
+  return ticks;
+}
+
+// Decades in log10 units; every other one (or sparser) when there are many.
+std::vector<double> log_ticks(double lo, double hi, int target) {
+  std::vector<double> ticks;
+  const int first = static_cast<int>(std::ceil(lo - 1e-9)), last = static_cast<int>(std::floor(hi + 1e-9));
+  const int every = std::max(1, (last - first + 1 + target - 1) / std::max(1, target));
+  for (int k = first; k <= last; ++k)
+    if ((k - first) % every == 0) ticks.push_back(k);
+  return ticks;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Ranges
+
+struct Range {
+  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  bool valid() const { return lo <= hi; }
+};
+
+// Value on the axis scale (log10 for log axes); NaN where a log axis cannot show it.
+double scaled(double v, bool log) {
+  if (!std::isfinite(v)) return std::nan("");
+  if (!log) return v;
+  return v > 0 ? std::log10(v) : std::nan("");
+}
+
+void finish_range(Range* r, bool log, bool from_zero) {
+  if (!r->valid()) *r = Range{0, 1};
+  if (from_zero && !log) {
+    r->lo = std::min(r->lo, 0.0);
+    r->hi = std::max(r->hi, 0.0);
+  }
+  if (r->hi - r->lo <= 1e-12 * std::max(std::abs(r->hi), 1e-300)) {
+    const double pad = log ? 0.5 : (r->hi != 0 ? 0.1 * std::abs(r->hi) : 1.0);
+    r->lo -= pad;
+    r->hi += pad;
+  } else if (!log) {
+    const double pad = 0.04 * (r->hi - r->lo);
+    if (!(from_zero && r->lo == 0)) r->lo -= pad;
+    r->hi += pad;
+  } else {
+    r->lo -= 0.1;
+    r->hi += 0.1;
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Drawing
+
+void plot(const char* id, const PlotAxes& axes, const std::vector<PlotSeries>& series, float height) {
+  ImGui::PushID(id);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const float width = std::max(50.0f, ImGui::GetContentRegionAvail().x);
+  const float font = ImGui::GetFontSize();
+  ImGui::InvisibleButton("plot", ImVec2(width, height));
+  const bool hovered = ImGui::IsItemHovered();
+
+  // Ranges from the data (on the axis scale).
+  Range rx, ry;
+  for (const PlotSeries& s : series) {
+    if (!s.x || !s.y) continue;
+    const size_t n = std::min(s.x->size(), s.y->size());
+    for (size_t k = 0; k < n; ++k) {
+      const double x = scaled((*s.x)[k], axes.log_x), y = scaled((*s.y)[k], axes.log_y);
+      if (std::isnan(x) || std::isnan(y)) continue;
+      rx.add(x);
+      ry.add(y);
+    }
+  }
+  if (axes.x_lo < axes.x_hi) rx = Range{scaled(axes.x_lo, axes.log_x), scaled(axes.x_hi, axes.log_x)};
+  else finish_range(&rx, axes.log_x, false);
+  if (axes.y_lo < axes.y_hi) ry = Range{scaled(axes.y_lo, axes.log_y), scaled(axes.y_hi, axes.log_y)};
+  else finish_range(&ry, axes.log_y, axes.y_from_zero);
+
+  // Plot area: room for the y tick labels on the left and the x ticks and label below.
+  std::vector<double> yt = axes.log_y ? log_ticks(ry.lo, ry.hi, 5) : linear_ticks(ry.lo, ry.hi, 4);
+  std::vector<double> xt = axes.log_x ? log_ticks(rx.lo, rx.hi, 6) : linear_ticks(rx.lo, rx.hi, 5);
+  const auto tick_text = [](double v, bool log) { return format_tick(log ? std::pow(10.0, v) : v); };
+  float label_width = 0;
+  for (double t : yt) label_width = std::max(label_width, ImGui::CalcTextSize(tick_text(t, axes.log_y).c_str()).x);
+  const float x0 = origin.x + label_width + 6, x1 = origin.x + width - 4;
+  const float y0 = origin.y + (axes.y_label.empty() ? 4 : font + 4), y1 = origin.y + height - 2 * font - 4;
+  if (x1 - x0 < 20 || y1 - y0 < 20) {
+    ImGui::PopID();
+    return;
+  }
+  const auto px = [&](double x) { return static_cast<float>(x0 + (x - rx.lo) / (rx.hi - rx.lo) * (x1 - x0)); };
+  const auto py = [&](double y) { return static_cast<float>(y1 - (y - ry.lo) / (ry.hi - ry.lo) * (y1 - y0)); };
+
+  const ImU32 frame_bg = ImGui::GetColorU32(ImGuiCol_FrameBg);
+  const ImU32 grid = ImGui::GetColorU32(ImGuiCol_Border, 0.6f);
+  const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text);
+  const ImU32 dim = ImGui::GetColorU32(ImGuiCol_TextDisabled);
+  draw->AddRectFilled(ImVec2(x0, y0), ImVec2(x1, y1), frame_bg, style.FrameRounding);
+  for (double t : yt) {
+    const float y = py(t);
+    draw->AddLine(ImVec2(x0, y), ImVec2(x1, y), grid);
+    const std::string s = tick_text(t, axes.log_y);
+    const ImVec2 size = ImGui::CalcTextSize(s.c_str());
+    draw->AddText(ImVec2(x0 - 4 - size.x, y - 0.5f * size.y), dim, s.c_str());
+  }
+  float last_label_end = -1e9f;
+  for (double t : xt) {
+    const float x = px(t);
+    draw->AddLine(ImVec2(x, y0), ImVec2(x, y1), grid);
+    const std::string s = tick_text(t, axes.log_x);
+    const ImVec2 size = ImGui::CalcTextSize(s.c_str());
+    const float left = std::clamp(x - 0.5f * size.x, origin.x, origin.x + width - size.x);
+    if (left < last_label_end + 6) continue;  // no overlapping labels
+    draw->AddText(ImVec2(left, y1 + 2), dim, s.c_str());
+    last_label_end = left + size.x;
+  }
+  if (!axes.x_label.empty()) {
+    const ImVec2 size = ImGui::CalcTextSize(axes.x_label.c_str());
+    draw->AddText(ImVec2(x1 - size.x, y1 + 2 + font), dim, axes.x_label.c_str());
+  }
+  if (!axes.y_label.empty()) draw->AddText(ImVec2(origin.x, origin.y), dim, axes.y_label.c_str());
+
+  // Series, clipped to the plot area. Long series are thinned to about two points a pixel.
+  draw->PushClipRect(ImVec2(x0, y0), ImVec2(x1, y1), true);
+  std::vector<ImVec2> points;
+  for (const PlotSeries& s : series) {
+    if (!s.x || !s.y) continue;
+    const size_t n = std::min(s.x->size(), s.y->size());
+    const size_t stride = std::max<size_t>(1, n / static_cast<size_t>(2 * (x1 - x0)));
+    points.clear();
+    const auto flush = [&] {
+      if (s.line && points.size() >= 2) draw->AddPolyline(points.data(), static_cast<int>(points.size()), s.colour, 0, s.width);
+      points.clear();
+    };
+    for (size_t k = 0; k < n;) {
+      const double x = scaled((*s.x)[k], axes.log_x), y = scaled((*s.y)[k], axes.log_y);
+      if (std::isnan(x) || std::isnan(y)) {
+        flush();
+      } else {
+        const ImVec2 p(px(x), py(y));
+        if (s.markers) draw->AddCircleFilled(p, 2.8f, s.colour, 10);
+        points.push_back(p);
+      }
+      if (k + 1 == n) break;
+      k = std::min(k + stride, n - 1);  // the last point is always drawn
+    }
+    flush();
+  }
+  draw->PopClipRect();
+
+  // Legend, top right inside the plot area.
+  float ly = y0 + 3;
+  for (const PlotSeries& s : series) {
+    if (s.label.empty()) continue;
+    const ImVec2 size = ImGui::CalcTextSize(s.label.c_str());
+    const float lx = x1 - size.x - 6;
+    draw->AddRectFilled(ImVec2(lx - 16, ly + 0.5f * size.y - 1.5f), ImVec2(lx - 4, ly + 0.5f * size.y + 1.5f), s.colour);
+    draw->AddText(ImVec2(lx, ly), text, s.label.c_str());
+    ly += size.y + 1;
+  }
+
+  // Tooltip: each series' point nearest to the mouse along x.
+  if (hovered) {
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    if (mouse.x >= x0 && mouse.x <= x1) {
+      const double mx = rx.lo + (mouse.x - x0) / (x1 - x0) * (rx.hi - rx.lo);
+      draw->AddLine(ImVec2(mouse.x, y0), ImVec2(mouse.x, y1), ImGui::GetColorU32(ImGuiCol_Text, 0.35f));
+      ImGui::BeginTooltip();
+      bool first = true;
+      for (const PlotSeries& s : series) {
+        if (!s.x || !s.y) continue;
+        const size_t n = std::min(s.x->size(), s.y->size());
+        size_t best = n;
+        double best_d = std::numeric_limits<double>::infinity();
+        for (size_t k = 0; k < n; ++k) {
+          const double x = scaled((*s.x)[k], axes.log_x);
+          if (std::isnan(x) || std::isnan(scaled((*s.y)[k], axes.log_y))) continue;
+          if (std::abs(x - mx) < best_d) best_d = std::abs(x - mx), best = k;
+        }
+        if (best == n) continue;
+        if (first) {
+          ImGui::Text("%s = %.4g", axes.x_label.empty() ? "x" : axes.x_label.c_str(), (*s.x)[best]);
+          first = false;
+        }
+        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(s.colour), "%s: %.4g", s.label.empty() ? "y" : s.label.c_str(),
+                           (*s.y)[best]);
+      }
+      if (first) ImGui::TextUnformatted("no data");
+      ImGui::EndTooltip();
+    }
+  }
+  ImGui::PopID();
+}
+
+}  // namespace fragsim

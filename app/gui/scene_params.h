@@ -1,0 +1,31 @@
+// The app's side of scene configs: the scenes it offers, checking an edited definition with the
+// very checks `fragsim run` applies, and saving it as a config that reproduces the run.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/scene.h"
+
+namespace fragsim {
+
+// Folder of the scene configs (FRAGSIM_ASSETS_DIR/scenes).
+std::string scenes_dir();
+// Stems of the *.toml files in `dir`, sorted ("explosion", "impact", ...); empty if unreadable.
+std::vector<std::string> list_scenes(const std::string& dir);
+
+// "" if `def` is a definition `fragsim run` accepts, else the one-line reason. The check is a
+// round trip through resolved_config_toml and the config parser, so the app and the CLI agree.
+std::string check_scene(const SceneDef& def);
+
+// Rough number of polygons of the lattice (area / cell^2), for the parameter panel.
+double estimate_polygons(const LatticeDef& lattice);
+
+// Writes resolved_config_toml(def) with a header comment to `path`, creating its folder.
+// Throws std::runtime_error naming the path if it cannot.
+void save_config(const SceneDef& def, const std::string& path);
+
+// The config text save_config writes.
+std::string config_file_text(const SceneDef& def);
+
+}  // namespace fragsim

@@ -1,0 +1,312 @@
+// Sections: commands | the simulation thread (loop, commands, build, batch) | publishing.
+#include "app/gui/sim_controller.h"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <sstream>
+
+#include "app/run.h"
+#include "sim/fragments.h"
+
+namespace fragsim {
+namespace {
+
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Commands
+
+SimController::SimController(const Options& options) : threads_(options.threads) {
+  state_.paced = options.paced;
+  state_.steps_per_frame = options.steps_per_frame > 0 ? options.steps_per_frame : 1;
+  status_ = std::make_shared<const SimStatus>(state_);
+  thread_ = std::thread([this] { loop(); });
+}
+
+SimController::~SimController() {
+  push(Command{Command::kQuit});
+  thread_.join();
+}
+
+void SimController::push(Command command) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    commands_.push_back(std::move(command));
+    commands_waiting_.store(true, std::memory_order_relaxed);
+  }
+  wake_.notify_one();
+}
+
+void SimController::reset(const SceneDef& def) {
+  push(Command{Command::kReset, 0, std::make_shared<const SceneDef>(def)});
+}
+void SimController::run() { push(Command{Command::kRun}); }
+void SimController::pause() { push(Command{Command::kPause}); }
+void SimController::step(int count) { push(Command{Command::kStep, count > 0 ? count : 1}); }
+void SimController::run_until(int64_t step) { push(Command{Command::kRunUntil, step}); }
+void SimController::set_steps_per_frame(int steps) { push(Command{Command::kStepsPerFrame, steps > 0 ? steps : 1}); }
+void SimController::set_paced(bool paced) { push(Command{Command::kPaced, paced ? 1 : 0}); }
+void SimController::set_stop_rule(bool enabled) { push(Command{Command::kStopRule, enabled ? 1 : 0}); }
+
+void SimController::frame_tick() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++ui_frames_;
+  }
+  wake_.notify_one();
+}
+
+std::shared_ptr<const SimStatus> SimController::status() const {
+  std::lock_guard<std::mutex> lock(status_mutex_);
+  return status_;
+}
+
+std::vector<SeriesSample> SimController::take_samples() {
+  std::vector<SeriesSample> out;
+  std::lock_guard<std::mutex> lock(samples_mutex_);
+  out.swap(pending_samples_);
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The simulation thread
+
+void SimController::loop() {
+  for (;;) {
+    std::deque<Command> batch;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      // Wake for a command, or for steps: single steps always, running steps once per UI frame
+      // when paced. state_ and frames_seen_ are this thread's own; ui_frames_ is the shared part.
+      const auto has_work = [this] {
+        if (!commands_.empty()) return true;
+        if (!scene_) return false;
+        if (pending_steps_ > 0) return true;
+        return state_.running && (!state_.paced || ui_frames_ != frames_seen_);
+      };
+      wake_.wait(lock, has_work);
+      batch.swap(commands_);
+      commands_waiting_.store(false, std::memory_order_relaxed);
+      if (state_.running && state_.paced) frames_seen_ = ui_frames_;
+    }
+    bool changed = !batch.empty();
+    for (const Command& c : batch) {
+      if (c.kind == Command::kQuit) return;
+      apply(c);
+    }
+    if (scene_ && (pending_steps_ > 0 || state_.running)) {
+      run_batch();
+      changed = true;
+    }
+    if (changed) publish_status();
+  }
+}
+
+void SimController::apply(const Command& c) {
+  switch (c.kind) {
+    case Command::kReset:
+      build(c.def);
+      break;
+    case Command::kRun:
+      if (state_.finished) quiet_ = 0;  // running on after the stop rule: it counts afresh
+      state_.running = true;
+      state_.finished = false;
+      state_.run_until = -1;
+      pending_steps_ = 0;
+      break;
+    case Command::kPause:
+      state_.running = false;
+      state_.run_until = -1;
+      pending_steps_ = 0;
+      break;
+    case Command::kStep:
+      state_.running = false;
+      state_.run_until = -1;
+      pending_steps_ += c.value;
+      break;
+    case Command::kRunUntil:
+      if (state_.finished) quiet_ = 0;
+      state_.finished = false;
+      state_.run_until = c.value;
+      state_.running = !scene_ || scene_->world->state().step < c.value;
+      pending_steps_ = 0;
+      break;
+    case Command::kStepsPerFrame:
+      state_.steps_per_frame = static_cast<int>(c.value);
+      break;
+    case Command::kPaced:
+      state_.paced = c.value != 0;
+      break;
+    case Command::kStopRule:
+      state_.stop_rule = c.value != 0;
+      break;
+    case Command::kQuit:
+      break;
+  }
+}
+
+void SimController::fail(const std::string& message) {
+  state_.error = message;
+  ++state_.error_serial;
+}
+
+void SimController::build(const std::shared_ptr<const SceneDef>& def) {
+  state_.building = true;
+  publish_status();  // the UI shows "building" while the lattice is made
+  std::unique_ptr<Scene> scene;
+  try {
+    scene = std::make_unique<Scene>(build_scene(*def, threads_));
+    check_stability(*scene->world, def->name);
+  } catch (const std::exception& e) {
+    state_.building = false;
+    fail(std::string("reset failed, the previous world is kept: ") + e.what());
+    return;
+  }
+  scene_ = std::move(scene);
+  const World& world = *scene_->world;
+  state_.building = false;
+  ++state_.generation;
+  state_.scene = def;
+  state_.running = false;
+  state_.finished = false;
+  state_.stop_reason.clear();
+  state_.run_until = -1;
+  state_.polygons = world.model().polygon_count;
+  state_.beams = world.model().beam_count;
+  state_.input_energy = scene_->input_energy;
+  state_.stability = world.stability();
+  state_.threads = world.thread_count();
+  state_.steps_per_second = 0;
+  pending_steps_ = 0;
+  quiet_ = 0;
+  any_break_ = false;
+  max_steps_ = static_cast<int64_t>(std::ceil(def->t_max / def->physics.dt - 1e-9));
+  local_samples_.clear();
+  rate_steps_ = 0;
+  rate_clock_ = now_seconds();
+  sample();
+  publish_snapshot();
+}
+
+// Steps a batch: the pending single steps, or steps_per_frame while running. Ends early when a
+// command is queued, at the run_until step, or when the stop rule fires; then publishes.
+void SimController::run_batch() {
+  World& world = *scene_->world;
+  const SceneDef& def = *state_.scene;
+  const int64_t count = pending_steps_ > 0 ? pending_steps_ : state_.steps_per_frame;
+  const bool single = pending_steps_ > 0;
+  int64_t done = 0;
+  while (done < count) {
+    if (state_.running && state_.run_until >= 0 && world.state().step >= state_.run_until) {
+      state_.running = false;
+      state_.run_until = -1;
+      break;
+    }
+    world.step();
+    ++done;
+    ++rate_steps_;
+    const int64_t step = world.state().step;
+    if (step % def.series_every == 0) sample();
+    if (!world.last_breaks().empty()) {
+      any_break_ = true;
+      quiet_ = 0;
+    } else {
+      ++quiet_;
+    }
+    if (state_.running && state_.stop_rule) {
+      std::string reason;
+      if (quiet_ >= def.quiet_steps && any_break_ && def.physics.breaking_enabled) reason = "quiet_steps";
+      if (step == max_steps_) reason = "t_max";
+      if (!reason.empty()) {
+        state_.running = false;
+        state_.finished = true;
+        state_.stop_reason = reason;
+        break;
+      }
+    }
+    if (commands_waiting_.load(std::memory_order_relaxed)) break;
+  }
+  if (single) pending_steps_ = std::max<int64_t>(0, pending_steps_ - done);
+  if (state_.running && state_.run_until >= 0 && world.state().step >= state_.run_until) {
+    state_.running = false;
+    state_.run_until = -1;
+  }
+
+  // Blow-up guard (as `fragsim run`'s): a non-finite position stops the run.
+  const State& st = world.state();
+  double sum = 0;
+  for (const auto* a : {&st.x[0], &st.y[0], &st.phi[0]})
+    for (double v : *a) sum += v;
+  if (!std::isfinite(sum)) {
+    std::ostringstream m;
+    m << "the run blew up at step " << st.step << " (a non-finite position); try a smaller run.dt and reset";
+    fail(m.str());
+    state_.running = false;
+    state_.finished = true;
+    state_.stop_reason = "blow-up";
+    pending_steps_ = 0;
+  }
+
+  const double now = now_seconds();
+  if (now - rate_clock_ >= 0.5) {
+    state_.steps_per_second = rate_steps_ / (now - rate_clock_);
+    rate_clock_ = now;
+    rate_steps_ = 0;
+  }
+  if (!state_.running && pending_steps_ == 0) {
+    // Paused: the next run measures afresh.
+    rate_clock_ = now;
+    rate_steps_ = 0;
+  }
+  publish_snapshot();
+}
+
+void SimController::sample() {
+  const World& world = *scene_->world;
+  const Model& m = world.model();
+  SeriesSample s;
+  s.generation = state_.generation;
+  s.step = world.state().step;
+  s.time = world.state().time;
+  s.energies = world.energies();
+  s.intact_beams = world.intact_beam_count();
+  std::vector<int> label;
+  s.fragments = label_fragments(m.polygon_count, m.beam_i, m.beam_j, world.state().beam_intact, &label);
+  const auto& ratio = world.beam_ratio();
+  const auto& intact = world.state().beam_intact;
+  for (size_t b = 0; b < ratio.size(); ++b)
+    if (intact[b] && ratio[b] > s.max_ratio) s.max_ratio = ratio[b];
+  local_samples_.push_back(s);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Publishing
+
+void SimController::publish_snapshot() {
+  const World& world = *scene_->world;
+  state_.step = world.state().step;
+  state_.time = world.state().time;
+  snapshots_.publish(make_snapshot(world));  // the copy is made before the mailbox's lock
+  if (!local_samples_.empty()) {
+    std::lock_guard<std::mutex> lock(samples_mutex_);
+    if (pending_samples_.empty()) {
+      pending_samples_.swap(local_samples_);
+    } else {
+      pending_samples_.insert(pending_samples_.end(), local_samples_.begin(), local_samples_.end());
+    }
+  }
+  local_samples_.clear();
+}
+
+void SimController::publish_status() {
+  auto status = std::make_shared<const SimStatus>(state_);  // copied outside the lock
+  std::lock_guard<std::mutex> lock(status_mutex_);
+  status_.swap(status);  // the old one is released after the lock
+}
+
+}  // namespace fragsim
