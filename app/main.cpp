@@ -166,8 +166,13 @@ int main(int argc, char** argv) {
   render->add_option("--every", render_args.every, "a frame every N steps");
   render->add_option("--fps", render_args.fps, "frames per second of simulated time (5e4: one every 20 us)");
   render->add_option("--size", render_args.size, "frame size WxH in pixels")->capture_default_str();
-  render->add_option("--mode", render_args.mode, "colouring: ratio | strain | fragments | speed | plain")
+  render->add_option("--mode", render_args.mode,
+                     "colouring: auto | ratio | strain | fragments | speed | plain (auto: strain when breaking is off)")
       ->capture_default_str();
+  render->add_option("--view", render_args.view, "initial | fit | X0,Y0,X1,Y1 (cm)")->capture_default_str();
+  render->add_option("--strain-scale", render_args.strain_scale, "|strain| at the colour bar ends (0: t_eps)");
+  render->add_option("--speed-scale", render_args.speed_scale, "m/s at the colour bar top (0: automatic)");
+  render->add_option("--mp4-rate", render_args.mp4_rate, "video frames per second")->capture_default_str();
   render->add_flag("--mp4", render_args.mp4, "also encode frames.mp4 (needs ffmpeg on the PATH)");
   render->add_flag("--quiet", render_args.quiet, "no progress bar");
 

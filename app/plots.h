@@ -13,6 +13,7 @@ struct PlotCurve {
   double beta = 0;     // fitted exponent (NaN: no fit line)
   double xmin = 0;     // g, where the fit starts
   double tail_fraction = 1;  // fraction of the fitted fragments at or above x_min
+  double exp_lambda = 0;     // 1/g, > 0: also draw the exponential fit of the tail
 };
 
 bool gnuplot_available();

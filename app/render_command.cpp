@@ -2,6 +2,9 @@
 // figures_command (the paper's figures, gnuplot plots).
 #include "app/render_command.h"
 
+#include <nlohmann/json.hpp>
+
+#include <fstream>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -360,6 +363,27 @@ void remove_old_panels(const std::string& dir, const std::string& id) {
 
 // Energies against time from series.csv (columns: app/run.cpp), with gnuplot's pngcairo. The
 // script is kept beside the plot (energies.gp) so that it can be edited and rerun.
+// F(m) of the run's final fragments with the fitted power law (and the exponential when beams
+// also break in compression, where the paper finds one), and p(s/l), from the run's outputs.
+void plot_fragment_statistics(const std::string& dir, const std::string& title, const SceneDef& scene) {
+  std::ifstream in(dir + "/summary.json");
+  const auto f = nlohmann::json::parse(in)["fragments"];
+  PlotCurve curve;
+  curve.csv = dir + "/histogram.csv";
+  curve.label = "final fragments (2+ polygons)";
+  curve.beta = f["beta_mle"].is_null() ? NAN : f["beta_mle"].get<double>();
+  curve.xmin = f["xmin"].is_null() ? 0 : f["xmin"].get<double>();
+  const int multi = f["multi"];
+  curve.tail_fraction = multi > 0 ? f["tail"].get<int>() / static_cast<double>(multi) : 1.0;
+  if (scene.physics.break_mode == BreakMode::kAll && !f["exp_lambda_per_g"].is_null())
+    curve.exp_lambda = f["exp_lambda_per_g"];
+  if (plot_mass_histograms({curve}, dir + "/mass_histogram.png", title + ": F(m)"))
+    std::printf("wrote %s/mass_histogram.png\n", dir.c_str());
+  if (plot_broken_fractions({{dir + "/broken_fraction.csv", "broken beams", NAN, 0, 1, 0}}, dir + "/broken_fraction.png",
+                            title + ": p(s/l)"))
+    std::printf("wrote %s/broken_fraction.png\n", dir.c_str());
+}
+
 bool plot_energies(const std::string& dir, const std::string& title) {
   const std::string absolute = fs::absolute(dir).string();
   const auto quoted = [](const std::string& s) {
@@ -463,11 +487,11 @@ int figures_command(const FiguresArgs& args) {
         std::printf("wrote %s/energies.png\n", options.out_dir.c_str());
       else
         std::fprintf(stderr, "warning: gnuplot could not plot %s/energies.png\n", options.out_dir.c_str());
+      if (config.scene.physics.breaking_enabled) plot_fragment_statistics(options.out_dir, figure.caption, config.scene);
     }
   }
   if (!gnuplot)
     std::fprintf(stderr, "note: gnuplot is not on the PATH (Debian: gnuplot-nox): energy plots skipped\n");
-  std::printf("F(m) and p(s/l) plots: not yet (they come with the fragment statistics)\n");
   return 0;
 }
 

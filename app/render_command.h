@@ -31,7 +31,6 @@ struct RenderArgs {
                                     // (auto: strain when breaking is off, else ratio)
   bool mp4 = false;                 // --mp4: also write frames.mp4 when ffmpeg is on the PATH
   bool quiet = false;
-  // Not yet on the command line (main.cpp):
   std::string view = "initial";     // --view: initial | fit | X0,Y0,X1,Y1 (cm)
   double strain_scale = 0;          // --strain-scale: |eps| at the colour bar's ends (0: automatic)
   double speed_scale = 0;           // --speed-scale: m/s at the colour bar's top (0: each frame's 99th percentile)

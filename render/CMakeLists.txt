@@ -3,7 +3,7 @@
 #   fragsim_draw    colour maps, font atlas, frame geometry (no GL), and the OpenGL 3.3 code
 #                   that draws it (gl_*.cpp). Links no GL library: the program picks the
 #                   provider (libOSMesa offscreen; libGL through GLFW for a desktop app).
-#   fragsim_image   PNG encoding/decoding (libpng) and the encoder threads. No GL.
+#   fragsim_image   PNG encoding/decoding (libpng), the encoder threads, thread priority. No GL.
 #   fragsim_render  the offscreen path: OSMesa context + fragsim_draw + fragsim_image.
 #                   Links libOSMesa, which also provides the GL entry points.
 
@@ -35,6 +35,7 @@ set_source_files_properties(font.cpp PROPERTIES COMPILE_DEFINITIONS "FRAGSIM_FON
 add_library(fragsim_image STATIC
   png_io.cpp
   png_encoder.cpp
+  thread_priority.cpp
 )
 target_include_directories(fragsim_image PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fragsim_image PUBLIC PNG::PNG Threads::Threads)

@@ -68,6 +68,26 @@ ViewRect model_bounds(const Model& m, double margin) {
                 margin);
 }
 
+ViewRect robust_bounds(const Snapshot& s, double keep, double margin) {
+  const int n = s.model->polygon_count;
+  if (n == 0) return ViewRect{};
+  std::vector<double> x(s.x.begin(), s.x.begin() + n), y(s.y.begin(), s.y.begin() + n);
+  std::sort(x.begin(), x.end());
+  std::sort(y.begin(), y.end());
+  const auto at = [&](const std::vector<double>& v, double q) {
+    return v[static_cast<size_t>(std::clamp(q, 0.0, 1.0) * (n - 1) + 0.5)];
+  };
+  const double lo = 0.5 * (1 - keep), hi = 0.5 * (1 + keep);
+  const double radius = *std::max_element(s.model->bounding_radius.begin(), s.model->bounding_radius.end());
+  return grow(ViewRect{at(x, lo) - radius, at(y, lo) - radius, at(x, hi) + radius, at(y, hi) + radius}, margin);
+}
+
+ViewRect union_of(const ViewRect& a, const ViewRect& b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  return ViewRect{std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
+}
+
 double nice_ceiling(double v) {
   if (!(v > 0)) return 1;
   const double p = std::pow(10.0, std::floor(std::log10(v)));
@@ -196,6 +216,33 @@ struct TextWriter {
   float width(int size, const std::string& s) const { return font ? font->text_width(size, s) : 0; }
 };
 
+// The convex polygon (x, y) with every side moved inwards by d (px), towards its centre (cx, cy);
+// d is capped at a quarter of the smallest centre-to-side distance so tiny polygons keep a fill.
+void inset_convex(const std::vector<float>& x, const std::vector<float>& y, float cx, float cy, float d,
+                  std::vector<float>* ox, std::vector<float>* oy) {
+  const int n = static_cast<int>(x.size());
+  std::vector<float> nx(n), ny(n);  // inward unit normal of side v -> v+1
+  for (int v = 0; v < n; ++v) {
+    const int w = (v + 1) % n;
+    const float ex = x[w] - x[v], ey = y[w] - y[v];
+    const float length = std::sqrt(ex * ex + ey * ey);
+    nx[v] = length > 0 ? -ey / length : 0;
+    ny[v] = length > 0 ? ex / length : 0;
+    const float distance = nx[v] * (cx - x[v]) + ny[v] * (cy - y[v]);
+    if (distance < 0) nx[v] = -nx[v], ny[v] = -ny[v];
+    d = std::min(d, 0.25f * std::abs(distance));
+  }
+  ox->resize(n);
+  oy->resize(n);
+  for (int v = 0; v < n; ++v) {
+    const int u = (v + n - 1) % n;  // the side before vertex v
+    const float sx = nx[u] + nx[v], sy = ny[u] + ny[v];
+    const float f = d / std::max(0.25f, 1.0f + nx[u] * nx[v] + ny[u] * ny[v]);
+    (*ox)[v] = x[v] + f * sx;
+    (*oy)[v] = y[v] + f * sy;
+  }
+}
+
 Rgba darker(Rgba c, double f) {
   return Rgba{static_cast<uint8_t>(c.r * f), static_cast<uint8_t>(c.g * f), static_cast<uint8_t>(c.b * f), c.a};
 }
@@ -216,10 +263,16 @@ std::string format_time(double t) {
 
 double speed(const Snapshot& s, int k) { return std::hypot(s.vx[k], s.vy[k]); }
 
+// The 99th percentile of the polygon speeds, rounded up: one fast projectile does not turn
+// everything else dark.
 double automatic_speed_scale(const Snapshot& s) {
-  double v = 0;
-  for (int k = 0; k < s.model->polygon_count; ++k) v = std::max(v, speed(s, k));
-  return nice_ceiling(std::max(v, 1.0));
+  const int n = s.model->polygon_count;
+  if (n == 0) return 1;
+  std::vector<double> v(n);
+  for (int k = 0; k < n; ++k) v[k] = speed(s, k);
+  const size_t at = static_cast<size_t>(0.99 * (n - 1));
+  std::nth_element(v.begin(), v.begin() + at, v.end());
+  return nice_ceiling(std::max(v[at], 1.0));
 }
 
 }  // namespace
@@ -330,36 +383,31 @@ FrameGeometry build_frame(const Snapshot& s, const DrawOptions& o, const FontAtl
   Builder shapes{&g.shapes};
   g.shapes.reserve(static_cast<size_t>(m.local_vertices.size()) * 9 + static_cast<size_t>(m.beam_count) * 6 + 2048);
 
-  // --- polygons: fills, then outlines
+  // --- polygons: each one a fan in its outline colour, then a fan of the polygon inset by half
+  // the outline width in its fill colour (fewer and smaller triangles than edge bars, which
+  // llvmpipe draws faster); neighbours' borders together make one outline.
   const std::vector<Rgba> fill = polygon_colours(s, o, g.speed_scale);
   const float cell_px = static_cast<float>(m.cell * t.scale);
-  const float outline = std::max(0.6f, 0.035f * cell_px);
-  std::vector<float> px, py;
-  for (int pass = 0; pass < 2; ++pass) {
-    for (int k = 0; k < n; ++k) {
-      const double c = std::cos(s.phi[k]), sn = std::sin(s.phi[k]);
-      const int begin = m.vertex_begin[k], count = m.vertex_count(k);
-      px.resize(count);
-      py.resize(count);
-      for (int v = 0; v < count; ++v) {
-        const Vec2& p = m.local_vertices[begin + v];
-        px[v] = t.x(s.x[k] + c * p.x() - sn * p.y());
-        py[v] = t.y(s.y[k] + sn * p.x() + c * p.y());
-      }
-      if (pass == 0) {
-        for (int v = 1; v + 1 < count; ++v) shapes.triangle(px[0], py[0], px[v], py[v], px[v + 1], py[v + 1], fill[k]);
-      } else {
-        const Rgba edge = darker(fill[k], 0.72);
-        for (int v = 0; v < count; ++v) {
-          const int w = (v + 1) % count;
-          shapes.segment(px[v], py[v], px[w], py[w], outline, edge);
-        }
-      }
+  const float half_outline = 0.5f * std::max(1.0f, 0.05f * cell_px);
+  std::vector<float> px, py, ix, iy;
+  for (int k = 0; k < n; ++k) {
+    const double c = std::cos(s.phi[k]), sn = std::sin(s.phi[k]);
+    const int begin = m.vertex_begin[k], count = m.vertex_count(k);
+    px.resize(count);
+    py.resize(count);
+    for (int v = 0; v < count; ++v) {
+      const Vec2& p = m.local_vertices[begin + v];
+      px[v] = t.x(s.x[k] + c * p.x() - sn * p.y());
+      py[v] = t.y(s.y[k] + sn * p.x() + c * p.y());
     }
+    const Rgba edge = darker(fill[k], 0.72);
+    for (int v = 1; v + 1 < count; ++v) shapes.triangle(px[0], py[0], px[v], py[v], px[v + 1], py[v + 1], edge);
+    inset_convex(px, py, t.x(s.x[k]), t.y(s.y[k]), half_outline, &ix, &iy);
+    for (int v = 1; v + 1 < count; ++v) shapes.triangle(ix[0], iy[0], ix[v], iy[v], ix[v + 1], iy[v + 1], fill[k]);
   }
 
   // --- beams
-  if (o.mode == ColourMode::kRatio || o.mode == ColourMode::kStrain || o.mode == ColourMode::kPlain) {
+  if (o.mode == ColourMode::kRatio || o.mode == ColourMode::kPlain) {
     const float beam_width = o.beam_width > 0 ? static_cast<float>(o.beam_width) : std::max(0.8f, 0.1f * cell_px);
     std::vector<int> beams;
     beams.reserve(m.beam_count);
@@ -417,21 +465,23 @@ FrameGeometry build_frame(const Snapshot& s, const DrawOptions& o, const FontAtl
   }
 
   if (o.show_colour_bar) {
-    const float x1 = l.region_x1, x0 = x1 - std::round(0.38f * (l.region_x1 - l.region_x0));
+    float x1 = l.region_x1, x0 = x1 - std::round(0.38f * (l.region_x1 - l.region_x0));
     const float label_y = bar_y - 0.35f * l.label;
     const float tick_y = bar_y + bar_h + 1.15f * l.label;
-    std::string label;
+    std::string label, short_label;
     std::vector<std::pair<double, std::string>> ticks;  // position 0..1, text
     Rgba (*colour)(double, double) = nullptr;
     double lo = 0, hi = 1;
     switch (o.mode) {
       case ColourMode::kRatio:
         label = "beam breaking ratio (breaks at 1)";
+        short_label = "breaking ratio";
         colour = [](double v, double) { return ratio_colour(v); };
         for (double v : {0.0, 0.25, 0.5, 0.75, 1.0}) ticks.push_back({v, format_number(v)});
         break;
       case ColourMode::kStrain: {
-        label = "beam strain \u03b5: compression \u2013 tension";
+        label = "strain \u03b5 (\u2212 compression, + tension)";
+        short_label = "strain \u03b5";
         lo = -o.strain_scale;
         hi = o.strain_scale;
         colour = [](double v, double scale) { return strain_colour(v, scale); };
@@ -442,7 +492,7 @@ FrameGeometry build_frame(const Snapshot& s, const DrawOptions& o, const FontAtl
         break;
       }
       case ColourMode::kSpeed: {
-        label = "speed (m/s)";
+        label = short_label = "speed (m/s)";
         hi = g.speed_scale;
         colour = [](double v, double scale) { return speed_colour(v, scale); };
         const double top = g.speed_scale / 100;  // m/s
@@ -463,6 +513,9 @@ FrameGeometry build_frame(const Snapshot& s, const DrawOptions& o, const FontAtl
         break;
     }
     if (colour) {
+      // Keep the end tick labels inside the frame.
+      x1 -= 0.5f * text.width(0, ticks.back().second);
+      x0 = std::min(x0, x1 - 0.2f * l.unit);
       const double scale = o.mode == ColourMode::kSpeed ? g.speed_scale : o.strain_scale;
       const int segments = 64;
       for (int i = 0; i < segments; ++i) {
@@ -476,7 +529,10 @@ FrameGeometry build_frame(const Snapshot& s, const DrawOptions& o, const FontAtl
         shapes.rect(x - 0.5f * line, bar_y + bar_h, x + 0.5f * line, bar_y + bar_h + 0.3f * l.label, kTextColour);
         text.write(0, tick, x, tick_y, Align::kCentre, kTextColour);
       }
-      text.write(0, label, 0.5f * (x0 + x1), label_y, Align::kCentre, kTextColour);
+      // The label centred over the bar, moved left or shortened if it would leave the frame.
+      if (text.width(0, label) > l.region_x1 - l.region_x0 - 0.45f * (l.region_x1 - l.region_x0)) label = short_label;
+      const float centre = std::min(0.5f * (x0 + x1), l.region_x1 - 0.5f * text.width(0, label));
+      text.write(0, label, centre, label_y, Align::kCentre, kTextColour);
     }
   }
   return g;

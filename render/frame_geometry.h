@@ -39,12 +39,18 @@ struct ViewRect {  // cm, world frame
 // Box around every polygon (centroid +- bounding radius), grown by `margin` times its size.
 ViewRect snapshot_bounds(const Snapshot& snapshot, double margin);
 ViewRect model_bounds(const Model& model, double margin);  // initial configuration
+// Box around all but the outermost polygons: per axis, the centroids between the quantiles
+// (1 - keep)/2 and (1 + keep)/2, +- the largest bounding radius, grown by `margin`. A few
+// polygons flying far away do not shrink the picture.
+ViewRect robust_bounds(const Snapshot& snapshot, double keep, double margin);
+ViewRect union_of(const ViewRect& a, const ViewRect& b);
 
 struct DrawOptions {
   ColourMode mode = ColourMode::kRatio;
   ViewRect view;                 // world region to show; empty: fit the snapshot
   double strain_scale = 0.03;    // |eps| at the ends of the strain colour bar
-  double speed_scale = 0;        // cm/s at the top of the speed colour bar; <= 0: from the snapshot
+  double speed_scale = 0;        // cm/s at the top of the speed colour bar; <= 0: the snapshot's
+                                 // 99th percentile speed, rounded up
   bool show_time = true;
   bool show_colour_bar = true;   // colour bar (or the fragment count in fragments mode)
   bool show_scale_bar = true;

@@ -1,7 +1,8 @@
 // The one include for OpenGL in render/. The drawing code needs OpenGL 3.3 core and calls it
 // directly; it links no GL library itself: the executable picks the provider (libOSMesa for the
 // offscreen path, which exports every GL entry point; libGL through GLFW for the desktop app).
-// Never link both into one process.
+// Never link both into one process. A GLFW program includes this header before GLFW's (or
+// defines GLFW_INCLUDE_NONE) and asks for a 3.3 core (or newer compatibility) context.
 #pragma once
 
 #ifndef GL_GLEXT_PROTOTYPES

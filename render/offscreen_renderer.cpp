@@ -17,6 +17,7 @@ OffscreenRenderer::OffscreenRenderer(int width, int height, int samples) : sampl
 
 OffscreenRenderer::~OffscreenRenderer() {
   // GL objects go before their context.
+  context_->make_current();
   framebuffer_.reset();
   renderer_.reset();
   context_.reset();
@@ -27,6 +28,7 @@ void OffscreenRenderer::resize(int width, int height) {
     throw std::invalid_argument("frame size " + std::to_string(width) + "x" + std::to_string(height) +
                                 ": each side must be " + std::to_string(kMinFrameSide) + " to " +
                                 std::to_string(kMaxFrameSide) + " px");
+  context_->make_current();
   if (framebuffer_ && width == width_ && height == height_) return;
   framebuffer_.reset();
   framebuffer_ = std::make_unique<GlFramebuffer>(width, height, samples_);
@@ -39,6 +41,7 @@ void OffscreenRenderer::resize(int width, int height) {
 }
 
 FrameGeometry OffscreenRenderer::render(const Snapshot& snapshot, const DrawOptions& options, Image* image) {
+  context_->make_current();
   FrameGeometry frame = build_frame(snapshot, options, font_.get(), width_, height_);
   framebuffer_->bind();
   renderer_->draw(frame, /*flip_y=*/true);

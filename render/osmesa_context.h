@@ -10,14 +10,15 @@ namespace fragsim {
 
 class OsmesaContext {
  public:
-  // Creates the context and makes it current on the calling thread. Throws
+  // Creates the context and makes it current on the calling thread; sets LP_NUM_THREADS (if
+  // unset) so that llvmpipe leaves a core to the simulation. Throws
   // std::runtime_error if OSMesa cannot make a 3.3 core context.
   OsmesaContext();
   ~OsmesaContext();
   OsmesaContext(const OsmesaContext&) = delete;
   OsmesaContext& operator=(const OsmesaContext&) = delete;
 
-  void make_current();
+  void make_current();  // no-op if it is current already
   const std::string& description() const { return description_; }  // renderer and GL version
 
  private:

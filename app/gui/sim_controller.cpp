@@ -29,7 +29,7 @@ SimController::SimController(const Options& options) : threads_(options.threads)
 }
 
 SimController::~SimController() {
-  push(Command{Command::kQuit});
+  push(Command(Command::kQuit));
   thread_.join();
 }
 
@@ -43,15 +43,15 @@ void SimController::push(Command command) {
 }
 
 void SimController::reset(const SceneDef& def) {
-  push(Command{Command::kReset, 0, std::make_shared<const SceneDef>(def)});
+  push(Command(Command::kReset, 0, std::make_shared<const SceneDef>(def)));
 }
-void SimController::run() { push(Command{Command::kRun}); }
-void SimController::pause() { push(Command{Command::kPause}); }
-void SimController::step(int count) { push(Command{Command::kStep, count > 0 ? count : 1}); }
-void SimController::run_until(int64_t step) { push(Command{Command::kRunUntil, step}); }
-void SimController::set_steps_per_frame(int steps) { push(Command{Command::kStepsPerFrame, steps > 0 ? steps : 1}); }
-void SimController::set_paced(bool paced) { push(Command{Command::kPaced, paced ? 1 : 0}); }
-void SimController::set_stop_rule(bool enabled) { push(Command{Command::kStopRule, enabled ? 1 : 0}); }
+void SimController::run() { push(Command(Command::kRun)); }
+void SimController::pause() { push(Command(Command::kPause)); }
+void SimController::step(int count) { push(Command(Command::kStep, count > 0 ? count : 1)); }
+void SimController::run_until(int64_t step) { push(Command(Command::kRunUntil, step)); }
+void SimController::set_steps_per_frame(int steps) { push(Command(Command::kStepsPerFrame, steps > 0 ? steps : 1)); }
+void SimController::set_paced(bool paced) { push(Command(Command::kPaced, paced ? 1 : 0)); }
+void SimController::set_stop_rule(bool enabled) { push(Command(Command::kStopRule, enabled ? 1 : 0)); }
 
 void SimController::frame_tick() {
   {

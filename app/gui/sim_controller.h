@@ -113,9 +113,12 @@ class SimController {
 
  private:
   struct Command {
-    enum Kind { kReset, kRun, kPause, kStep, kRunUntil, kStepsPerFrame, kPaced, kStopRule, kQuit } kind;
-    int64_t value = 0;
-    std::shared_ptr<const SceneDef> def;
+    enum Kind { kReset, kRun, kPause, kStep, kRunUntil, kStepsPerFrame, kPaced, kStopRule, kQuit };
+    explicit Command(Kind k, int64_t v = 0, std::shared_ptr<const SceneDef> d = nullptr)
+        : kind(k), value(v), def(std::move(d)) {}
+    Kind kind;
+    int64_t value;
+    std::shared_ptr<const SceneDef> def;  // kReset
   };
   void push(Command command);
   void loop();

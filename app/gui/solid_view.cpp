@@ -8,8 +8,6 @@
 namespace fragsim {
 namespace {
 
-bool same_rect(const ViewRect& a, const ViewRect& b) { return a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1; }
-
 bool same_options(const DrawOptions& a, const DrawOptions& b) {
   return a.mode == b.mode && a.strain_scale == b.strain_scale && a.speed_scale == b.speed_scale &&
          a.show_time == b.show_time && a.show_colour_bar == b.show_colour_bar && a.show_scale_bar == b.show_scale_bar &&

@@ -1,0 +1,180 @@
+// fragsim-gui: the desktop app. GLFW window, OpenGL 3.3 core context (libGL, never OSMesa),
+// Dear ImGui (Debian's libimgui-dev: its GLFW and OpenGL 3 backends). The UI is gui_app.*, the
+// simulation thread sim_controller.*; this file parses the command line and runs the frame loop.
+#include "render/gl.h"  // before GLFW: the GL 3.3 prototypes
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+
+#include "imgui.h"
+#include "imgui_impl_glfw.h"
+#include "imgui_impl_opengl3.h"
+
+#include "app/gui/gui_app.h"
+#include "render/font.h"
+
+namespace {
+
+// The panels' title bars: tests/gui_smoke.sh looks for this colour where the panels should be.
+constexpr int kTitleRgb[3] = {41, 74, 122};
+
+void set_style() {
+  ImGui::StyleColorsDark();
+  ImGuiStyle& s = ImGui::GetStyle();
+  s.WindowRounding = 0;
+  s.WindowBorderSize = 0;
+  s.FrameRounding = 3;
+  s.GrabRounding = 3;
+  s.PopupRounding = 4;
+  s.FramePadding = ImVec2(6, 3);
+  s.ItemSpacing = ImVec2(7, 5);
+  s.WindowPadding = ImVec2(10, 8);
+  s.IndentSpacing = 14;
+  ImVec4* c = s.Colors;
+  const ImVec4 title(kTitleRgb[0] / 255.0f, kTitleRgb[1] / 255.0f, kTitleRgb[2] / 255.0f, 1.0f);
+  c[ImGuiCol_TitleBg] = c[ImGuiCol_TitleBgActive] = c[ImGuiCol_TitleBgCollapsed] = title;
+  c[ImGuiCol_WindowBg] = ImVec4(0.105f, 0.115f, 0.135f, 1.0f);
+  c[ImGuiCol_PopupBg] = ImVec4(0.13f, 0.14f, 0.17f, 0.98f);
+  c[ImGuiCol_FrameBg] = ImVec4(0.18f, 0.20f, 0.24f, 1.0f);
+  c[ImGuiCol_FrameBgHovered] = ImVec4(0.24f, 0.28f, 0.34f, 1.0f);
+  c[ImGuiCol_Header] = ImVec4(0.20f, 0.27f, 0.38f, 1.0f);
+  c[ImGuiCol_HeaderHovered] = ImVec4(0.25f, 0.35f, 0.50f, 1.0f);
+  c[ImGuiCol_Button] = ImVec4(0.22f, 0.32f, 0.47f, 1.0f);
+  c[ImGuiCol_ButtonHovered] = ImVec4(0.28f, 0.42f, 0.62f, 1.0f);
+  c[ImGuiCol_TableRowBgAlt] = ImVec4(1, 1, 1, 0.03f);
+}
+
+// DejaVu Sans (the overlays' font) with Greek and the math symbols the panels use; ImGui's
+// built-in font if the file cannot be read.
+void load_font() {
+  ImGuiIO& io = ImGui::GetIO();
+  static const ImWchar ranges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x205E, 0x2190, 0x21FF, 0x2200, 0x22FF, 0};
+  const std::string path = fragsim::default_font_path();
+  if (std::ifstream(path).good() && io.Fonts->AddFontFromFileTTF(path.c_str(), 15.0f, nullptr, ranges)) return;
+  std::fprintf(stderr, "fragsim-gui: cannot read the font %s; using ImGui's built-in font\n", path.c_str());
+  io.Fonts->AddFontDefault();
+}
+
+void glfw_error(int code, const char* text) { std::fprintf(stderr, "fragsim-gui: GLFW error %d: %s\n", code, text); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  fragsim::GuiOptions options;
+  std::string size = "1600x900";
+  double max_fps = 60;
+  CLI::App cli{"fragsim-gui: watch a brittle solid break (Kun & Herrmann 1996), stop it, inspect a beam, change "
+               "a threshold and run again"};
+  cli.set_version_flag("--version", std::string("fragsim-gui ") + FRAGSIM_VERSION);
+  cli.add_option("config", options.config, "scene config file, or a scene name from assets/scenes")->capture_default_str();
+  cli.add_option("--set", options.sets, "override a key of the config: section.key=value (repeatable)");
+  cli.add_option("--threads", options.threads, "threads of the step (default 0: cores - 1, at least 1)");
+  cli.add_option("--mode", options.mode, "colouring: ratio | strain | fragments | speed | plain");
+  cli.add_option("--steps-per-frame", options.steps_per_frame, "simulation steps per UI frame")->capture_default_str();
+  cli.add_flag("--unpaced", options.unpaced, "run the simulation flat out instead of steps per UI frame");
+  cli.add_option("--samples", options.samples, "multisampling of the solid's view (0: none)")->capture_default_str();
+  cli.add_option("--out", options.out_dir, "folder of screenshots, PNG sequences and saved configs")->capture_default_str();
+  cli.add_option("--size", size, "window size WxH")->capture_default_str();
+  cli.add_option("--max-fps", max_fps, "frame-rate cap of the UI")->capture_default_str();
+  cli.add_flag("--run", options.run, "start running at once");
+  cli.add_option("--run-steps", options.run_steps, "automation: run (unpaced) to this step, then pause");
+  cli.add_option("--screenshot", options.screenshot, "automation: save the window as PNG once --run-steps are done");
+  cli.add_flag("--analyse", options.analyse, "automation: compute F(m) before the screenshot");
+  cli.add_option("--select-polygon", options.select_polygon, "automation: show this polygon in the inspector");
+  cli.add_option("--select-beam", options.select_beam, "automation: show this beam in the inspector");
+  cli.add_option("--measure-fps", options.measure_seconds,
+                 "automation: once running, measure the UI frame rate for this many seconds and print it");
+  cli.add_flag("--exit", options.exit, "automation: quit when the above are done");
+  cli.add_option("--timeout", options.timeout, "automation: quit with status 3 after this many seconds");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e);
+  }
+  int width = 1600, height = 900;
+  if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 640 || height < 480 || width > 8192 ||
+      height > 8192) {
+    std::fprintf(stderr, "fragsim-gui: --size %s: give WxH, at least 640x480\n", size.c_str());
+    return 2;
+  }
+
+  glfwSetErrorCallback(glfw_error);
+  if (!glfwInit()) {
+    std::fprintf(stderr, "fragsim-gui: cannot open a display (is DISPLAY set? headless: xvfb-run fragsim-gui ...)\n");
+    return 1;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  GLFWwindow* window = glfwCreateWindow(width, height, "fragsim", nullptr, nullptr);
+  if (!window) {
+    std::fprintf(stderr, "fragsim-gui: cannot create an OpenGL 3.3 core window\n");
+    glfwTerminate();
+    return 1;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(0);  // the loop below caps the rate (a virtual display has no vertical sync)
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to remember
+  set_style();
+  load_font();
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  int status = 0;
+  {
+    std::unique_ptr<fragsim::GuiApp> gui;
+    try {
+      gui = std::make_unique<fragsim::GuiApp>(options);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "fragsim-gui: %s\n", e.what());
+      status = 1;
+    }
+    using Clock = std::chrono::steady_clock;
+    const auto frame_time = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / std::max(1.0, max_fps)));
+    auto next = Clock::now();
+    while (gui && !glfwWindowShouldClose(window) && !gui->should_exit()) {
+      glfwPollEvents();
+      int w = 0, h = 0;
+      glfwGetFramebufferSize(window, &w, &h);
+      if (w <= 0 || h <= 0) {  // minimised
+        glfwWaitEventsTimeout(0.1);
+        continue;
+      }
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      gui->frame(w, h);
+      ImGui::Render();
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      glViewport(0, 0, w, h);
+      glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      gui->after_render(w, h);
+      glfwSwapBuffers(window);
+      next += frame_time;
+      const auto now = Clock::now();
+      if (next > now) std::this_thread::sleep_until(next);
+      else next = now;  // late: no catching up
+    }
+    if (gui) status = gui->exit_code();
+  }  // the app's GL objects go before the context
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return status;
+}
