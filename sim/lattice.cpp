@@ -88,10 +88,10 @@ Tessellation build_lattice(const LatticeDef& def) {
   points.reserve(seeds.size());
   for (size_t k = 0; k < seeds.size(); ++k) points.emplace_back(Point(seeds[k].p.x(), seeds[k].p.y()), static_cast<int>(k));
   Delaunay dt(points.begin(), points.end());
+  std::vector<std::pair<Point, int>>().swap(points);  // peak memory: the triangulation holds them now
 
   // Voronoi cell of each candidate seed, from the circumcentres of its incident faces (CCW).
   const double duplicate = 1e-9 * cell;
-  std::vector<std::vector<Vec2>> cell_polygon(seeds.size());
   std::vector<Delaunay::Vertex_handle> handle(seeds.size());
   for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) handle[v->info()] = v;
   std::vector<int> id(seeds.size(), -1);  // seed -> kept cell id

@@ -64,6 +64,7 @@ Scene build_scene(const SceneDef& def, int threads) {
     scene.source = explosive_centre;
   }
   Model model = build_model(t, def.material.density, def.material.E, def.material.Y, def.lattice.cell);
+  t = Tessellation{};  // peak memory: the model holds everything now
   scene.world = std::make_unique<World>(std::move(model), def.physics, threads);
   World& world = *scene.world;
   const Model& m = world.model();

@@ -219,18 +219,20 @@ void print(const Result& r, const char* target) {
 int main(int argc, char** argv) {
   bool quick = false;
   std::string csv;
+  std::string only;  // run only the cases whose name contains this
   double max_polygons = 1e6;
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--quick")) quick = true;
     else if (!std::strcmp(argv[k], "--csv") && k + 1 < argc) csv = argv[++k];
     else if (!std::strcmp(argv[k], "--max-polygons") && k + 1 < argc) max_polygons = std::atof(argv[++k]);
+    else if (!std::strcmp(argv[k], "--only") && k + 1 < argc) only = argv[++k];
     else if (!std::strcmp(argv[k], "--callgrind")) {
       SceneDef def;
       Scene scene = build_scene(def);
       for (int s = 0; s < 200; ++s) scene.world->step();
       return 0;
     } else {
-      std::fprintf(stderr, "usage: fragsim_bench [--quick] [--csv FILE] [--max-polygons N] | --callgrind\n");
+      std::fprintf(stderr, "usage: fragsim_bench [--quick] [--csv FILE] [--max-polygons N] [--only NAME] | --callgrind\n");
       return 2;
     }
   }
@@ -243,34 +245,36 @@ int main(int argc, char** argv) {
     print(r, target);
     results.push_back(r);
   };
+  auto wanted = [&](const char* name) { return only.empty() || std::string(name).find(only) != std::string::npos; };
   const long small_steps = quick ? 300 : 2000;
-  add(isolated([] { return explosion_to_stop(1); }), ">= 2.0e6 polygon-steps/s on one core");
-  const Result r3 = isolated([&] { return disc_case("disc 1e3", 1e3, small_steps, 1); });
-  add(r3, "baseline of the scaling");
-  const Result r4 = isolated([&] { return disc_case("disc 1e4", 1e4, small_steps / 10, 1); });
-  add(r4, "");
-  const Result r5 = isolated([&] { return disc_case("disc 1e5", 1e5, quick ? 10 : 50, 1); });
-  add(r5, ">= 1.5e6 per core");
-  const Result r5t = isolated([&] { return disc_case("disc 1e5, 2 threads", 1e5, quick ? 10 : 50, 2); });
-  add(r5t, ">= 1.7x one thread");
-  Result r6;
-  if (max_polygons >= 1e6) {
-    r6 = isolated([&] { return disc_case("disc 1e6", 1e6, 10, 1); });
-    add(r6, "cost/step <= 1.3x of 1e3; <= 2 KB/polygon");
+  Result r3, r5, r5t, r6, ours, box;
+  if (wanted("paper explosion")) add(isolated([] { return explosion_to_stop(1); }), ">= 2.0e6 polygon-steps/s on one core");
+  if (wanted("disc 1e3")) add(r3 = isolated([&] { return disc_case("disc 1e3", 1e3, small_steps, 1); }), "baseline of the scaling");
+  if (wanted("disc 1e4")) add(isolated([&] { return disc_case("disc 1e4", 1e4, small_steps / 10, 1); }), "");
+  if (wanted("disc 1e5")) {
+    add(r5 = isolated([&] { return disc_case("disc 1e5", 1e5, quick ? 10 : 50, 1); }), ">= 1.5e6 per core");
+    add(r5t = isolated([&] { return disc_case("disc 1e5, 2 threads", 1e5, quick ? 10 : 50, 2); }), ">= 1.7x one thread");
   }
-  const Result ours = isolated([&] { return contacts_only(false, 1e4, quick ? 50 : 200); });
-  add(ours, ">= 2x Box2D");
-  const Result box = isolated([&] { return contacts_only(true, 1e4, quick ? 50 : 200); });
-  add(box, "baseline");
+  if (max_polygons >= 1e6 && wanted("disc 1e6"))
+    add(r6 = isolated([&] { return disc_case("disc 1e6", 1e6, 10, 1); }), "cost/step <= 1.3x of 1e3; <= 2 KB/polygon");
+  if (wanted("contacts only")) {
+    add(ours = isolated([&] { return contacts_only(false, 1e4, quick ? 50 : 200); }), ">= 2x Box2D");
+    add(box = isolated([&] { return contacts_only(true, 1e4, quick ? 50 : 200); }), "baseline");
+  }
 
   std::printf("\nsummary (this run):\n");
-  std::printf("  paper explosion to stop rule, 1 thread: %.3g polygon-steps/s (target >= 2.0e6)\n", results[0].rate);
-  std::printf("  1e5 polygons, 1 thread: %.3g (target >= 1.5e6)\n", r5.rate);
-  std::printf("  2 threads / 1 thread at 1e5: %.2fx (target >= 1.7x)\n", r5t.rate / r5.rate);
-  if (r6.polygons)
-    std::printf("  cost per polygon-step 1e6 / 1e3: %.2f (target <= 1.3); peak %.2f KB/polygon at 1e6 (target <= 2)\n",
-                r3.rate / r6.rate, r6.peak_kb_per_polygon);
-  std::printf("  contacts only, fragsim / Box2D body-steps per second: %.2fx (target >= 2x)\n", ours.rate / box.rate);
+  if (!results.empty() && wanted("paper explosion"))
+    std::printf("  paper explosion to stop rule, 1 thread: %.3g polygon-steps/s (target >= 2.0e6)\n", results[0].rate);
+  if (r5.polygons) {
+    std::printf("  1e5 polygons, 1 thread: %.3g (target >= 1.5e6)\n", r5.rate);
+    std::printf("  2 threads / 1 thread at 1e5: %.2fx (target >= 1.7x)\n", r5t.rate / r5.rate);
+  }
+  if (r6.polygons) {
+    if (r3.polygons) std::printf("  cost per polygon-step 1e6 / 1e3: %.2f (target <= 1.3)\n", r3.rate / r6.rate);
+    std::printf("  peak %.2f KB/polygon at 1e6 (target <= 2)\n", r6.peak_kb_per_polygon);
+  }
+  if (box.polygons)
+    std::printf("  contacts only, fragsim / Box2D body-steps per second: %.2fx (target >= 2x)\n", ours.rate / box.rate);
   if (!csv.empty()) {
     std::ofstream out(csv);
     out << "case,polygons,threads,steps,build_s,rate_per_s,peak_kb_per_polygon,predict_pct,geometry_pct,broad_pct,"
