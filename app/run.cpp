@@ -31,8 +31,9 @@ void append_uniaxial(std::string* out, const UniaxialSample& u) {
   *out += row.str();
 }
 
-void append_series_row(std::string* out, const World& world, const UniaxialMonitor* uniaxial,
-                       std::vector<UniaxialSample>* samples) {
+// Appends one row; returns the energies it wrote (the blow-up guard reuses them).
+Energies append_series_row(std::string* out, const World& world, const UniaxialMonitor* uniaxial,
+                           std::vector<UniaxialSample>* samples) {
   const Energies e = world.energies();
   double max_ratio = 0;
   const auto& ratio = world.beam_ratio();
@@ -52,6 +53,7 @@ void append_series_row(std::string* out, const World& world, const UniaxialMonit
     append_uniaxial(out, samples->back());
   }
   *out += '\n';
+  return e;
 }
 
 void print_progress(double fraction, double elapsed, double sim_time) {
@@ -249,8 +251,7 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
     }
     if (measure_wave) wave.record(world);
     if (world.state().step % def.series_every == 0) {
-      append_series_row(&series, world, uniaxial.get(), &uniaxial_samples);
-      const Energies e = world.energies();
+      const Energies e = append_series_row(&series, world, uniaxial.get(), &uniaxial_samples);
       if (e.kinetic() + e.beam > energy_limit) {
         int worst = 0;
         double fastest = 0;
