@@ -13,7 +13,9 @@ constexpr char kMagic[8] = {'F', 'R', 'A', 'G', 'C', 'K', 'P', '1'};
 
 class Writer {
  public:
-  void bytes(const void* p, size_t n) { out_.write(static_cast<const char*>(p), static_cast<std::streamsize>(n)); }
+  void bytes(const void* p, size_t n) {
+    if (n) out_.write(static_cast<const char*>(p), static_cast<std::streamsize>(n));  // empty vectors: data() may be null
+  }
   template <typename T>
   void value(const T& v) { bytes(&v, sizeof v); }
   void text(const std::string& s) {
@@ -36,7 +38,7 @@ class Reader {
   Reader(std::string data, std::string path) : data_(std::move(data)), path_(std::move(path)) {}
   void bytes(void* p, size_t n) {
     if (at_ + n > data_.size()) throw OutputError(path_ + ": truncated checkpoint");
-    std::memcpy(p, data_.data() + at_, n);
+    if (n) std::memcpy(p, data_.data() + at_, n);
     at_ += n;
   }
   template <typename T>

@@ -26,6 +26,11 @@ target_compile_definitions(fragsim_tests PRIVATE FRAGSIM_TESTS_DIR="${CMAKE_CURR
 add_executable(fragsim_tests_cgal test_clip_cgal.cpp)
 target_link_libraries(fragsim_tests_cgal PRIVATE fragsim_sim CGAL::CGAL GTest::gtest_main)
 set_source_files_properties(test_clip_cgal.cpp PROPERTIES COMPILE_OPTIONS "-frounding-math")
+if(FRAGSIM_SANITIZE)
+  # CGAL 5.5's arrangement iterators downcast through void pointers (UBSan's vptr check flags
+  # them inside CGAL::intersection); the reference side of this test only, not our code.
+  set_source_files_properties(test_clip_cgal.cpp PROPERTIES COMPILE_OPTIONS "-frounding-math;-fno-sanitize=vptr")
+endif()
 
 include(GoogleTest)
 gtest_discover_tests(fragsim_tests DISCOVERY_TIMEOUT 60)

@@ -43,7 +43,9 @@ echo "SIGKILL + resume: outputs identical"
 # SIGTERM: incomplete outputs, exit 130, then resume.
 "$fragsim" "${args[@]}" --out "$work/term" > "$work/term.log" &
 pid=$!
-sleep 0.3  # well into the stepping: the handlers are installed before the lattice is built
+# The output folder is made after the signal handlers are installed: wait for it, then a bit.
+for _ in $(seq 1 2000); do [ -d "$work/term" ] && break; sleep 0.005; done
+sleep 0.2
 kill -TERM "$pid"
 set +e
 wait "$pid"
