@@ -1,12 +1,16 @@
 # Tests of the desktop app (included from tests/CMakeLists.txt).
-#   fragsim_tests_gui   SimController (the simulation thread and its hand-offs), picking, scene
-#                       parameters, F(m) of a snapshot: no GL, no window. Under ThreadSanitizer
-#                       (-DFRAGSIM_TSAN=ON): fragsim_tests_gui --gtest_filter='GuiSimController*'
+#   fragsim_tests_gui   SimController (the simulation thread and its hand-offs), the view's frame
+#                       builder thread, picking, the camera, scene parameters, F(m) of a
+#                       snapshot: no GL, no window. Under ThreadSanitizer (-DFRAGSIM_TSAN=ON):
+#                       fragsim_tests_gui --gtest_filter='GuiSimController*:GuiFrameBuilder*'
 #   gui.smoke           fragsim-gui under xvfb-run on the explosion scene: 300 steps, a
-#                       screenshot, and fragsim_gui_smoke_check on it (skipped without xvfb-run)
+#                       screenshot, fragsim_gui_smoke_check on it, and two error cases (a
+#                       missing config, an invalid parameter); skipped without xvfb-run
 add_executable(fragsim_tests_gui
   test_gui_sim_controller.cpp
+  test_gui_frame_builder.cpp
   test_gui_picking.cpp
+  test_gui_view_camera.cpp
   test_gui_scene_params.cpp
   test_gui_fragment_report.cpp
 )

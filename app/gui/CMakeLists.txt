@@ -1,6 +1,6 @@
 # fragsim-gui: the Dear ImGui desktop app (GLFW + OpenGL 3.3 core). Two parts:
-#   fragsim_gui_core  the simulation thread (SimController), picking, scene parameters, F(m) of
-#                     a snapshot: no graphics, so tests/test_gui_*.cpp run it headless (and under
+#   fragsim_gui_core  the simulation thread (SimController), the view's frame builder thread,
+#                     picking, the camera, scene parameters, F(m) of a snapshot: no graphics, so tests/test_gui_*.cpp run it headless (and under
 #                     ThreadSanitizer with -DFRAGSIM_TSAN=ON)
 #   fragsim-gui       panels, view, plots, screenshots: links fragsim_draw and libGL (through
 #                     GLFW's context), never fragsim_render / libOSMesa
@@ -12,9 +12,13 @@ add_library(fragsim_gui_core STATIC
   picking.cpp
   scene_params.cpp
   fragment_report.cpp
+  frame_builder.cpp
+  view_camera.cpp
 )
 target_include_directories(fragsim_gui_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fragsim_gui_core PUBLIC fragsim_app fragsim_sim Threads::Threads)
+# fragsim_draw for frame_geometry only (no GL code of it is referenced here), fragsim_image for
+# thread_priority.
+target_link_libraries(fragsim_gui_core PUBLIC fragsim_app fragsim_draw fragsim_image fragsim_sim Threads::Threads)
 
 option(FRAGSIM_GUI "Build the desktop app fragsim-gui (needs libimgui-dev, libglfw3-dev, libgl-dev)" ON)
 if(NOT FRAGSIM_GUI)
@@ -43,7 +47,8 @@ target_link_libraries(fragsim_imgui INTERFACE ${IMGUI_LIBRARY} ${STB_LIBRARY} gl
 add_executable(fragsim-gui
   main.cpp
   gui_app.cpp
-  solid_view.cpp
+  gui_panels.cpp
+  chunked_renderer.cpp
   view_target.cpp
   plot.cpp
   recorder.cpp

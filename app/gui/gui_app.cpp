@@ -1,26 +1,21 @@
 // Sections: helpers | construction and scenes | one frame (reading the simulation, layout) |
-// left panel (scene, run, view, parameters, output, messages) | right panel (inspector, plots,
-// F(m)) | status bar | the solid's view (drawing, zoom, pan, picking) | output (screenshots,
-// recording) | automation and frame-rate measurement.
+// the solid's view (drawing, zoom, pan, picking) | output (screenshots, recording) |
+// automation and frame-rate measurement. The panels are in gui_panels.cpp.
 #include "app/gui/gui_app.h"
 
 #include <algorithm>
-#include <cfloat>
 #include <chrono>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <filesystem>
 #include <thread>
 
 #include "imgui.h"
-#include "imgui_stdlib.h"
 
 #include "app/config.h"
+#include "app/gui/chunked_renderer.h"
 #include "app/gui/picking.h"
-#include "app/gui/plot.h"
 #include "app/gui/scene_params.h"
-#include "app/gui/solid_view.h"
 #include "app/output.h"
 #include "render/gl.h"
 
@@ -35,81 +30,14 @@ double now_seconds() {
 }
 
 constexpr float kLeftWidth = 350, kRightWidth = 430;
-constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr size_t kHistoryLimit = 40000;  // samples kept per series (older ones thinned)
 constexpr int kBootstrap = 200;           // as `fragsim run`
-
-// Tableau 10: readable on the dark panels.
-const ImU32 kBlue = IM_COL32(78, 145, 220, 255), kOrange = IM_COL32(255, 152, 48, 255),
-            kGreen = IM_COL32(80, 190, 80, 255), kRed = IM_COL32(232, 76, 76, 255),
-            kPurple = IM_COL32(175, 130, 215, 255), kGrey = IM_COL32(170, 170, 170, 255),
-            kYellow = IM_COL32(225, 205, 60, 255), kCyan = IM_COL32(60, 200, 215, 255);
-const ImVec4 kErrorText(1.0f, 0.45f, 0.4f, 1.0f);
-const ImVec4 kGoodText(0.55f, 0.85f, 0.55f, 1.0f);
-
-const ColourMode kModes[] = {ColourMode::kRatio, ColourMode::kStrain, ColourMode::kFragments, ColourMode::kSpeed,
-                             ColourMode::kPlain};
-const char* mode_label(ColourMode m) {
-  switch (m) {
-    case ColourMode::kRatio: return "breaking ratio (beams)";
-    case ColourMode::kStrain: return "strain";
-    case ColourMode::kFragments: return "fragments";
-    case ColourMode::kSpeed: return "speed";
-    case ColourMode::kPlain: return "plain";
-  }
-  return "?";
-}
-
-void help_marker(const char* text) {
-  ImGui::SameLine();
-  ImGui::TextDisabled("(?)");
-  if (ImGui::IsItemHovered()) {
-    ImGui::BeginTooltip();
-    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28);
-    ImGui::TextUnformatted(text);
-    ImGui::PopTextWrapPos();
-    ImGui::EndTooltip();
-  }
-}
-
-// A label on the left and the value right of it, as a two-column table row.
-void row(const char* label, const char* format, ...) IM_FMTARGS(2);
-void row(const char* label, const char* format, ...) {
-  ImGui::TableNextRow();
-  ImGui::TableSetColumnIndex(0);
-  ImGui::TextDisabled("%s", label);
-  ImGui::TableSetColumnIndex(1);
-  va_list args;
-  va_start(args, format);
-  ImGui::TextV(format, args);
-  va_end(args);
-}
-
-bool begin_rows(const char* id) {
-  if (!ImGui::BeginTable(id, 2, ImGuiTableFlags_SizingStretchProp)) return false;
-  ImGui::TableSetupColumn("label", ImGuiTableColumnFlags_WidthStretch, 0.42f);
-  ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch, 0.58f);
-  return true;
-}
-
-// An input of a double in the config's units; returns true when edited.
-bool input_number(const char* label, double* value, const char* format = "%.6g") {
-  ImGui::TextUnformatted(label);
-  ImGui::SameLine(ImGui::GetContentRegionAvail().x * 0.5f);
-  ImGui::SetNextItemWidth(-FLT_MIN);
-  ImGui::PushID(label);
-  const bool changed = ImGui::InputDouble("##v", value, 0, 0, format);
-  ImGui::PopID();
-  return changed;
-}
-
-// The same for a quantity shown in other units (display = stored * factor).
-bool input_scaled(const char* label, double* value, double factor, const char* format = "%.6g") {
-  double shown = *value * factor;
-  if (!input_number(label, &shown, format)) return false;
-  *value = shown / factor;
-  return true;
-}
+// Time a UI frame spends drawing its slice of the solid's picture: the UI's own drawing takes
+// ~10-15 ms with llvmpipe at 1600 x 900, so frames stay under 33 ms (30 fps).
+constexpr double kSliceSeconds = 0.007;
+// Above this many polygons the picture is drawn without multisampling (llvmpipe's resolve of a
+// 4x target costs a frame's budget; polygons are then only a few pixels wide anyway).
+constexpr int kMultisampleLimit = 4000;
 
 }  // namespace
 
@@ -148,22 +76,28 @@ GuiApp::GuiApp(const GuiOptions& options) : options_(options) {
   sim.threads = options.threads > 0 ? options.threads : std::max(1, cores - 1);
   sim.paced = !options.unpaced;
   sim.steps_per_frame = std::max(1, options.steps_per_frame);
+  sim.nice = options.sim_nice;  // under load the UI (the app's responsiveness) wins over the simulation
   controller_ = std::make_unique<SimController>(sim);
-  view_ = std::make_unique<SolidView>();
+  builder_ = std::make_unique<FrameBuilder>();
+  chunks_ = std::make_unique<ChunkedRenderer>();
   status_ = controller_->status();
   steps_per_frame_ = sim.steps_per_frame;
   paced_ = sim.paced;
   samples_ = options.samples;
+  follow_ = options.follow;
   output_dir_ = options.out_dir;
   scene_names_ = list_scenes(scenes_dir());
   draw_.background = Rgba{255, 255, 255, 255};
   if (!options.mode.empty() && !parse_colour_mode(options.mode, &draw_.mode))
     post("--mode " + options.mode + ": not a colour mode (ratio, strain, fragments, speed, plain)", true);
-  load_scene(options.config, options.sets);
   post(std::string("OpenGL: ") + gl_description(), false);
+  load_scene(options.config, options.sets);
 }
 
 GuiApp::~GuiApp() {
+  if (blit_fbo_) glDeleteFramebuffers(1, &blit_fbo_);
+  shown_.reset();
+  chunks_.reset();  // GL objects go before the context
   if (analysis_job_.valid()) analysis_job_.wait();
   try {
     recorder_.stop();
@@ -195,9 +129,10 @@ void GuiApp::load_scene(const std::string& name_or_path, const std::vector<std::
                   estimate_polygons(pending_.lattice));
     post(text, false);
   } catch (const std::exception& e) {
+    if (name_or_path.find('/') != std::string::npos || name_or_path.find(".toml") != std::string::npos)
+      open_path_ = name_or_path;  // there to correct
     post(e.what(), true);
-    if (options_.exit) {
-      std::fprintf(stderr, "fragsim-gui: %s\n", e.what());
+    if (options_.exit) {  // automation: nothing to wait for
       exit_code_ = 2;
       exit_requested_ = true;
     }
@@ -230,8 +165,26 @@ void GuiApp::post(const std::string& text, bool error) {
 // ---------------------------------------------------------------------------------------------
 // One frame
 
+void GuiApp::shortcut(Shortcut key) {
+  // Not while typing in a field (ImGui's flag from the last frame).
+  if (ImGui::GetIO().WantTextInput || status_->generation == 0) return;
+  switch (key) {
+    case Shortcut::kRunPause:
+      if (status_->running) controller_->pause();
+      else controller_->run();
+      break;
+    case Shortcut::kStep:
+      controller_->step(1);
+      break;
+    case Shortcut::kFit:
+      if (snapshot_) camera_.fit_initial(*snapshot_->model);
+      break;
+  }
+}
+
 void GuiApp::frame(int width, int height) {
   const double now = now_seconds();
+  frame_work_start_ = now;
   if (last_frame_start_ > 0) {
     const float ms = static_cast<float>((now - last_frame_start_) * 1e3);
     if (frame_ms_.size() < 120) frame_ms_.push_back(ms);
@@ -247,16 +200,6 @@ void GuiApp::frame(int width, int height) {
 
   controller_->frame_tick();
   read_simulation();
-
-  // Keyboard: space runs or pauses, the right arrow steps (not while typing in a field).
-  const ImGuiIO& io = ImGui::GetIO();
-  if (!io.WantTextInput && status_->generation > 0) {
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false)) {
-      if (status_->running) controller_->pause();
-      else controller_->run();
-    }
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow), true)) controller_->step(1);
-  }
 
   const float w = static_cast<float>(width), h = static_cast<float>(height);
   const float bar = ImGui::GetFrameHeight() + 2 * ImGui::GetStyle().WindowPadding.y - 4;
@@ -283,6 +226,10 @@ void GuiApp::read_simulation() {
   if (status_->error_serial != seen_error_serial_) {
     seen_error_serial_ = status_->error_serial;
     post(status_->error, true);
+    if (options_.exit && !automation_done_) {  // automation: the run it waits for will not come
+      exit_code_ = 2;
+      exit_requested_ = true;
+    }
   }
   if (status_->generation != generation_ && snapshot_) {
     // A new world: the old ids mean nothing in it.
@@ -291,12 +238,14 @@ void GuiApp::read_simulation() {
     selected_polygon_ = selected_beam_ = -1;
     report_.reset();
     was_finished_ = false;
-    const ViewRect before = view_->drawn() ? model_bounds(*view_->drawn()->model, 0) : ViewRect{};
+    // The camera stays where it was unless the new solid has another outline.
+    const ViewRect before = shown_ ? model_bounds(*shown_->request.snapshot->model, 0) : ViewRect{};
     const ViewRect after = model_bounds(*snapshot_->model, 0);
     const double tolerance = 0.02 * std::max(after.x1 - after.x0, after.y1 - after.y0);
-    if (first || std::abs(before.x0 - after.x0) > tolerance || std::abs(before.x1 - after.x1) > tolerance ||
-        std::abs(before.y0 - after.y0) > tolerance || std::abs(before.y1 - after.y1) > tolerance)
-      view_->fit_initial(*snapshot_->model);
+    if (first || camera_.empty() || std::abs(before.x0 - after.x0) > tolerance ||
+        std::abs(before.x1 - after.x1) > tolerance || std::abs(before.y0 - after.y0) > tolerance ||
+        std::abs(before.y1 - after.y1) > tolerance)
+      camera_.fit_initial(*snapshot_->model);
     char text[200];
     std::snprintf(text, sizeof text, "world %llu: %d polygons, %d beams, omega*dt <= %.3g, %d thread%s",
                   static_cast<unsigned long long>(generation_), status_->polygons, status_->beams,
@@ -340,6 +289,7 @@ void GuiApp::read_simulation() {
           }
         }
         report_ = std::move(report);
+        select_mass_tab_ = true;
       }
     } catch (const std::exception& e) {
       post(std::string("fragment analysis failed: ") + e.what(), true);
@@ -356,559 +306,6 @@ void GuiApp::start_analysis() {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Left panel
-
-void GuiApp::left_panel(float width, float height) {
-  ImGui::SetNextWindowPos(ImVec2(0, 0));
-  ImGui::SetNextWindowSize(ImVec2(width, height));
-  ImGui::Begin("fragsim  \xc2\xb7  simulation", nullptr,
-               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                   ImGuiWindowFlags_NoSavedSettings);
-  scene_section();
-  run_section();
-  view_section();
-  parameters_section();
-  output_section();
-  messages_section();
-  ImGui::End();
-}
-
-void GuiApp::scene_section() {
-  if (!ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ImGui::SetNextItemWidth(-FLT_MIN);
-  const char* preview = scene_index_ >= 0 ? scene_names_[scene_index_].c_str() : "(config file)";
-  if (ImGui::BeginCombo("##scene", preview)) {
-    for (size_t k = 0; k < scene_names_.size(); ++k) {
-      if (ImGui::Selectable(scene_names_[k].c_str(), static_cast<int>(k) == scene_index_))
-        load_scene(scene_names_[k], {});
-    }
-    ImGui::EndCombo();
-  }
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("scenes in %s", scenes_dir().c_str());
-  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("Open").x - 2 * ImGui::GetStyle().FramePadding.x - ImGui::GetStyle().ItemSpacing.x);
-  const bool enter = ImGui::InputTextWithHint("##open", "config file (.toml)", &open_path_, ImGuiInputTextFlags_EnterReturnsTrue);
-  ImGui::SameLine();
-  if ((ImGui::Button("Open") || enter) && !open_path_.empty()) load_scene(open_path_, {});
-}
-
-void GuiApp::run_section() {
-  if (!ImGui::CollapsingHeader("Run", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  const SimStatus& st = *status_;
-  const bool ready = st.generation > 0 && !st.building;
-  const float button = (ImGui::GetContentRegionAvail().x - 2 * ImGui::GetStyle().ItemSpacing.x) / 3;
-  ImGui::BeginDisabled(!ready);
-  if (st.running) {
-    if (ImGui::Button("Pause", ImVec2(button, 0))) controller_->pause();
-  } else {
-    ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.20f, 0.45f, 0.25f, 1));
-    ImGui::PushStyleColor(ImGuiCol_ButtonHovered, ImVec4(0.25f, 0.55f, 0.30f, 1));
-    if (ImGui::Button(st.finished ? "Run on" : "Run", ImVec2(button, 0))) controller_->run();
-    ImGui::PopStyleColor(2);
-  }
-  ImGui::SameLine();
-  if (ImGui::Button("Step", ImVec2(button, 0))) controller_->step(1);
-  ImGui::EndDisabled();
-  ImGui::SameLine();
-  ImGui::BeginDisabled(!have_pending_ || st.building);
-  if (ImGui::Button("Reset", ImVec2(button, 0))) apply_parameters();
-  ImGui::EndDisabled();
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-    ImGui::SetTooltip("rebuild the solid with the parameters below (space: run/pause, right arrow: step)");
-
-  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
-  if (ImGui::SliderInt("steps per frame", &steps_per_frame_, 1, 1000, "%d", ImGuiSliderFlags_Logarithmic))
-    controller_->set_steps_per_frame(std::max(1, steps_per_frame_));
-  if (ImGui::Checkbox("paced by the UI", &paced_)) controller_->set_paced(paced_);
-  help_marker("On: the simulation does 'steps per frame' steps per UI frame. Off: it runs as fast as it can and "
-              "the view shows the newest step.");
-  ImGui::SameLine();
-  if (ImGui::Checkbox("stop rule", &stop_rule_)) controller_->set_stop_rule(stop_rule_);
-  help_marker("Pause when no beam has broken for run.quiet_steps steps (after the first break), or at run.t_max, "
-              "as `fragsim run` stops.");
-
-  if (begin_rows("run")) {
-    const char* state = st.building            ? "building the solid..."
-                        : st.generation == 0   ? "no world"
-                        : st.running           ? "running"
-                        : st.finished          ? "finished"
-                                               : "paused";
-    if (st.finished) row("state", "%s (%s)", state, st.stop_reason.c_str());
-    else row("state", "%s", state);
-    row("step", "%lld", static_cast<long long>(st.step));
-    row("time", "%.4f ms", st.time * 1e3);
-    row("speed", "%.0f steps/s", st.running ? st.steps_per_second : 0.0);
-    if (snapshot_) {
-      row("polygons", "%d", snapshot_->model->polygon_count);
-      row("intact beams", "%d of %d (%.1f %%)", snapshot_->intact_beam_count, snapshot_->model->beam_count,
-          snapshot_->model->beam_count ? 100.0 * snapshot_->intact_beam_count / snapshot_->model->beam_count : 0.0);
-      row("fragments", "%d", snapshot_->fragment_count);
-    }
-    ImGui::EndTable();
-  }
-}
-
-void GuiApp::view_section() {
-  if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ImGui::SetNextItemWidth(-FLT_MIN);
-  if (ImGui::BeginCombo("##mode", mode_label(draw_.mode))) {
-    for (ColourMode m : kModes)
-      if (ImGui::Selectable(mode_label(m), m == draw_.mode)) draw_.mode = m;
-    ImGui::EndCombo();
-  }
-  if (draw_.mode == ColourMode::kStrain) {
-    float percent = static_cast<float>(draw_.strain_scale * 100);
-    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
-    if (ImGui::SliderFloat("strain scale", &percent, 0.05f, 10.0f, "%.2f %%", ImGuiSliderFlags_Logarithmic))
-      draw_.strain_scale = percent / 100.0;
-  }
-  if (draw_.mode == ColourMode::kSpeed) {
-    bool automatic = draw_.speed_scale <= 0;
-    if (ImGui::Checkbox("automatic speed scale", &automatic))
-      draw_.speed_scale = automatic ? 0 : (view_->speed_scale() > 0 ? view_->speed_scale() : 2e4);
-    if (!automatic) {
-      float mps = static_cast<float>(draw_.speed_scale / 100);
-      ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
-      if (ImGui::SliderFloat("top (m/s)", &mps, 1.0f, 2000.0f, "%.0f", ImGuiSliderFlags_Logarithmic))
-        draw_.speed_scale = mps * 100.0;
-    }
-  }
-  bool overlays = draw_.show_time;
-  if (ImGui::Checkbox("time and scales", &overlays))
-    draw_.show_time = draw_.show_colour_bar = draw_.show_scale_bar = overlays;
-  ImGui::SameLine();
-  bool antialias = samples_ > 1;
-  if (ImGui::Checkbox("antialiased", &antialias)) samples_ = antialias ? 4 : 0;
-  if (ImGui::Button("Fit solid") && snapshot_) view_->fit_initial(*snapshot_->model);
-  ImGui::SameLine();
-  if (ImGui::Button("Fit fragments") && snapshot_) view_->fit_current(*snapshot_);
-  ImGui::SameLine();
-  ImGui::Checkbox("follow", &follow_);
-  ImGui::TextDisabled("zoom %.2fx: wheel; pan: drag; click: inspect", view_->zoom_factor());
-}
-
-void GuiApp::parameters_section() {
-  if (!ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  if (!have_pending_) {
-    ImGui::TextDisabled("load a scene first");
-    return;
-  }
-  SceneDef& d = pending_;
-  bool edited = false;
-  ImGui::PushItemWidth(-FLT_MIN);
-
-  const char* kinds[] = {"explosion", "impact", "uniaxial"};
-  int kind = static_cast<int>(d.kind);
-  ImGui::TextUnformatted("scene");
-  ImGui::SameLine(ImGui::GetContentRegionAvail().x * 0.5f);
-  ImGui::SetNextItemWidth(-FLT_MIN);
-  if (ImGui::Combo("##kind", &kind, kinds, 3)) {
-    d.kind = static_cast<SceneKind>(kind);
-    d.lattice.shape = d.kind == SceneKind::kExplosion ? SolidShape::kDisc : SolidShape::kBlock;
-    edited = true;
-  }
-  const char* shapes[] = {"disc", "block"};
-  int shape = static_cast<int>(d.lattice.shape);
-  ImGui::TextUnformatted("solid");
-  ImGui::SameLine(ImGui::GetContentRegionAvail().x * 0.5f);
-  ImGui::SetNextItemWidth(-FLT_MIN);
-  if (ImGui::Combo("##shape", &shape, shapes, 2)) d.lattice.shape = static_cast<SolidShape>(shape), edited = true;
-  if (d.lattice.shape == SolidShape::kDisc) {
-    edited |= input_number("diameter (cm)", &d.lattice.diameter);
-  } else {
-    edited |= input_number("width (cm)", &d.lattice.width);
-    edited |= input_number("height (cm)", &d.lattice.height);
-  }
-  edited |= input_number("cell (cm)", &d.lattice.cell);
-  ImGui::TextUnformatted("seed");
-  ImGui::SameLine(ImGui::GetContentRegionAvail().x * 0.5f);
-  ImGui::SetNextItemWidth(-FLT_MIN);
-  edited |= ImGui::InputScalar("##seed", ImGuiDataType_U64, &d.lattice.seed);
-  ImGui::TextDisabled("about %.0f polygons; size for", estimate_polygons(d.lattice));
-  for (double target : {1e3, 1e4, 3e4}) {
-    ImGui::SameLine();
-    char label[16];
-    std::snprintf(label, sizeof label, "%g", target);
-    if (ImGui::SmallButton(label)) {
-      // Scale the solid (not the cell, which sets the physics) to about `target` polygons.
-      const double f = std::sqrt(target / std::max(1.0, estimate_polygons(d.lattice)));
-      d.lattice.diameter *= f, d.lattice.width *= f, d.lattice.height *= f;
-      edited = true;
-    }
-  }
-
-  ImGui::Separator();
-  edited |= input_number("density (g/cm\xc2\xb3)", &d.material.density);
-  edited |= input_number("E (dyn/cm\xc2\xb2)", &d.material.E);
-  edited |= input_number("Y (dyn/cm\xc2\xb2)", &d.material.Y);
-
-  ImGui::Separator();
-  edited |= ImGui::Checkbox("breaking", &d.physics.breaking_enabled);
-  ImGui::SameLine();
-  int mode = d.physics.break_mode == BreakMode::kStretch ? 0 : 1;
-  ImGui::SetNextItemWidth(-FLT_MIN);
-  const char* modes[] = {"stretch only", "stretch and compression"};
-  if (ImGui::Combo("##breakmode", &mode, modes, 2))
-    d.physics.break_mode = mode == 0 ? BreakMode::kStretch : BreakMode::kAll, edited = true;
-  edited |= input_scaled("t_\xce\xb5 (%)", &d.physics.t_eps, 100.0);
-  edited |= input_scaled("t_\xce\xb8 (deg)", &d.physics.t_theta, kRadToDeg);
-
-  ImGui::Separator();
-  if (d.kind == SceneKind::kExplosion) edited |= input_number("explosion energy (erg)", &d.explosion_energy);
-  if (d.kind == SceneKind::kImpact) edited |= input_scaled("impact speed (m/s)", &d.impact_speed, 0.01);
-  if (d.kind == SceneKind::kUniaxial) {
-    int compression = d.uniaxial_compression ? 1 : 0;
-    const char* ways[] = {"elongation", "compression"};
-    ImGui::SetNextItemWidth(-FLT_MIN);
-    if (ImGui::Combo("##uniaxial", &compression, ways, 2)) d.uniaxial_compression = compression == 1, edited = true;
-    edited |= input_number("layer speed (cm/s)", &d.uniaxial_speed);
-    edited |= input_number("ramp time (s)", &d.uniaxial_ramp_time);
-  }
-  edited |= input_number("dt (s)", &d.physics.dt);
-  if (ImGui::TreeNode("more")) {
-    edited |= input_number("disorder", &d.lattice.disorder);
-    edited |= ImGui::Checkbox("beams", &d.physics.beams_enabled);
-    ImGui::SameLine();
-    edited |= ImGui::Checkbox("contacts", &d.physics.contacts_enabled);
-    ImGui::SameLine();
-    edited |= ImGui::Checkbox("damping", &d.physics.damping_enabled);
-    if (d.physics.damping_enabled) {
-      edited |= input_number("contact damping", &d.physics.contact_damping_ratio);
-      edited |= input_number("beam damping", &d.physics.beam_damping_ratio);
-    }
-    edited |= input_number("t_max (s)", &d.t_max);
-    ImGui::TextUnformatted("quiet steps");
-    ImGui::SameLine(ImGui::GetContentRegionAvail().x * 0.5f);
-    ImGui::SetNextItemWidth(-FLT_MIN);
-    edited |= ImGui::InputInt("##quiet", &d.quiet_steps);
-    ImGui::TextUnformatted("sample every");
-    ImGui::SameLine(ImGui::GetContentRegionAvail().x * 0.5f);
-    ImGui::SetNextItemWidth(-FLT_MIN);
-    edited |= ImGui::InputInt("##every", &d.series_every);
-    ImGui::TreePop();
-  }
-  ImGui::PopItemWidth();
-  if (edited) pending_problem_ = check_scene(pending_);
-
-  const bool differs = status_->scene && resolved_config_toml(*status_->scene) != resolved_config_toml(pending_);
-  if (!pending_problem_.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, kErrorText);
-    ImGui::TextWrapped("%s", pending_problem_.c_str());
-    ImGui::PopStyleColor();
-  } else if (differs) {
-    ImGui::TextColored(ImVec4(0.95f, 0.8f, 0.35f, 1), "edited: Reset applies it");
-  }
-  ImGui::BeginDisabled(!differs || status_->building);
-  if (ImGui::Button("Apply (Reset)")) apply_parameters();
-  ImGui::SameLine();
-  if (ImGui::Button("Revert") && status_->scene) {
-    pending_ = *status_->scene;
-    pending_problem_.clear();
-  }
-  ImGui::EndDisabled();
-}
-
-void GuiApp::output_section() {
-  if (!ImGui::CollapsingHeader("Output", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ImGui::TextUnformatted("folder");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(-FLT_MIN);
-  ImGui::InputText("##folder", &output_dir_);
-  ImGui::BeginDisabled(!snapshot_);
-  if (ImGui::Button("Screenshot")) screenshot_requested_ = true;
-  ImGui::SameLine();
-  if (!recorder_.recording()) {
-    if (ImGui::Button("Record PNGs")) {
-      char name[64];
-      std::snprintf(name, sizeof name, "/frames-%s-%lld", status_->scene ? status_->scene->name.c_str() : "scene",
-                    static_cast<long long>(snapshot_ ? snapshot_->step : 0));
-      try {
-        recorder_.start(output_dir_ + name);
-        post("recording into " + recorder_.dir(), false);
-      } catch (const std::exception& e) {
-        post(std::string("cannot record: ") + e.what(), true);
-      }
-    }
-    ImGui::SameLine();
-    ImGui::Checkbox("view only", &record_view_only_);
-  } else {
-    ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.6f, 0.15f, 0.15f, 1));
-    char label[64];
-    std::snprintf(label, sizeof label, "Stop recording (%d)", recorder_.frames());
-    if (ImGui::Button(label)) {
-      try {
-        const int frames = recorder_.stop();
-        post(std::to_string(frames) + " frames in " + recorder_.dir(), false);
-      } catch (const std::exception& e) {
-        post(std::string("recording failed: ") + e.what(), true);
-      }
-    }
-    ImGui::PopStyleColor();
-  }
-  ImGui::EndDisabled();
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-    ImGui::SetTooltip("one PNG per new step shown (the window, or only the solid), with frames.csv");
-
-  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
-  ImGui::InputText("##configname", &config_name_);
-  ImGui::SameLine();
-  ImGui::BeginDisabled(!status_->scene);
-  if (ImGui::Button("Save config")) {
-    const std::string path = (std::filesystem::path(output_dir_) / config_name_).string();
-    try {
-      save_config(*status_->scene, path);
-      last_saved_config_ = path;
-      post("saved " + path + " (the current world's parameters)", false);
-    } catch (const std::exception& e) {
-      post(std::string("cannot save the config: ") + e.what(), true);
-    }
-  }
-  ImGui::EndDisabled();
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-    ImGui::SetTooltip("the parameters of the running world (not unapplied edits), as `fragsim run` reads them");
-  if (!last_saved_config_.empty()) {
-    std::string command = "fragsim run " + last_saved_config_;
-    ImGui::SetNextItemWidth(-FLT_MIN);
-    ImGui::InputText("##command", &command, ImGuiInputTextFlags_ReadOnly);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("reproduces this run (copy with Ctrl+A, Ctrl+C)");
-  }
-}
-
-void GuiApp::messages_section() {
-  if (!ImGui::CollapsingHeader("Messages")) return;
-  for (auto it = messages_.rbegin(); it != messages_.rend(); ++it) {
-    if (it->error) ImGui::PushStyleColor(ImGuiCol_Text, kErrorText);
-    ImGui::TextWrapped("%s", it->text.c_str());
-    if (it->error) ImGui::PopStyleColor();
-  }
-}
-
-// ---------------------------------------------------------------------------------------------
-// Right panel
-
-void GuiApp::right_panel(float x, float width, float height) {
-  ImGui::SetNextWindowPos(ImVec2(x, 0));
-  ImGui::SetNextWindowSize(ImVec2(width, height));
-  ImGui::Begin("inspector and plots", nullptr,
-               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                   ImGuiWindowFlags_NoSavedSettings);
-  inspector_section();
-  plots_section();
-  mass_plot();
-  ImGui::End();
-}
-
-void GuiApp::inspector_section() {
-  if (!ImGui::CollapsingHeader("Inspector", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  // The snapshot the view shows, so that the numbers belong to the picture.
-  const std::shared_ptr<const Snapshot>& shown = view_->drawn() ? view_->drawn() : snapshot_;
-  if (!shown || (selected_polygon_ < 0 && selected_beam_ < 0)) {
-    ImGui::TextDisabled("click a polygon or a beam in the view");
-    return;
-  }
-  const Snapshot& s = *shown;
-  const Model& m = *s.model;
-  const SceneDef* def = status_->scene.get();
-  if (selected_polygon_ >= m.polygon_count) selected_polygon_ = -1;
-  if (selected_beam_ >= m.beam_count) selected_beam_ = -1;
-
-  if (selected_beam_ >= 0) {
-    const int b = selected_beam_;
-    const int i = m.beam_i[b], j = m.beam_j[b];
-    ImGui::TextColored(ImVec4(1, 0.55f, 0.95f, 1), "beam %d", b);
-    ImGui::SameLine();
-    ImGui::TextDisabled("between polygons");
-    ImGui::SameLine();
-    if (ImGui::SmallButton(std::to_string(i).c_str())) selected_polygon_ = i, selected_beam_ = -1;
-    ImGui::SameLine();
-    ImGui::TextDisabled("and");
-    ImGui::SameLine();
-    if (ImGui::SmallButton(std::to_string(j).c_str())) selected_polygon_ = j, selected_beam_ = -1;
-    if (selected_beam_ >= 0 && begin_rows("beam")) {
-      const bool intact = s.beam_intact[b] != 0;
-      row("state", "%s", intact ? "intact" : "broken (values at its last evaluation)");
-      row("l0, S", "%.4g cm, %.4g cm", m.beam_length[b], m.beam_section[b]);
-      row("strain \xce\xb5", "%+.4f %%", s.beam_strain[b] * 100);
-      row("\xce\xb8_i", "%+.4f deg (%+.3g rad)", s.beam_theta_i[b] * kRadToDeg, s.beam_theta_i[b]);
-      row("\xce\xb8_j", "%+.4f deg (%+.3g rad)", s.beam_theta_j[b] * kRadToDeg, s.beam_theta_j[b]);
-      row("breaking ratio", "%.4f", s.beam_ratio[b]);
-      if (def) {
-        const double stretch = std::pow(s.beam_strain[b] / def->physics.t_eps, 2);
-        const double bend = std::max(std::abs(s.beam_theta_i[b]), std::abs(s.beam_theta_j[b])) / def->physics.t_theta;
-        row("  (\xce\xb5/t_\xce\xb5)\xc2\xb2", "%.4f", stretch);
-        row("  max|\xce\xb8|/t_\xce\xb8", "%.4f", bend);
-      }
-      ImGui::EndTable();
-      char overlay[32];
-      std::snprintf(overlay, sizeof overlay, "%.2f of the threshold", s.beam_ratio[b]);
-      ImGui::PushStyleColor(ImGuiCol_PlotHistogram, s.beam_ratio[b] >= 0.8 ? ImVec4(0.85f, 0.3f, 0.2f, 1)
-                                                                            : ImVec4(0.85f, 0.65f, 0.2f, 1));
-      ImGui::ProgressBar(static_cast<float>(std::clamp(s.beam_ratio[b], 0.0, 1.0)), ImVec2(-FLT_MIN, 0), overlay);
-      ImGui::PopStyleColor();
-    }
-    return;
-  }
-
-  const int k = selected_polygon_;
-  ImGui::TextColored(ImVec4(0.35f, 0.75f, 1, 1), "polygon %d", k);
-  ImGui::SameLine();
-  const int fragment = static_cast<int>(s.fragment.size()) > k ? s.fragment[k] : -1;
-  int fragment_size = 0;
-  double fragment_mass = 0;
-  for (int q = 0; q < m.polygon_count; ++q)
-    if (s.fragment[q] == fragment) ++fragment_size, fragment_mass += m.mass[q];
-  ImGui::TextDisabled("in fragment %d (%d polygon%s, %.4g g)", fragment, fragment_size, fragment_size == 1 ? "" : "s",
-                      fragment_mass);
-  if (begin_rows("polygon")) {
-    const double speed = std::hypot(s.vx[k], s.vy[k]);
-    row("mass", "%.4g g (area %.4g cm\xc2\xb2)", m.mass[k], m.area[k]);
-    row("position", "(%.3f, %.3f) cm", s.x[k], s.y[k]);
-    row("velocity", "(%.4g, %.4g) cm/s", s.vx[k], s.vy[k]);
-    row("speed", "%.4g m/s", speed / 100);
-    row("rotation", "%+.4f deg, %.4g rad/s", s.phi[k] * kRadToDeg, s.omega[k]);
-    row("kinetic energy", "%.4g erg",
-        0.5 * m.mass[k] * speed * speed + 0.5 * m.inertia[k] * s.omega[k] * s.omega[k]);
-    ImGui::EndTable();
-  }
-  const std::vector<int> beams = beams_of_polygon(m, k);
-  if (ImGui::BeginTable("beams", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingStretchSame)) {
-    ImGui::TableSetupColumn("beam");
-    ImGui::TableSetupColumn("to");
-    ImGui::TableSetupColumn("\xce\xb5 (%)");
-    ImGui::TableSetupColumn("max|\xce\xb8| (deg)");
-    ImGui::TableSetupColumn("ratio");
-    ImGui::TableHeadersRow();
-    for (int b : beams) {
-      ImGui::TableNextRow();
-      ImGui::TableSetColumnIndex(0);
-      char label[32];
-      std::snprintf(label, sizeof label, "%d%s", b, s.beam_intact[b] ? "" : " x");
-      if (ImGui::Selectable(label, false, ImGuiSelectableFlags_SpanAllColumns)) selected_beam_ = b;
-      ImGui::TableSetColumnIndex(1);
-      ImGui::Text("%d", m.beam_i[b] == k ? m.beam_j[b] : m.beam_i[b]);
-      ImGui::TableSetColumnIndex(2);
-      ImGui::Text("%+.3f", s.beam_strain[b] * 100);
-      ImGui::TableSetColumnIndex(3);
-      ImGui::Text("%.3f", std::max(std::abs(s.beam_theta_i[b]), std::abs(s.beam_theta_j[b])) * kRadToDeg);
-      ImGui::TableSetColumnIndex(4);
-      if (s.beam_intact[b]) ImGui::Text("%.3f", s.beam_ratio[b]);
-      else ImGui::TextDisabled("broken");
-    }
-    ImGui::EndTable();
-  }
-}
-
-void GuiApp::plots_section() {
-  if (!ImGui::CollapsingHeader("Live plots", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  if (history_.time_ms.empty()) {
-    ImGui::TextDisabled("no samples yet");
-    return;
-  }
-  const History& h = history_;
-  const float tall = std::max(120.0f, ImGui::GetContentRegionAvail().y * 0.22f);
-  PlotAxes energy;
-  energy.x_label = "t (ms)";
-  energy.y_label = "energy (erg)";
-  energy.y_from_zero = true;
-  plot("energy", energy,
-       {{"kinetic", &h.time_ms, &h.kinetic, kOrange},
-        {"elastic", &h.time_ms, &h.beam, kBlue},
-        {"broken", &h.time_ms, &h.broken, kRed},
-        {"contact work", &h.time_ms, &h.contact, kPurple},
-        {"total", &h.time_ms, &h.total, kGrey, true, false, 1.0f}},
-       tall);
-  PlotAxes beams;
-  beams.x_label = "t (ms)";
-  beams.y_label = "intact beams";
-  plot("beams", beams, {{"", &h.time_ms, &h.intact, kGreen}}, 0.75f * tall);
-  PlotAxes fragments;
-  fragments.x_label = "t (ms)";
-  fragments.y_label = "fragments";
-  fragments.y_from_zero = true;
-  plot("fragments", fragments, {{"", &h.time_ms, &h.fragments, kYellow}}, 0.75f * tall);
-}
-
-void GuiApp::mass_plot() {
-  if (!ImGui::CollapsingHeader("Fragment masses F(m)", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ImGui::BeginDisabled(analysing_ || !snapshot_);
-  if (ImGui::Button(analysing_ ? "analysing..." : "Analyse now")) start_analysis();
-  ImGui::EndDisabled();
-  ImGui::SameLine();
-  if (!report_) {
-    ImGui::TextDisabled("computed when the run ends");
-    return;
-  }
-  const FragmentAnalysis& a = report_->analysis;
-  ImGui::TextDisabled("at t = %.3f ms (step %lld)", report_->time * 1e3, static_cast<long long>(report_->step));
-  ImGui::Text("%d fragments, %d of 2+ polygons; largest %.4g g of %.4g g", a.fragments, a.fragments - a.singles,
-              a.largest_mass, a.total_mass);
-  if (a.mle.valid) {
-    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kBlue), "\xce\xb2 = %.3f \xc2\xb1 %.3f (max. likelihood, m \xe2\x89\xa5 %.3g g, %d fragments)",
-                       a.mle.beta, a.mle.beta_err, a.mle.xmin, a.mle.tail);
-    if (a.slope.valid) ImGui::Text("\xce\xb2 = %.3f \xc2\xb1 %.3f (slope of F over %d bins)", a.slope.beta, a.slope.beta_err, a.slope.bins);
-  } else {
-    ImGui::TextDisabled("too few fragments of 2+ polygons for a fit");
-  }
-  PlotAxes axes;
-  axes.x_label = "m (g)";
-  axes.y_label = "F(m) (1/g)";
-  axes.log_x = axes.log_y = true;
-  plot("mass", axes,
-       {{"all fragments", &plot_mass_all_, &plot_density_all_, kGrey, false, true},
-        {"2+ polygons", &plot_mass_, &plot_density_multi_, kOrange, false, true},
-        {a.mle.valid ? "power-law fit" : "", &fit_mass_, &fit_density_, kBlue, true, false, 2.0f}},
-       std::max(150.0f, ImGui::GetContentRegionAvail().y - 4));
-}
-
-// ---------------------------------------------------------------------------------------------
-// Status bar
-
-void GuiApp::status_bar(float y, float width, float height) {
-  ImGui::SetNextWindowPos(ImVec2(0, y));
-  ImGui::SetNextWindowSize(ImVec2(width, height));
-  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 4));
-  ImGui::Begin("##status", nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                   ImGuiWindowFlags_NoBringToFrontOnFocus);
-  const ImVec4 fps_colour = ui_fps_ >= 30 ? kGoodText : kErrorText;
-  ImGui::TextColored(fps_colour, "UI %.0f fps", ui_fps_);
-  ImGui::SameLine();
-  ImGui::TextDisabled("| view %d redraws/s | sim %.0f steps/s |", static_cast<int>(view_stamps_.size()),
-                      status_->running ? status_->steps_per_second : 0.0);
-  ImGui::SameLine();
-  if (mouse_in_view_) {
-    ImGui::TextDisabled("(%.2f, %.2f) cm |", mouse_world_[0], mouse_world_[1]);
-    ImGui::SameLine();
-  }
-  if (recorder_.recording()) {
-    ImGui::TextColored(kErrorText, "REC %d |", recorder_.frames());
-    ImGui::SameLine();
-  }
-  if (!messages_.empty()) {
-    const Message& m = messages_.back();
-    if (m.error) ImGui::TextColored(kErrorText, "%s", m.text.c_str());
-    else ImGui::TextUnformatted(m.text.c_str());
-  }
-  ImGui::End();
-  ImGui::PopStyleVar();
-}
-
-void GuiApp::error_modal() {
-  if (open_modal_) {
-    ImGui::OpenPopup("Error");
-    open_modal_ = false;
-  }
-  ImGui::SetNextWindowSize(ImVec2(480, 0));
-  if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
-    ImGui::TextWrapped("%s", modal_text_.c_str());
-    ImGui::Spacing();
-    if (ImGui::Button("OK", ImVec2(120, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
-        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-      ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
-}
-
-// ---------------------------------------------------------------------------------------------
 // The solid's view
 
 void GuiApp::view_window(float x, float y, float width, float height) {
@@ -918,46 +315,99 @@ void GuiApp::view_window(float x, float y, float width, float height) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0);
   ImGui::Begin("##view", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollWithMouse);
+                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollWithMouse |
+                   ImGuiWindowFlags_NoBackground);
   const int w = std::max(16, static_cast<int>(width)), h = std::max(16, static_cast<int>(height));
+  view_width_ = w;
+  view_height_ = h;
   const double now = now_seconds();
 
-  // A new step is drawn at most every view_interval_ (the redraw of a large solid is the UI's
-  // biggest cost); zoom, pan, colours and resizing redraw at once.
+  // Ask for the picture of now: the builder thread makes its triangles, then chunks_ draws
+  // them a slice per UI frame. A new camera, colouring or size restarts a picture in progress;
+  // a new snapshot waits for it to finish.
+  if (snapshot_) {
+    if (camera_.empty()) camera_.fit_initial(*snapshot_->model);
+    if (follow_ && (!have_request_ || last_request_.snapshot != snapshot_)) camera_.fit_current(*snapshot_);
+    ViewRequest r;
+    r.snapshot = snapshot_;
+    r.options = draw_;
+    r.options.view = camera_.rect();
+    r.width = w;
+    r.height = h;
+    const DrawOptions& o = last_request_.options;
+    const bool same_look = have_request_ && o.mode == r.options.mode && o.strain_scale == r.options.strain_scale &&
+                           o.speed_scale == r.options.speed_scale && o.show_time == r.options.show_time &&
+                           o.show_colour_bar == r.options.show_colour_bar && o.show_scale_bar == r.options.show_scale_bar &&
+                           o.view.x0 == r.options.view.x0 && o.view.y0 == r.options.view.y0 &&
+                           o.view.x1 == r.options.view.x1 && o.view.y1 == r.options.view.y1 &&
+                           last_request_.width == w && last_request_.height == h && last_samples_ == samples_;
+    r.urgent = !same_look && !follow_;
+    // A new look goes at once; a new snapshot only when the builder has nothing in hand (its last
+    // frame built and taken up for drawing), so it never builds frames that would be dropped.
+    const std::shared_ptr<const BuiltFrame> built = builder_->latest();
+    const bool builder_idle = !have_request_ || (built && built->request.id == last_request_.id && built == started_frame_);
+    if (!same_look || (last_request_.snapshot != snapshot_ && builder_idle)) {
+      r.id = ++requests_;
+      builder_->request(r);
+      last_request_ = r;
+      last_samples_ = samples_;
+      have_request_ = true;
+    }
+  }
+  const std::string error = builder_->take_error();
+  if (!error.empty()) {
+    post(error, true);
+    have_request_ = false;  // ask afresh next frame
+  }
   view_drew_new_step_ = false;
-  std::shared_ptr<const Snapshot> to_draw = snapshot_;
-  const std::shared_ptr<const Snapshot>& drawn = view_->drawn();
-  if (to_draw && drawn && drawn->model == to_draw->model && now - last_view_draw_ < view_interval_) to_draw = drawn;
-  if (follow_ && to_draw && to_draw != drawn) view_->fit_current(*to_draw);
   try {
-    if (view_->update(to_draw, draw_, w, h, samples_)) {
-      glFinish();  // llvmpipe draws at the flush: count it in the cost
-      const double cost = now_seconds() - now;
-      view_cost_ = view_cost_ > 0 ? 0.8 * view_cost_ + 0.2 * cost : cost;
-      // Redraws for new steps take at most about half of the UI's time.
-      view_interval_ = view_cost_ > 0.006 ? std::min(0.25, 2.0 * view_cost_) : 0.0;
-      last_view_draw_ = now;
+    std::shared_ptr<const BuiltFrame> built = builder_->latest();
+    if (built && built != started_frame_ && (!chunks_->busy() || built->request.urgent)) {
+      const bool small = built->request.snapshot->model->polygon_count <= kMultisampleLimit;
+      chunks_->begin(built, small ? samples_ : 0);
+      started_frame_ = built;
+    }
+    bool done = false;
+    if (chunks_->busy()) {
+      done = chunks_->advance(static_cast<size_t>(slice_budget_));
+      // The next slice's size: about kSliceSeconds of rasterising, whatever the triangles' sizes.
+      if (chunks_->last_vertices() > 0) {
+        const double per_vertex = chunks_->last_seconds() / chunks_->last_vertices();
+        slice_budget_ = std::clamp(0.5 * slice_budget_ + 0.5 * kSliceSeconds / std::max(per_vertex, 1e-9), 3000.0, 3e6);
+      }
+    }
+    if (done) {
+      shown_ = chunks_->front();
       view_stamps_.push_back(now);
-      const Snapshot& d = *view_->drawn();
-      if (d.step != last_drawn_step_ || generation_ != last_drawn_generation_) {
+      ++view_pictures_;
+      const Snapshot* s = shown_->request.snapshot.get();
+      if (s != last_shown_snapshot_ || s->step != last_shown_step_) {
         view_drew_new_step_ = true;
-        last_drawn_step_ = d.step;
-        last_drawn_generation_ = generation_;
+        last_shown_snapshot_ = s;
+        last_shown_step_ = s->step;
       }
     }
   } catch (const std::exception& e) {
-    post(std::string("drawing failed: ") + e.what(), true);
+    post(std::string("drawing the view failed: ") + e.what(), true);
   }
 
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   view_origin_[0] = origin.x;
   view_origin_[1] = origin.y;
   ImDrawList* list = ImGui::GetWindowDrawList();
-  if (view_->drawn()) {
-    list->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(view_->texture())), origin,
-                   ImVec2(origin.x + view_->width(), origin.y + view_->height()));
-  } else {
-    list->AddRectFilled(origin, ImVec2(origin.x + w, origin.y + h), IM_COL32(255, 255, 255, 255));
+  const ImVec2 end(origin.x + w, origin.y + h);
+  if (shown_) {
+    // The picture was drawn for shown_->view; the camera may have moved since: place it so that
+    // every world point lands where the camera puts it now (frame pixel p -> o + r (p - o_f)).
+    const FrameGeometry& g = shown_->geometry;
+    camera_view_ = camera_.transform(*shown_->request.snapshot, draw_, w, h);
+    const double ratio = camera_view_.scale / g.view.scale;
+    const ImVec2 p0(static_cast<float>(origin.x + camera_view_.origin_x - ratio * g.view.origin_x),
+                    static_cast<float>(origin.y + camera_view_.origin_y - ratio * g.view.origin_y));
+    const ImVec2 p1(static_cast<float>(p0.x + ratio * g.width), static_cast<float>(p0.y + ratio * g.height));
+    // draw_background() copies it there before ImGui draws (a blit costs a software rasteriser
+    // far less than a textured quad).
+    picture_[0] = p0.x, picture_[1] = p0.y, picture_[2] = p1.x, picture_[3] = p1.y;
   }
   ImGui::InvisibleButton("solid", ImVec2(static_cast<float>(w), static_cast<float>(h)),
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
@@ -965,55 +415,65 @@ void GuiApp::view_window(float x, float y, float width, float height) {
   const ImGuiIO& io = ImGui::GetIO();
   const bool hovered = ImGui::IsItemHovered();
   const double px = io.MousePos.x - origin.x, py = io.MousePos.y - origin.y;
-  mouse_in_view_ = hovered && view_->drawn();
+  mouse_in_view_ = hovered && shown_ != nullptr;
   if (mouse_in_view_) {
-    const Vec2 p = view_->to_world(px, py);
+    const Vec2 p = frame_to_world(camera_view_, px, py);
     mouse_world_[0] = p.x();
     mouse_world_[1] = p.y();
   }
-  if (hovered && io.MouseWheel != 0) view_->zoom(px, py, std::pow(1.25, io.MouseWheel));
-  if (ImGui::IsItemActivated()) drag_distance_ = 0;
-  if (ImGui::IsItemActive()) {
-    drag_distance_ += std::abs(io.MouseDelta.x) + std::abs(io.MouseDelta.y);
-    if (drag_distance_ > 3 && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) view_->pan(io.MouseDelta.x, io.MouseDelta.y);
-  }
-  if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && snapshot_) view_->fit_initial(*snapshot_->model);
-  if (ImGui::IsItemDeactivated() && drag_distance_ <= 3 && ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
-      view_->drawn()) {
-    // Picking in world coordinates against the snapshot on screen. Beams are drawn (and picked)
-    // in the ratio and plain modes; the middle of a beam wins over the polygons under it.
-    const Snapshot& s = *view_->drawn();
-    const Vec2 p = view_->to_world(px, py);
-    int beam = -1;
-    if (draw_.mode == ColourMode::kRatio || draw_.mode == ColourMode::kPlain)
-      beam = pick_beam(s, p, 4.0 / view_->transform().scale, 0.2);
-    if (beam >= 0) {
-      selected_beam_ = beam;
-      selected_polygon_ = -1;
-    } else {
-      selected_polygon_ = pick_polygon(s, p);
-      selected_beam_ = -1;
+  if (shown_) {
+    if (hovered && io.MouseWheel != 0) {
+      camera_.zoom(camera_view_, px, py, std::pow(1.25, io.MouseWheel));
+      follow_ = false;
     }
+    // A press that moves more than 3 px from where it went down is a drag (pan, any button);
+    // a left press released before that is a click (pick).
+    if (ImGui::IsItemActivated()) dragging_ = false;
+    if (ImGui::IsItemActive() && !ImGui::IsItemActivated()) {
+      for (int button = 0; button < 3; ++button) dragging_ = dragging_ || ImGui::IsMouseDragging(button, 3.0f);
+      if (dragging_ && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
+        camera_.pan(camera_view_, io.MouseDelta.x, io.MouseDelta.y);
+        follow_ = false;
+      }
+    }
+    if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && snapshot_) camera_.fit_initial(*snapshot_->model);
+    if (ImGui::IsItemDeactivated() && !dragging_ && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
+      // Picking in world coordinates against the snapshot on screen. Beams are drawn (and
+      // picked) in the ratio and plain modes; the middle of a beam wins over the polygon under it.
+      const Snapshot& s = *shown_->request.snapshot;
+      const Vec2 p = frame_to_world(camera_view_, px, py);
+      int beam = -1;
+      if (draw_.mode == ColourMode::kRatio || draw_.mode == ColourMode::kPlain)
+        beam = pick_beam(s, p, 3.0 / camera_view_.scale, 0.2);
+      if (beam >= 0) {
+        selected_beam_ = beam;
+        selected_polygon_ = -1;
+      } else {
+        selected_polygon_ = pick_polygon(s, p);
+        selected_beam_ = -1;
+      }
+    }
+    list->PushClipRect(origin, end, true);
+    draw_selection(*shown_->request.snapshot, camera_view_, view_origin_);
+    list->PopClipRect();
   }
-  draw_selection(view_origin_);
 
-  if (status_->building || !view_->drawn()) {
-    const char* text = status_->building ? "building the solid..." : "no scene: pick one on the left";
+  if (status_->building || !shown_) {
+    const char* text = status_->building || (status_->generation == 0 && have_pending_) ? "building the solid..."
+                       : !have_pending_                                                ? "no scene: pick one on the left"
+                                                                                       : "drawing...";
     const ImVec2 size = ImGui::CalcTextSize(text);
     const ImVec2 at(origin.x + 0.5f * (w - size.x), origin.y + 0.5f * (h - size.y));
-    list->AddRectFilled(ImVec2(at.x - 12, at.y - 8), ImVec2(at.x + size.x + 12, at.y + size.y + 8), IM_COL32(30, 30, 36, 220), 6);
+    list->AddRectFilled(ImVec2(at.x - 12, at.y - 8), ImVec2(at.x + size.x + 12, at.y + size.y + 8),
+                        IM_COL32(30, 30, 36, 220), 6);
     list->AddText(at, IM_COL32(255, 255, 255, 255), text);
   }
   ImGui::End();
   ImGui::PopStyleVar(2);
 }
 
-void GuiApp::draw_selection(const float origin[2]) {
-  const std::shared_ptr<const Snapshot>& shown = view_->drawn();
-  if (!shown) return;
-  const Snapshot& s = *shown;
+void GuiApp::draw_selection(const Snapshot& s, const ViewTransform& t, const float origin[2]) {
   const Model& m = *s.model;
-  const ViewTransform& t = view_->transform();
   ImDrawList* list = ImGui::GetWindowDrawList();
   const auto screen = [&](const Vec2& p) { return ImVec2(origin[0] + t.x(p.x()), origin[1] + t.y(p.y())); };
   if (selected_polygon_ >= 0 && selected_polygon_ < m.polygon_count) {
@@ -1034,14 +494,49 @@ void GuiApp::draw_selection(const float origin[2]) {
   }
 }
 
+void GuiApp::draw_background(int width, int height) {
+  // The view's area of the default framebuffer (GL rows bottom up): the picture, white around
+  // it while the camera has moved away from where it was drawn. Panels cover the rest.
+  const int x0 = static_cast<int>(view_origin_[0]), x1 = x0 + view_width_;
+  const int y1 = height - static_cast<int>(view_origin_[1]), y0 = y1 - view_height_;
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, width, height);
+  const int px0 = static_cast<int>(std::lround(picture_[0])), px1 = static_cast<int>(std::lround(picture_[2]));
+  const int py0 = height - static_cast<int>(std::lround(picture_[3]));
+  const int py1 = height - static_cast<int>(std::lround(picture_[1]));
+  // Clipped to the view only while the camera has moved off the picture (unclipped and 1:1, the
+  // blit is a plain copy).
+  const bool exact = shown_ && px0 == x0 && py0 == y0 && px1 == x1 && py1 == y1;
+  if (!exact) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x0, y0, x1 - x0, y1 - y0);
+  }
+  if (!shown_ || px0 > x0 || px1 < x1 || py0 > y0 || py1 < y1) {
+    const Rgba b = draw_.background;
+    glClearColor(b.r / 255.0f, b.g / 255.0f, b.b / 255.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  if (shown_) {
+    if (!blit_fbo_) glGenFramebuffers(1, &blit_fbo_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, blit_fbo_);
+    ViewTarget& front = chunks_->front_target();
+    glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, front.texture(), 0);
+    const bool same_size = px1 - px0 == front.width() && py1 - py0 == front.height();
+    glBlitFramebuffer(0, 0, front.width(), front.height(), px0, py0, px1, py1, GL_COLOR_BUFFER_BIT,
+                      same_size ? GL_NEAREST : GL_LINEAR);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  }
+  glDisable(GL_SCISSOR_TEST);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Output
 
 PngText GuiApp::png_text() const {
   PngText text = {{"Software", std::string("fragsim-gui ") + FRAGSIM_VERSION}};
-  if (const auto& s = view_->drawn()) {
-    text.push_back({"time_s", format_exact(s->time)});
-    text.push_back({"step", std::to_string(s->step)});
+  if (shown_) {
+    text.push_back({"time_s", format_exact(shown_->request.snapshot->time)});
+    text.push_back({"step", std::to_string(shown_->request.snapshot->step)});
   }
   if (status_->scene) {
     text.push_back({"config_hash", config_hash(*status_->scene)});
@@ -1056,7 +551,7 @@ void GuiApp::take_screenshot_now(int width, int height) {
   if (!automation_done_ || path.empty()) {
     char name[96];
     std::snprintf(name, sizeof name, "screenshot-%s-step%lld.png", status_->scene ? status_->scene->name.c_str() : "none",
-                  static_cast<long long>(view_->drawn() ? view_->drawn()->step : 0));
+                  static_cast<long long>(shown_ ? shown_->request.snapshot->step : 0));
     path = (std::filesystem::path(output_dir_) / name).string();
   }
   try {
@@ -1072,13 +567,14 @@ void GuiApp::after_render(int width, int height) {
   if (screenshot_requested_) {
     screenshot_requested_ = false;
     take_screenshot_now(width, height);
-    if (automation_done_ && options_.exit && (options_.measure_seconds <= 0 || measure_done_)) exit_requested_ = true;
+    if (automation_done_ && (timed_out_ || (options_.exit && (options_.measure_seconds <= 0 || measure_done_))))
+      exit_requested_ = true;
   }
-  if (recorder_.recording() && view_drew_new_step_) {
+  if (recorder_.recording() && view_drew_new_step_ && shown_) {
     try {
-      const auto& s = view_->drawn();
-      recorder_.add(record_view_only_ ? read_view_pixels(view_->target()) : read_window_pixels(width, height),
-                    png_text(), s->step, s->time);
+      const Snapshot& s = *shown_->request.snapshot;
+      recorder_.add(record_view_only_ ? read_view_pixels(chunks_->front_target()) : read_window_pixels(width, height),
+                    png_text(), s.step, s.time);
     } catch (const std::exception& e) {
       post(std::string("recording stopped: ") + e.what(), true);
     }
@@ -1090,10 +586,20 @@ void GuiApp::after_render(int width, int height) {
 
 void GuiApp::automation() {
   const double now = now_seconds();
-  if (options_.timeout > 0 && now - started_ > options_.timeout && !exit_requested_) {
+  if (options_.timeout > 0 && now - started_ > options_.timeout && !exit_requested_ && !timed_out_) {
     std::fprintf(stderr, "fragsim-gui: --timeout %.0f s reached before the automation finished\n", options_.timeout);
     exit_code_ = 3;
-    exit_requested_ = true;
+    timed_out_ = true;
+    if (!options_.screenshot.empty()) {  // what the window showed then, for the log
+      automation_done_ = true;
+      screenshot_requested_ = true;
+    } else {
+      exit_requested_ = true;
+    }
+    return;
+  }
+  if (timed_out_) {
+    exit_requested_ = !screenshot_requested_;
     return;
   }
   const SimStatus& st = *status_;
@@ -1101,6 +607,15 @@ void GuiApp::automation() {
     automation_started_ = true;
     if (options_.select_polygon >= 0) selected_polygon_ = options_.select_polygon;
     if (options_.select_beam >= 0) selected_beam_ = options_.select_beam, selected_polygon_ = -1;
+    if (!options_.record.empty()) {
+      record_view_only_ = options_.record_view;
+      try {
+        recorder_.start(options_.record);
+      } catch (const std::exception& e) {
+        post(std::string("cannot record: ") + e.what(), true);
+        exit_code_ = 1;
+      }
+    }
     if (options_.run_steps >= 0) {
       paced_ = false;
       controller_->set_paced(false);
@@ -1122,14 +637,20 @@ void GuiApp::automation() {
     return;
   }
   const bool reached = options_.run_steps < 0 || st.step >= options_.run_steps || st.finished;
-  const bool shown = snapshot_ && view_->drawn() == snapshot_ && snapshot_->step == st.step;
+  const bool shown = snapshot_ && shown_ && shown_->request.snapshot == snapshot_ && snapshot_->step == st.step &&
+                     have_request_ && shown_->request.width == last_request_.width &&
+                     shown_->request.height == last_request_.height &&
+                     shown_->request.options.view.x0 == last_request_.options.view.x0 &&
+                     shown_->request.options.view.x1 == last_request_.options.view.x1 &&
+                     shown_->request.options.mode == last_request_.options.mode;
   if (!reached || st.running || st.building || !shown) return;
   if (options_.analyse && !report_) {
     if (!analysing_) start_analysis();
     return;
   }
   // A few more frames so that the panels' layout (auto-sized on the first frames) has settled.
-  if (++settle_frames_ < 4) return;
+  if (++settle_frames_ == 1) settle_start_ = now;
+  if (settle_frames_ < 4 || now - settle_start_ < options_.settle) return;
   automation_done_ = true;
   if (!options_.screenshot.empty()) screenshot_requested_ = true;
   else if (options_.exit) exit_requested_ = true;
@@ -1140,19 +661,21 @@ void GuiApp::measure_frame_rate() {
   const double now = now_seconds();
   const SimStatus& st = *status_;
   if (!measuring_) {
-    if (!st.running || st.step == 0) return;
+    // With --run, measure the running simulation; without, the idle UI.
+    if (st.generation == 0 || (options_.run && (!st.running || st.step == 0))) return;
     measuring_ = true;
     measure_warmup_until_ = now + 1.0;  // the first second after the start is not counted
     return;
   }
   if (now < measure_warmup_until_) {
     measure_start_ = now;
-    measure_view_draws_ = view_->draws();
+    measure_view_draws_ = static_cast<long>(view_pictures_);
     measure_step_start_ = st.step;
     return;
   }
-  if (!frame_ms_.empty()) measured_frame_s_.push_back(frame_ms_[(frame_ms_next_ + frame_ms_.size() - 1) % frame_ms_.size()] / 1e3);
-  if (now - measure_start_ < options_.measure_seconds && st.running) return;
+  if (!frame_ms_.empty())  // this frame's time, the newest in the ring
+    measured_frame_s_.push_back(frame_ms_[(frame_ms_next_ + frame_ms_.size() - 1) % frame_ms_.size()] / 1e3);
+  if (now - measure_start_ < options_.measure_seconds && (st.running || !options_.run)) return;
   measure_done_ = true;
   const double span = now - measure_start_;
   std::vector<double> sorted = measured_frame_s_;
@@ -1161,11 +684,12 @@ void GuiApp::measure_frame_rate() {
   const double worst = sorted.empty() ? 0 : sorted.back();
   std::printf(
       "fragsim-gui frame rate: %d polygons, %zu frames in %.1f s: %.1f UI fps (95 %% of frames under %.1f ms, "
-      "worst %.1f ms); %ld view redraws (%.1f/s, %.1f ms each); simulation %.0f steps/s (%lld steps)%s; %s\n",
+      "worst %.1f ms); %ld view pictures (%.1f/s, %.1f ms to build each); simulation %.0f steps/s (%lld steps)%s; %s\n",
       st.polygons, measured_frame_s_.size(), span, span > 0 ? measured_frame_s_.size() / span : 0.0, p95 * 1e3,
-      worst * 1e3, view_->draws() - measure_view_draws_, span > 0 ? (view_->draws() - measure_view_draws_) / span : 0.0,
-      view_cost_ * 1e3, span > 0 ? (st.step - measure_step_start_) / span : 0.0,
-      static_cast<long long>(st.step - measure_step_start_), st.running ? "" : " (the run ended early)",
+      worst * 1e3, static_cast<long>(view_pictures_) - measure_view_draws_,
+      span > 0 ? (static_cast<long>(view_pictures_) - measure_view_draws_) / span : 0.0,
+      shown_ ? shown_->build_seconds * 1e3 : 0.0, span > 0 ? (st.step - measure_step_start_) / span : 0.0,
+      static_cast<long long>(st.step - measure_step_start_), st.running || !options_.run ? "" : " (the run ended early)",
       gl_description().c_str());
   std::fflush(stdout);
 }

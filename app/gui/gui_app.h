@@ -1,8 +1,17 @@
 // The desktop app's UI: panels (scene, run controls, parameters, colouring, output), the
 // solid's view with zoom, pan and picking, the inspector, live plots and F(m), screenshots and
 // PNG sequences, and the command-line automation the smoke test and the frame-rate measurement
-// use. Runs on the UI thread; the simulation runs on SimController's thread, and the UI only
-// reads what it publishes (sim_controller.h states the rules).
+// use.
+//
+// Threads (each hand-off's rules are written where it is implemented):
+//   UI            this class, ImGui, all GL (one context); never waits for another thread
+//   simulation    SimController (sim_controller.h): owns the World; commands in, snapshots,
+//                 status and samples out
+//   frame builder FrameBuilder (frame_builder.h): snapshot -> triangles of the solid's picture,
+//                 which ChunkedRenderer (chunked_renderer.h) draws a slice per UI frame
+//   F(m)          std::async on an immutable snapshot (analyse_snapshot), polled each frame
+//   PNG encoder   SequenceRecorder's PngEncoderQueue (recorder.h) while recording
+// The UI measures its own frame rate (status bar, --measure-fps): frames of the last second.
 #pragma once
 
 #include <cstdint>
@@ -16,35 +25,43 @@
 #include "app/gui/fragment_report.h"
 #include "app/gui/recorder.h"
 #include "app/gui/sim_controller.h"
+#include "app/gui/frame_builder.h"
+#include "app/gui/view_camera.h"
 #include "render/frame_geometry.h"
 
 namespace fragsim {
-
-class SolidView;
 
 struct GuiOptions {
   std::string config = "explosion";   // scene name (assets/scenes) or config path
   std::vector<std::string> sets;      // "section.key=value" overrides of the first config
   int threads = 0;                    // worker threads of the step (0: cores - 1, at least 1)
+  int sim_nice = 3;                   // the simulation thread's nice increment (the UI keeps its share)
   std::string mode;                   // colour mode; "": ratio, or strain when breaking is off
   int steps_per_frame = 1;
   bool unpaced = false;               // run the simulation flat out (not one batch per frame)
   int samples = 4;                    // multisampling of the solid's view (0: none)
+  bool follow = false;                // the camera follows the fragments
   std::string out_dir = "out/gui";    // screenshots, sequences and saved configs
   // --- automation
   bool run = false;                   // start running at once
   int64_t run_steps = -1;             // run (unpaced) to this step, then pause
   std::string screenshot;             // save the window here once run_steps are done
+  std::string record;                 // record a PNG sequence into this folder from the start
+  bool record_view = false;           // ... of the solid's view only (not the window)
   bool analyse = false;               // compute F(m) before the screenshot
+  double settle = 0;                  // s to wait before the screenshot (the frame rate shown settles)
   int select_polygon = -1, select_beam = -1;  // show one in the inspector
   double measure_seconds = 0;         // measure the UI frame rate for this long while running
   bool exit = false;                  // quit when the above are done
-  double timeout = 0;                 // s; quit with status 3 if not done by then (0: never)
+  double timeout = 0;                 // s; quit with status 3 if not done by then (0: never),
+                                      // saving the screenshot anyway
 };
+
+class ChunkedRenderer;
 
 class GuiApp {
  public:
-  explicit GuiApp(const GuiOptions& options);  // needs the GL context and ImGui set up
+  explicit GuiApp(const GuiOptions& options);  // needs the GL context current and ImGui set up
   ~GuiApp();
   GuiApp(const GuiApp&) = delete;
   GuiApp& operator=(const GuiApp&) = delete;
@@ -52,8 +69,15 @@ class GuiApp {
   // One UI frame, between ImGui::NewFrame() and ImGui::Render(): reads what the simulation
   // published, lays out the panels, redraws the solid's view if needed.
   void frame(int width, int height);
+  // After ImGui::Render(), before ImGui draws: the solid's picture into the default framebuffer.
+  void draw_background(int width, int height);
   // After ImGui's draw data is in the back buffer, before the swap: screenshots and recording.
   void after_render(int width, int height);
+  // Keyboard shortcuts, delivered by the window's key callback (ImGui 1.86 keeps only key states
+  // per frame and would miss a press released within one): space runs or pauses, the right arrow
+  // steps, Home fits the solid.
+  enum class Shortcut { kRunPause, kStep, kFit };
+  void shortcut(Shortcut key);
   bool should_exit() const { return exit_requested_; }
   int exit_code() const { return exit_code_; }
 
@@ -84,7 +108,7 @@ class GuiApp {
   void mass_plot();
   void status_bar(float y, float width, float height);
   void view_window(float x, float y, float width, float height);
-  void draw_selection(const float origin[2]);
+  void draw_selection(const Snapshot& shown, const ViewTransform& t, const float origin[2]);
   void error_modal();
   void automation();
   void measure_frame_rate();
@@ -99,7 +123,8 @@ class GuiApp {
 
   GuiOptions options_;
   std::unique_ptr<SimController> controller_;
-  std::unique_ptr<SolidView> view_;
+  std::unique_ptr<FrameBuilder> builder_;
+  std::unique_ptr<ChunkedRenderer> chunks_;
   SequenceRecorder recorder_;
 
   // What the simulation published, as of this frame.
@@ -125,15 +150,24 @@ class GuiApp {
   DrawOptions draw_;
   int samples_ = 4;
   bool follow_ = false;
-  bool view_drew_new_step_ = false;   // this frame's view shows a step not drawn before
-  int64_t last_drawn_step_ = -1;
-  uint64_t last_drawn_generation_ = 0;
-  double view_interval_ = 0;          // s, least time between redraws for new steps (adaptive)
-  double last_view_draw_ = 0;         // s, steady clock
-  double view_cost_ = 0;              // s, smoothed cost of a redraw
-  float view_origin_[2] = {0, 0};     // px, screen position of the view texture
-  bool dragging_ = false;
-  float drag_distance_ = 0;
+  ViewCamera camera_;
+  ViewRequest last_request_;          // the last one sent to the frame builder
+  bool have_request_ = false;
+  uint64_t requests_ = 0;             // requests sent
+  int last_samples_ = -1;
+  std::shared_ptr<const BuiltFrame> started_frame_;  // the last build given to chunks_
+  std::shared_ptr<const BuiltFrame> shown_;          // the picture on screen this frame
+  double slice_budget_ = 60000;       // vertices of the view drawn per UI frame (adaptive)
+  double frame_work_start_ = 0;       // s, this frame's start (for the budget)
+  bool view_drew_new_step_ = false;   // this frame shows a step not shown before
+  int64_t last_shown_step_ = -1;
+  const Snapshot* last_shown_snapshot_ = nullptr;
+  ViewTransform camera_view_;         // world -> view pixels for the camera now
+  int view_width_ = 0, view_height_ = 0;
+  float view_origin_[2] = {0, 0};     // px, screen position of the view
+  float picture_[4] = {0, 0, 0, 0};   // px, where the shown picture goes on screen (x0, y0, x1, y1)
+  unsigned blit_fbo_ = 0;             // UI context's framebuffer reading the shown texture
+  bool dragging_ = false;             // the press on the view has become a drag
   double mouse_world_[2] = {0, 0};
   bool mouse_in_view_ = false;
 
@@ -145,6 +179,7 @@ class GuiApp {
   bool analysing_ = false;
   std::optional<FragmentReport> report_;
   uint64_t report_generation_ = 0;
+  bool select_mass_tab_ = false;
   std::vector<double> plot_mass_, plot_density_multi_, plot_mass_all_, plot_density_all_, fit_mass_, fit_density_;
 
   // Output.
@@ -165,7 +200,8 @@ class GuiApp {
   size_t frame_ms_next_ = 0;
   double last_frame_start_ = 0;
   double ui_fps_ = 0;
-  std::deque<double> view_stamps_;    // s, the last second's redraws
+  std::deque<double> view_stamps_;    // s, the last second's new pictures
+  uint64_t view_pictures_ = 0;        // pictures finished so far
   double fps_window_start_ = 0;
 
   // Automation.
@@ -173,6 +209,7 @@ class GuiApp {
   bool automation_started_ = false;
   bool automation_done_ = false;
   int settle_frames_ = 0;
+  double settle_start_ = 0;
   bool measuring_ = false;
   double measure_start_ = 0;
   double measure_warmup_until_ = 0;
@@ -180,6 +217,7 @@ class GuiApp {
   long measure_view_draws_ = 0;
   int64_t measure_step_start_ = 0;
   bool measure_done_ = false;
+  bool timed_out_ = false;
   bool exit_requested_ = false;
   int exit_code_ = 0;
 };

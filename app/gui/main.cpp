@@ -11,6 +11,7 @@
 #include <fstream>
 #include <memory>
 #include <thread>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -65,6 +66,17 @@ void load_font() {
 
 void glfw_error(int code, const char* text) { std::fprintf(stderr, "fragsim-gui: GLFW error %d: %s\n", code, text); }
 
+// Shortcut keys pressed since the last frame (the key callback runs inside glfwPollEvents, on
+// this thread); ImGui's backend calls this callback too, and keeps the keys' states for itself.
+std::vector<fragsim::GuiApp::Shortcut> pressed_shortcuts;
+void key_callback(GLFWwindow*, int key, int, int action, int mods) {
+  if (action == GLFW_RELEASE || mods != 0) return;
+  using S = fragsim::GuiApp::Shortcut;
+  if (key == GLFW_KEY_SPACE && action == GLFW_PRESS) pressed_shortcuts.push_back(S::kRunPause);
+  if (key == GLFW_KEY_RIGHT) pressed_shortcuts.push_back(S::kStep);  // repeats while held
+  if (key == GLFW_KEY_HOME && action == GLFW_PRESS) pressed_shortcuts.push_back(S::kFit);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -77,16 +89,22 @@ int main(int argc, char** argv) {
   cli.add_option("config", options.config, "scene config file, or a scene name from assets/scenes")->capture_default_str();
   cli.add_option("--set", options.sets, "override a key of the config: section.key=value (repeatable)");
   cli.add_option("--threads", options.threads, "threads of the step (default 0: cores - 1, at least 1)");
+  cli.add_option("--sim-nice", options.sim_nice, "nice increment of the simulation thread (0: the UI's priority)")
+      ->capture_default_str();
   cli.add_option("--mode", options.mode, "colouring: ratio | strain | fragments | speed | plain");
   cli.add_option("--steps-per-frame", options.steps_per_frame, "simulation steps per UI frame")->capture_default_str();
   cli.add_flag("--unpaced", options.unpaced, "run the simulation flat out instead of steps per UI frame");
   cli.add_option("--samples", options.samples, "multisampling of the solid's view (0: none)")->capture_default_str();
+  cli.add_flag("--follow", options.follow, "the camera follows the fragments as they fly apart");
   cli.add_option("--out", options.out_dir, "folder of screenshots, PNG sequences and saved configs")->capture_default_str();
   cli.add_option("--size", size, "window size WxH")->capture_default_str();
   cli.add_option("--max-fps", max_fps, "frame-rate cap of the UI")->capture_default_str();
   cli.add_flag("--run", options.run, "start running at once");
   cli.add_option("--run-steps", options.run_steps, "automation: run (unpaced) to this step, then pause");
   cli.add_option("--screenshot", options.screenshot, "automation: save the window as PNG once --run-steps are done");
+  cli.add_option("--record", options.record, "automation: record a PNG sequence into this folder from the start");
+  cli.add_flag("--record-view", options.record_view, "automation: record the solid's view only, not the window");
+  cli.add_option("--settle", options.settle, "automation: seconds to wait before the screenshot");
   cli.add_flag("--analyse", options.analyse, "automation: compute F(m) before the screenshot");
   cli.add_option("--select-polygon", options.select_polygon, "automation: show this polygon in the inspector");
   cli.add_option("--select-beam", options.select_beam, "automation: show this beam in the inspector");
@@ -124,6 +142,8 @@ int main(int argc, char** argv) {
   glfwMakeContextCurrent(window);
   glfwSwapInterval(0);  // the loop below caps the rate (a virtual display has no vertical sync)
 
+  glfwSetKeyCallback(window, key_callback);  // before ImGui's backend, which chains to it
+
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to remember
@@ -131,6 +151,16 @@ int main(int argc, char** argv) {
   load_font();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
+  // Text is drawn at whole pixels, so the font atlas needs no bilinear filtering, which a software
+  // rasteriser pays for at every pixel of every panel; lines then antialias by geometry.
+  ImGui_ImplOpenGL3_CreateDeviceObjects();
+  ImGui::GetStyle().AntiAliasedLinesUseTex = false;
+  if (const auto atlas = static_cast<GLuint>(reinterpret_cast<intptr_t>(ImGui::GetIO().Fonts->TexID))) {
+    glBindTexture(GL_TEXTURE_2D, atlas);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
 
   int status = 0;
   {
@@ -142,7 +172,8 @@ int main(int argc, char** argv) {
       status = 1;
     }
     using Clock = std::chrono::steady_clock;
-    const auto frame_time = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / std::max(1.0, max_fps)));
+    const auto frame_time =
+        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / std::max(1.0, max_fps)));
     auto next = Clock::now();
     while (gui && !glfwWindowShouldClose(window) && !gui->should_exit()) {
       glfwPollEvents();
@@ -152,15 +183,14 @@ int main(int argc, char** argv) {
         glfwWaitEventsTimeout(0.1);
         continue;
       }
+      for (fragsim::GuiApp::Shortcut key : pressed_shortcuts) gui->shortcut(key);
+      pressed_shortcuts.clear();
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
       gui->frame(w, h);
       ImGui::Render();
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      glViewport(0, 0, w, h);
-      glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
+      gui->draw_background(w, h);  // no clear: the view and the panels cover the window
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       gui->after_render(w, h);
       glfwSwapBuffers(window);

@@ -16,7 +16,7 @@ std::string format_tick(double v) {
   char buffer[32];
   const double a = std::abs(v);
   if (a >= 1e-3 && a < 1e5) {
-    std::snprintf(buffer, sizeof buffer, "%.4g", v);
+    std::snprintf(buffer, sizeof buffer, "%.6g", v);
     return buffer;
   }
   const int exponent = static_cast<int>(std::floor(std::log10(a)));
@@ -135,8 +135,15 @@ void plot(const char* id, const PlotAxes& axes, const std::vector<PlotSeries>& s
   const auto tick_text = [](double v, bool log) { return format_tick(log ? std::pow(10.0, v) : v); };
   float label_width = 0;
   for (double t : yt) label_width = std::max(label_width, ImGui::CalcTextSize(tick_text(t, axes.log_y).c_str()).x);
+  // Legend on the top line, right of the y label, or on a line of its own if it does not fit.
+  float legend_width = 0;
+  for (const PlotSeries& s : series)
+    if (!s.label.empty()) legend_width += 14 + ImGui::CalcTextSize(s.label.c_str()).x + 10;
+  const float y_label_width = axes.y_label.empty() ? 0 : ImGui::CalcTextSize(axes.y_label.c_str()).x + 12;
+  const bool legend_line = legend_width > 0 && y_label_width + legend_width > width;
+  const float top = (axes.y_label.empty() && legend_width == 0 ? 4 : font + 4) + (legend_line ? font + 2 : 0);
   const float x0 = origin.x + label_width + 6, x1 = origin.x + width - 4;
-  const float y0 = origin.y + (axes.y_label.empty() ? 4 : font + 4), y1 = origin.y + height - 2 * font - 4;
+  const float y0 = origin.y + top, y1 = origin.y + height - 2 * font - 4;
   if (x1 - x0 < 20 || y1 - y0 < 20) {
     ImGui::PopID();
     return;
@@ -182,7 +189,8 @@ void plot(const char* id, const PlotAxes& axes, const std::vector<PlotSeries>& s
     const size_t stride = std::max<size_t>(1, n / static_cast<size_t>(2 * (x1 - x0)));
     points.clear();
     const auto flush = [&] {
-      if (s.line && points.size() >= 2) draw->AddPolyline(points.data(), static_cast<int>(points.size()), s.colour, 0, s.width);
+      if (s.line && points.size() >= 2)
+        draw->AddPolyline(points.data(), static_cast<int>(points.size()), s.colour, 0, s.width);
       points.clear();
     };
     for (size_t k = 0; k < n;) {
@@ -201,15 +209,15 @@ void plot(const char* id, const PlotAxes& axes, const std::vector<PlotSeries>& s
   }
   draw->PopClipRect();
 
-  // Legend, top right inside the plot area.
-  float ly = y0 + 3;
+  // Legend: a colour swatch and the label of each series, right-aligned above the plot area.
+  float lx = std::max(origin.x, x1 - legend_width + 10);
+  const float ly = origin.y + (legend_line ? font + 2 : 0);
   for (const PlotSeries& s : series) {
     if (s.label.empty()) continue;
     const ImVec2 size = ImGui::CalcTextSize(s.label.c_str());
-    const float lx = x1 - size.x - 6;
-    draw->AddRectFilled(ImVec2(lx - 16, ly + 0.5f * size.y - 1.5f), ImVec2(lx - 4, ly + 0.5f * size.y + 1.5f), s.colour);
-    draw->AddText(ImVec2(lx, ly), text, s.label.c_str());
-    ly += size.y + 1;
+    draw->AddRectFilled(ImVec2(lx, ly + 0.5f * size.y - 2), ImVec2(lx + 10, ly + 0.5f * size.y + 2), s.colour, 1);
+    draw->AddText(ImVec2(lx + 14, ly), text, s.label.c_str());
+    lx += 14 + size.x + 10;
   }
 
   // Tooltip: each series' point nearest to the mouse along x.

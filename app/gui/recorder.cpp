@@ -29,10 +29,16 @@ Image read_window_pixels(int width, int height) {
 }
 
 Image read_view_pixels(ViewTarget& target) {
+  std::vector<uint8_t> rows;
+  target.read_rgb(&rows);  // bottom row first
   Image image;
   image.width = target.width();
   image.height = target.height();
-  target.read_rgb(&image.rgb);
+  image.rgb.resize(rows.size());
+  const size_t stride = static_cast<size_t>(image.width) * 3;
+  for (int y = 0; y < image.height; ++y)
+    std::copy(rows.begin() + (image.height - 1 - y) * stride, rows.begin() + (image.height - y) * stride,
+              image.rgb.begin() + y * stride);
   return image;
 }
 

@@ -17,7 +17,7 @@ class ViewTarget;
 
 // The current read framebuffer's (0, 0, width, height), rows top first. Needs a GL context.
 Image read_window_pixels(int width, int height);
-// The view texture's pixels, rows top first (it is drawn flipped, so no reordering).
+// The view texture's pixels, rows top first.
 Image read_view_pixels(ViewTarget& target);
 
 // Encodes and writes one PNG now; creates the folder. Throws std::runtime_error naming the path.

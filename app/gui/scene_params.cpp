@@ -31,9 +31,12 @@ std::string check_scene(const SceneDef& def) {
     parse_config(resolved_config_toml(def), "parameters");
   } catch (const ConfigError& e) {
     std::string message = e.what();
-    // "parameters: solid.cell = ..." reads better without the pseudo file name.
-    const std::string prefix = "parameters: ";
-    if (message.compare(0, prefix.size(), prefix) == 0) message = message.substr(prefix.size());
+    // "parameters:15: material.E = ..." reads better without the pseudo file name and line.
+    const std::string prefix = "parameters:";
+    if (message.compare(0, prefix.size(), prefix) == 0) {
+      const size_t space = message.find(' ');
+      if (space != std::string::npos) message = message.substr(space + 1);
+    }
     return message;
   }
   return "";

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/run.h"
+#include "render/thread_priority.h"
 #include "sim/fragments.h"
 
 namespace fragsim {
@@ -16,12 +17,14 @@ double now_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+constexpr double kUnpacedBatchSeconds = 0.012;  // s: ~ a UI frame
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
 // Commands
 
-SimController::SimController(const Options& options) : threads_(options.threads) {
+SimController::SimController(const Options& options) : threads_(options.threads), nice_(options.nice) {
   state_.paced = options.paced;
   state_.steps_per_frame = options.steps_per_frame > 0 ? options.steps_per_frame : 1;
   status_ = std::make_shared<const SimStatus>(state_);
@@ -77,8 +80,10 @@ std::vector<SeriesSample> SimController::take_samples() {
 // The simulation thread
 
 void SimController::loop() {
+  if (nice_ > 0) lower_thread_priority(nice_);  // where not allowed, it runs at the UI's priority
   for (;;) {
     std::deque<Command> batch;
+    bool new_frame = false;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       // Wake for a command, or for steps: single steps always, running steps once per UI frame
@@ -92,14 +97,16 @@ void SimController::loop() {
       wake_.wait(lock, has_work);
       batch.swap(commands_);
       commands_waiting_.store(false, std::memory_order_relaxed);
-      if (state_.running && state_.paced) frames_seen_ = ui_frames_;
+      new_frame = ui_frames_ != frames_seen_;  // the frame ticks since the last wake count as one
+      frames_seen_ = ui_frames_;
     }
     bool changed = !batch.empty();
     for (const Command& c : batch) {
       if (c.kind == Command::kQuit) return;
       apply(c);
     }
-    if (scene_ && (pending_steps_ > 0 || state_.running)) {
+    // A command alone does not run a paced batch: the next UI frame does.
+    if (scene_ && (pending_steps_ > 0 || (state_.running && (!state_.paced || new_frame)))) {
       run_batch();
       changed = true;
     }
@@ -164,7 +171,7 @@ void SimController::build(const std::shared_ptr<const SceneDef>& def) {
     check_stability(*scene->world, def->name);
   } catch (const std::exception& e) {
     state_.building = false;
-    fail(std::string("reset failed, the previous world is kept: ") + e.what());
+    fail(std::string(scene_ ? "reset failed, the previous world is kept: " : "cannot build the world: ") + e.what());
     return;
   }
   scene_ = std::move(scene);
@@ -200,8 +207,12 @@ void SimController::run_batch() {
   const SceneDef& def = *state_.scene;
   const int64_t count = pending_steps_ > 0 ? pending_steps_ : state_.steps_per_frame;
   const bool single = pending_steps_ > 0;
+  // Unpaced, a batch also lasts at least kUnpacedBatchSeconds: a snapshot per step would cost
+  // more than the steps of a small solid, and the UI shows one per frame at most.
+  const bool timed = !single && !state_.paced;
+  const double batch_start = timed ? now_seconds() : 0;
   int64_t done = 0;
-  while (done < count) {
+  while (done < count || (timed && (done & 7) != 0) || (timed && now_seconds() - batch_start < kUnpacedBatchSeconds)) {
     if (state_.running && state_.run_until >= 0 && world.state().step >= state_.run_until) {
       state_.running = false;
       state_.run_until = -1;

@@ -25,7 +25,8 @@
 // - Pacing: in paced mode (the default) the simulation runs one batch of `steps_per_frame` steps
 //   per UI frame, counted by frame_tick(), so "steps per frame" means what it says; a UI that
 //   stops calling frame_tick() only stops the simulation, it never blocks it mid-step. Unpaced,
-//   the simulation runs flat out and publishes after every batch.
+//   the simulation runs flat out and publishes after every batch, a batch being at least
+//   steps_per_frame steps and ~12 ms.
 // - reset() builds the new world on the simulation thread (seconds for 10^5 polygons); the old
 //   snapshot stays published until the new world exists. If the build fails (an impossible
 //   definition, an unstable dt) the old world stays and the message is in SimStatus::error.
@@ -86,6 +87,8 @@ class SimController {
     int threads = 1;           // worker threads of World::step (<= 0: all cores)
     bool paced = true;         // one batch per frame_tick()
     int steps_per_frame = 1;
+    int nice = 0;              // raise the simulation thread's nice value by this (the app: the
+                               // UI keeps its share of a busy machine)
   };
   SimController() : SimController(Options{}) {}
   explicit SimController(const Options& options);
@@ -147,7 +150,7 @@ class SimController {
   // --- the simulation thread's own (no lock: only it reads or writes them)
   std::unique_ptr<Scene> scene_;
   SimStatus state_;                 // what publish_status() copies
-  uint64_t frames_seen_ = 0;        // ui_frames_ at the start of the last paced batch
+  uint64_t frames_seen_ = 0;        // ui_frames_ when the thread last woke
   int64_t pending_steps_ = 0;       // single steps still to do
   int64_t quiet_ = 0;               // successive steps without a break (stop rule)
   bool any_break_ = false;
@@ -156,6 +159,7 @@ class SimController {
   double rate_clock_ = 0;           // s, steady clock at the start of the rate window
   int64_t rate_steps_ = 0;          // steps in the rate window
   int threads_ = 1;
+  int nice_ = 0;
 
   std::thread thread_;  // last: starts after everything above exists
 };

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Smoke test of the desktop app (CTest gui.smoke): fragsim-gui under xvfb-run on the explosion
+# scene runs 300 steps, shows polygon 600 in the inspector, saves a screenshot and quits; the
+# checker reads the screenshot (panels there, solid drawn). Then the errors: a missing config and
+# an invalid parameter end the automated run with status 2, an unwritable screenshot folder with
+# status 1, each with its message and no crash. About 5 s.
+# Usage: gui_smoke.sh FRAGSIM_GUI SMOKE_CHECK WORK_DIR. Exit 77 (skipped) without xvfb-run.
+set -euo pipefail
+gui=$1
+check=$2
+work=$3
+if ! command -v xvfb-run > /dev/null; then
+  echo "xvfb-run not found (Debian: xvfb, xauth): skipped"
+  exit 77
+fi
+rm -rf "$work"
+mkdir -p "$work"
+screen="-screen 0 1600x900x24"
+
+shot=$work/screenshot.png
+if ! timeout 90 xvfb-run -a -s "$screen" "$gui" explosion --run-steps 300 --select-polygon 600 \
+    --record "$work/frames" --screenshot "$shot" --out "$work/out" --exit --timeout 60 > "$work/gui.log" 2>&1; then
+  echo "fragsim-gui failed:"
+  cat "$work/gui.log"
+  exit 1
+fi
+"$check" "$shot" 1600 900
+# The PNG sequence recorded on the way: an index and its frames, the first and the last at step 300.
+frames=$(($(wc -l < "$work/frames/frames.csv") - 1))
+last=$(tail -n 1 "$work/frames/frames.csv")
+[ "$frames" -ge 2 ] && [ -f "$work/frames/frame_000000.png" ] && [ "${last##*,300,}" != "$last" ] ||
+  { echo "FAIL: recording: $frames frames, last row '$last'"; exit 1; }
+echo "ok:   recorded $frames frames up to step 300"
+
+# Errors are reported, not crashed on.
+status=0
+timeout 60 xvfb-run -a -s "$screen" "$gui" "$work/missing.toml" --exit --timeout 30 > "$work/missing.log" 2>&1 || status=$?
+grep -q "cannot open" "$work/missing.log" && [ "$status" -eq 2 ] ||
+  { echo "missing config: status $status"; cat "$work/missing.log"; exit 1; }
+echo "ok:   a missing config says so (status 2)"
+status=0
+timeout 60 xvfb-run -a -s "$screen" "$gui" explosion --set material.E=-5 --exit --timeout 30 > "$work/bad.log" 2>&1 || status=$?
+grep -q "material.E" "$work/bad.log" && [ "$status" -eq 2 ] ||
+  { echo "invalid parameter: status $status"; cat "$work/bad.log"; exit 1; }
+echo "ok:   an invalid parameter says so (status 2)"
+status=0
+timeout 60 xvfb-run -a -s "$screen" "$gui" explosion --screenshot /proc/fragsim-no/shot.png --exit --timeout 30 \
+  > "$work/unwritable.log" 2>&1 || status=$?
+grep -q "cannot save the screenshot" "$work/unwritable.log" && [ "$status" -eq 1 ] ||
+  { echo "unwritable folder: status $status"; cat "$work/unwritable.log"; exit 1; }
+echo "ok:   an unwritable folder says so (status 1)"
