@@ -1,24 +1,42 @@
 #!/usr/bin/env bash
-# Smoke test of the desktop app (CTest gui.smoke): fragsim-gui under xvfb-run on the explosion
+# Smoke test of the desktop app (CTest gui.smoke): fragsim-gui under Xvfb on the explosion
 # scene runs 300 steps, shows polygon 600 in the inspector, saves a screenshot and quits; the
 # checker reads the screenshot (panels there, solid drawn). Then the errors: a missing config and
 # an invalid parameter end the automated run with status 2, an unwritable screenshot folder with
 # status 1, each with its message and no crash. About 5 s.
-# Usage: gui_smoke.sh FRAGSIM_GUI SMOKE_CHECK WORK_DIR. Exit 77 (skipped) without xvfb-run.
+# Usage: gui_smoke.sh FRAGSIM_GUI SMOKE_CHECK WORK_DIR. Exit 77 (skipped) without Xvfb.
 set -euo pipefail
 gui=$1
 check=$2
 work=$3
-if ! command -v xvfb-run > /dev/null; then
-  echo "xvfb-run not found (Debian: xvfb, xauth): skipped"
+if ! command -v Xvfb > /dev/null; then
+  echo "Xvfb not found (Debian: xvfb): skipped"
   exit 77
 fi
 rm -rf "$work"
 mkdir -p "$work"
-screen="-screen 0 1600x900x24"
+# One virtual display for all the runs; Xvfb picks a free display number (-displayfd), so
+# parallel tests do not collide.
+Xvfb -displayfd 3 -screen 0 1600x900x24 -nolisten tcp 3> "$work/display" 2> "$work/xvfb.log" &
+xvfb=$!
+trap 'kill $xvfb 2> /dev/null; wait $xvfb 2> /dev/null' EXIT
+for _ in $(seq 100); do
+  [ -s "$work/display" ] && break
+  sleep 0.1
+done
+[ -s "$work/display" ] || { echo "FAIL: Xvfb did not start"; cat "$work/xvfb.log"; exit 1; }
+export DISPLAY=":$(head -n 1 "$work/display")"
+# In an address-sanitizer build (-DFRAGSIM_SANITIZE=ON) ASan checks the app, but not for leaks:
+# Mesa unloads its driver when the context goes, and LeakSanitizer then reports ~100 bytes the
+# driver kept, from an "unknown module" that no suppression can name. fragsim_tests_gui runs the
+# app's GL-free code with leak checking on.
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+# In a thread-sanitizer build (-DFRAGSIM_TSAN=ON): Mesa's rasteriser threads are not
+# instrumented; app/gui/tsan.supp names them and nothing else.
+export TSAN_OPTIONS="${TSAN_OPTIONS:+$TSAN_OPTIONS:}suppressions=$(cd "$(dirname "$0")/.." && pwd)/app/gui/tsan.supp"
 
 shot=$work/screenshot.png
-if ! timeout 90 xvfb-run -a -s "$screen" "$gui" explosion --run-steps 300 --select-polygon 600 \
+if ! timeout 90 "$gui" explosion --run-steps 300 --select-polygon 600 \
     --record "$work/frames" --screenshot "$shot" --out "$work/out" --exit --timeout 60 > "$work/gui.log" 2>&1; then
   echo "fragsim-gui failed:"
   cat "$work/gui.log"
@@ -34,17 +52,17 @@ echo "ok:   recorded $frames frames up to step 300"
 
 # Errors are reported, not crashed on.
 status=0
-timeout 60 xvfb-run -a -s "$screen" "$gui" "$work/missing.toml" --exit --timeout 30 > "$work/missing.log" 2>&1 || status=$?
+timeout 60 "$gui" "$work/missing.toml" --exit --timeout 30 > "$work/missing.log" 2>&1 || status=$?
 grep -q "cannot open" "$work/missing.log" && [ "$status" -eq 2 ] ||
   { echo "missing config: status $status"; cat "$work/missing.log"; exit 1; }
 echo "ok:   a missing config says so (status 2)"
 status=0
-timeout 60 xvfb-run -a -s "$screen" "$gui" explosion --set material.E=-5 --exit --timeout 30 > "$work/bad.log" 2>&1 || status=$?
+timeout 60 "$gui" explosion --set material.E=-5 --exit --timeout 30 > "$work/bad.log" 2>&1 || status=$?
 grep -q "material.E" "$work/bad.log" && [ "$status" -eq 2 ] ||
   { echo "invalid parameter: status $status"; cat "$work/bad.log"; exit 1; }
 echo "ok:   an invalid parameter says so (status 2)"
 status=0
-timeout 60 xvfb-run -a -s "$screen" "$gui" explosion --screenshot /proc/fragsim-no/shot.png --exit --timeout 30 \
+timeout 60 "$gui" explosion --screenshot /proc/fragsim-no/shot.png --exit --timeout 30 \
   > "$work/unwritable.log" 2>&1 || status=$?
 grep -q "cannot save the screenshot" "$work/unwritable.log" && [ "$status" -eq 1 ] ||
   { echo "unwritable folder: status $status"; cat "$work/unwritable.log"; exit 1; }

@@ -3,9 +3,10 @@
 #                       builder thread, picking, the camera, scene parameters, F(m) of a
 #                       snapshot: no GL, no window. Under ThreadSanitizer (-DFRAGSIM_TSAN=ON):
 #                       fragsim_tests_gui --gtest_filter='GuiSimController*:GuiFrameBuilder*'
-#   gui.smoke           fragsim-gui under xvfb-run on the explosion scene: 300 steps, a
-#                       screenshot, fragsim_gui_smoke_check on it, and two error cases (a
-#                       missing config, an invalid parameter); skipped without xvfb-run
+#   gui.smoke           fragsim-gui under Xvfb on the explosion scene: 300 steps recorded, a
+#                       screenshot, fragsim_gui_smoke_check on it, and three error cases (a
+#                       missing config, an invalid parameter, an unwritable folder); ~5 s;
+#                       skipped without Xvfb
 add_executable(fragsim_tests_gui
   test_gui_sim_controller.cpp
   test_gui_frame_builder.cpp

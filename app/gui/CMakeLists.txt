@@ -5,7 +5,7 @@
 #   fragsim-gui       panels, view, plots, screenshots: links fragsim_draw and libGL (through
 #                     GLFW's context), never fragsim_render / libOSMesa
 # Debian 12 packages: libimgui-dev (its libimgui.a holds the GLFW and OpenGL 3 backends and needs
-# libstb), libglfw3-dev, libgl-dev; the smoke test runs under xvfb-run (xvfb, xauth).
+# libstb), libglfw3-dev, libgl-dev; the smoke test runs it under Xvfb (xvfb).
 
 add_library(fragsim_gui_core STATIC
   sim_controller.cpp
