@@ -112,8 +112,9 @@ nlohmann::ordered_json fragment_json(const FragmentAnalysis& a) {
   return j;
 }
 
-void check_stability(const World& world, const std::string& source) {
-  const Stability s = world.stability();
+void check_stability(const World& world, const std::string& source) { check_stability(world.stability(), source); }
+
+void check_stability(const Stability& s, const std::string& source) {
   if (s.lower_omega_dt() > kGearStableOmegaDt) {
     std::ostringstream m;
     m << source << ": run.dt = " << s.dt << " s is unstable: the stiffest beam or contact has omega*dt = "
@@ -133,8 +134,9 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
   Scene scene = build_scene(def, options.threads);
   World& world = *scene.world;
   const double build_s = std::chrono::duration<double>(Clock::now() - build_start).count();
-  if (!options.allow_unstable_dt) check_stability(world, config.source);
+  // One 6x6 eigenproblem per beam: computed once (seconds at 10^6 polygons).
   const Stability stability = world.stability();
+  if (!options.allow_unstable_dt) check_stability(stability, config.source);
   if (stability.upper_omega_dt() > kGearStableOmegaDt)
     std::fprintf(stderr, "warning: omega*dt may reach %.3g (bound), above the Gear limit %.2g\n",
                  stability.upper_omega_dt(), kGearStableOmegaDt);

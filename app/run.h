@@ -47,6 +47,7 @@ class BlowUpError : public std::runtime_error {
 
 // Checks run.dt against the stability estimate of the built world.
 void check_stability(const World& world, const std::string& source);
+void check_stability(const Stability& stability, const std::string& source);
 
 // Called on the thread that runs the simulation, after step 0 and every `every` steps (and
 // after the last step), with the World at that step. The renderer uses it to publish snapshots.
