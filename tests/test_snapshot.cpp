@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <thread>
 
 #include "sim/scene.h"
@@ -12,25 +14,39 @@ namespace fragsim {
 namespace {
 
 // A producer stepping a World and a slow consumer: every snapshot arrives, in order, none is
-// lost or torn (each carries a consistent step and time), and the producer was held back.
+// lost or torn (each carries a consistent step and time), the producer is never more than the
+// capacity ahead, and it was held back when the queue was full.
 TEST(Snapshot, QueueIsLosslessAndOrdered) {
   SceneDef def;
   def.lattice.diameter = 12;
   Scene scene = build_scene(def);
-  SnapshotQueue queue(2);
+  constexpr size_t kCapacity = 2;
+  SnapshotQueue queue(kCapacity);
+  std::atomic<int64_t> pushed{0};
+  std::atomic<int64_t> pushing{0};  // index of the push the producer is about to make
   std::thread producer([&] {
     for (int s = 0; s < 60; ++s) {
       scene.world->step();
+      pushing.store(s + 1);
       queue.push(make_snapshot(*scene.world));
+      pushed.store(s + 1);
     }
     queue.close();
   });
+  // Hold the first pop until the producer has filled the queue and is about to push once more,
+  // then give it ample time to reach the wait inside push(). Only this wait is timing-based, and
+  // it is 50 ms against a push that takes microseconds, even under the sanitizers.
+  while (pushing.load() <= static_cast<int64_t>(kCapacity)) std::this_thread::yield();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(pushed.load(), static_cast<int64_t>(kCapacity));  // the third push is still waiting
   int64_t expected = 1;
   while (auto snapshot = queue.pop()) {
     EXPECT_EQ(snapshot->step, expected);
     EXPECT_NEAR(snapshot->time, expected * def.physics.dt, 1e-15);  // time is a running sum of dt
     EXPECT_EQ(snapshot->x.size(), static_cast<size_t>(snapshot->model->polygon_count));
     EXPECT_GE(snapshot->fragment_count, 1);
+    // Bounded: what was pushed but not yet popped fits in the queue.
+    EXPECT_LE(pushed.load(), expected + static_cast<int64_t>(kCapacity));
     ++expected;
     std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
