@@ -140,6 +140,18 @@ const std::vector<Key>& keys() {
       number_key("material.Y", "dyn/cm^2", "grain bulk Young modulus Y of the overlap repulsion", [](SceneDef& d) -> double& { return d.material.Y; }),
       bool_key("beams.enabled", "elastic beams between neighbouring polygons", [](SceneDef& d) -> bool& { return d.physics.beams_enabled; }),
       bool_key("contacts.enabled", "overlap repulsion between polygons", [](SceneDef& d) -> bool& { return d.physics.contacts_enabled; }),
+      {"contacts.law", Type::kString, "",
+       "\"paper\" (F = Y A / L_c, not conservative) or \"potential\" (gradient of Y A^2 / (2 L_c h), conserves energy)",
+       [](SceneDef& d, const Value& v) {
+         const auto& s = std::get<std::string>(v);
+         if (s == "paper") d.physics.contact_law = ContactLaw::kPaper;
+         else if (s == "potential") d.physics.contact_law = ContactLaw::kPotential;
+         else return std::string("must be \"paper\" or \"potential\"");
+         return std::string();
+       },
+       [](const SceneDef& d) {
+         return Value(std::string(d.physics.contact_law == ContactLaw::kPaper ? "paper" : "potential"));
+       }},
       bool_key("breaking.enabled", "beams break by the von Mises-like rule", [](SceneDef& d) -> bool& { return d.physics.breaking_enabled; }),
       {"breaking.mode", Type::kString, "", "\"stretch\" (only beams with eps > 0 break) or \"all\"",
        [](SceneDef& d, const Value& v) {

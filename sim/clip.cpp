@@ -95,6 +95,13 @@ bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap*
   if (!(area > area_tolerance)) return false;
   out->area = area;
   out->centroid = o + moment / (3.0 * twice_area);
+  for (int i = 0; i < n; ++i) {
+    if (v[i].tag >= 0) continue;  // on A's boundary
+    const Vec2 p = v[i].p, q = v[(i + 1) % n].p;
+    const Vec2 normal_ds(q.y() - p.y(), p.x() - q.x());  // outward (the overlap is CCW)
+    out->b_normal_sum += normal_ds;
+    out->b_moment += cross(0.5 * (p + q) - out->centroid, normal_ds);
+  }
 
   // Crossings: where the boundary switches between A and B.
   int start_of_first_portion = -1;

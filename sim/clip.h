@@ -21,6 +21,12 @@ struct ConvexOverlap {
   Vec2 first_crossing = Vec2::Zero();   // P1: start of the first A-portion of the boundary
   Vec2 second_crossing = Vec2::Zero();  // P2: its end (with 2 crossings: the contact line P1P2)
   Vec2 chord_sum = Vec2::Zero();   // sum over A-portions of (end - start), counter-clockwise
+  // Gradient of the area with respect to a rigid motion of B (valid when area > 0): over the
+  // overlap boundary that lies on B's boundary, the sum of outward normal times length (d area /
+  // d translation of B) and the sum of cross(x - centroid, normal) ds (d area / d rotation of B
+  // about the overlap centroid). For A the translation gradient is minus b_normal_sum.
+  Vec2 b_normal_sum = Vec2::Zero();
+  double b_moment = 0;
 };
 
 // Intersects convex counter-clockwise polygons a (na vertices) and b (nb vertices).

@@ -11,13 +11,29 @@ namespace fragsim {
 
 enum class ContactKind { kNone, kTwoCrossings, kManyCrossings, kContained };
 
+// kPaper: the paper's force law above (MODEL.md section 3). It is not the gradient of any
+// potential: its magnitude follows A but the area's gradient follows the contact line's length,
+// so a vibrating solid gains energy from its contacts (README, "Contact law").
+// kPotential: the exact negative gradient of V = Y A^2 / (2 L_c h), h = kHexagonSide * L_c,
+// with respect to both polygons' positions and angles. Its magnitude Y A |P1P2| / (L_c h)
+// equals the paper's Y A / L_c when the contact line is as long as h, the side of the regular
+// hexagon of equal-area diameter L_c (a typical shared side). Energy is conserved. Containment
+// (no crossing: the area does not change with small motions) keeps the paper's force.
+enum class ContactLaw { kPaper, kPotential };
+
+// Side of the regular hexagon of equal-area diameter 1: sqrt(pi / (6 sqrt 3)).
+inline constexpr double kHexagonSide = 0.54989;
+
 struct Contact {
   ContactKind kind = ContactKind::kNone;
   double area = 0;                // cm^2, overlap area A
   Vec2 normal = Vec2::Zero();     // unit, from i towards j: the force on j is +force * normal
   Vec2 point = Vec2::Zero();      // cm, where the force acts
   double force = 0;               // dyn, Y A / L_c (before damping)
-  double stiffness = 0;           // dyn/cm, d force / d depth = Y |P1P2| / L_c (for damping)
+  double energy = 0;              // erg, V = Y A^2 / (2 L_c h) (potential law; 0 for the paper's,
+                                  // which has no potential)
+  double stiffness = 0;           // dyn/cm, d force / d depth: Y |P1P2| / L_c (paper law),
+                                  // Y |P1P2|^2 / (L_c h) (potential law); for damping
 };
 
 // Relative area below which two polygons count as touching (numerical sliver of a shared side).
@@ -31,6 +47,7 @@ inline constexpr double kTouchingDepthFraction = 1e-12;
 // facing_edge: b's edge facing a, if known (bonded neighbours: their common side); then the
 // separation early-out is skipped (the caller has tested it) and clipping starts at that edge.
 bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec2* b, int nb,
-                     const Vec2& cb, double rb, double min_area, double Y, Contact* out, int facing_edge = -1);
+                     const Vec2& cb, double rb, double min_area, double Y, Contact* out, int facing_edge = -1,
+                     ContactLaw law = ContactLaw::kPaper);
 
 }  // namespace fragsim

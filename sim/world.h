@@ -19,6 +19,7 @@
 
 #include "sim/beam.h"
 #include "sim/broad_phase.h"
+#include "sim/contact.h"
 #include "sim/gear.h"
 #include "sim/model.h"
 
@@ -29,6 +30,7 @@ struct PhysicsDef {
   double dt = 1e-6;                  // s, time step
   bool beams_enabled = true;
   bool contacts_enabled = true;
+  ContactLaw contact_law = ContactLaw::kPaper;  // sim/contact.h
   bool breaking_enabled = true;
   BreakMode break_mode = BreakMode::kStretch;
   double t_eps = 0.03;               // stretching threshold (fraction)
@@ -150,6 +152,10 @@ class World {
 
   // Energies of the current (corrected) state.
   Energies energies() const;
+  // Elastic energy stored in the overlaps at the current state, sum of Y A^2 / (2 L_c h) (the
+  // potential contact law; NaN under the paper's law, which has no potential). Under the
+  // potential law it equals Energies::contact_work up to the integration error.
+  double contact_energy() const;
   Stability stability() const;
   const StepProfile& profile() const { return profile_; }
 

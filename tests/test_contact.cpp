@@ -7,9 +7,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <random>
 #include <vector>
 
+#include "sim/clip.h"
 #include "sim/polygon.h"
 
 namespace fragsim {
@@ -174,6 +179,161 @@ TEST(Contact, SliverThresholdIsRelativeToTheSmallerArea) {
   EXPECT_EQ(c.kind, ContactKind::kTwoCrossings);
   EXPECT_NEAR(c.force, kY * e, 1e-6 * kY * e);
   expect_vec_near(c.normal, Vec2(1, 0), 1e-12, "normal");
+}
+
+// --- The potential law (ContactLaw::kPotential) and why the paper's law is not one. ---
+
+// A rigid motion of a polygon: rotate by dphi about its centroid c, then translate by (dx, dy).
+Polygon moved(const Polygon& p, const Vec2& c, double dx, double dy, double dphi) {
+  Polygon out;
+  const double cs = std::cos(dphi), sn = std::sin(dphi);
+  for (const Vec2& v : p) {
+    const Vec2 r = v - c;
+    out.emplace_back(c.x() + cs * r.x() - sn * r.y() + dx, c.y() + sn * r.x() + cs * r.y() + dy);
+  }
+  return out;
+}
+
+// The generalised force (Fx_a, Fy_a, M_a, Fx_b, Fy_b, M_b) of a contact, torques about each
+// polygon's own centroid.
+std::array<double, 6> generalised_force(const Polygon& a, const Vec2& ca, const Polygon& b, const Vec2& cb,
+                                        double r, ContactLaw law) {
+  Contact c;
+  const double min_area = std::min(polygon_properties(a, 1, 1).area, polygon_properties(b, 1, 1).area);
+  if (!compute_contact(a.data(), static_cast<int>(a.size()), ca, r, b.data(), static_cast<int>(b.size()), cb, r,
+                       min_area, kY, &c, -1, law))
+    return {0, 0, 0, 0, 0, 0};
+  const Vec2 fb = c.force * c.normal;
+  return {-fb.x(), -fb.y(), -cross(c.point - ca, fb), fb.x(), fb.y(), cross(c.point - cb, fb)};
+}
+
+// Random convex polygon: n points on an ellipse at sorted random angles, around `centre`.
+Polygon random_convex(std::mt19937_64& rng, const Vec2& centre, double radius) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const int n = 4 + static_cast<int>(u(rng) * 5);
+  std::vector<double> angle(n);
+  for (double& t : angle) t = 2 * M_PI * u(rng);
+  std::sort(angle.begin(), angle.end());
+  const double ax = radius * (0.7 + 0.6 * u(rng)), ay = radius * (0.7 + 0.6 * u(rng));
+  Polygon p;
+  for (double t : angle) p.emplace_back(centre.x() + ax * std::cos(t), centre.y() + ay * std::sin(t));
+  return p;
+}
+
+// The potential law is the exact negative gradient of V = Y A^2 / (2 L_c h), h = kHexagonSide
+// L_c: central differences of V (A from the clipper) against the returned forces and torques,
+// on 200 random overlapping pairs. Tolerance 1e-5 of the largest component: the truncation error
+// of the differences at step 1e-6 cm on centimetre polygons is ~1e-8 relative, but a vertex
+// crossing an edge inside the stencil makes A only piecewise smooth.
+TEST(ContactPotential, ForcesAreTheExactGradientOfTheEnergy) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double r = 1.0;  // equal-area diameter of both (sets L_c = 1)
+  const double k = kY / (r * r * kHexagonSide);
+  int tested = 0, worst_case = -1;
+  double worst = 0;
+  for (int trial = 0; tested < 200 && trial < 2000; ++trial) {
+    const Polygon a = random_convex(rng, Vec2(0, 0), 0.5);
+    const Polygon b = random_convex(rng, Vec2(0.8 + 0.1 * u(rng), 0.3 * u(rng)), 0.5);
+    const Vec2 ca = polygon_properties(a, 1, 1).centroid, cb = polygon_properties(b, 1, 1).centroid;
+    ConvexOverlap overlap;
+    if (!convex_overlap(a.data(), static_cast<int>(a.size()), b.data(), static_cast<int>(b.size()), &overlap) ||
+        overlap.crossing_count < 2 || overlap.area < 1e-4)
+      continue;
+    const auto force = generalised_force(a, ca, b, cb, r, ContactLaw::kPotential);
+    const double h = 1e-6;
+    std::array<double, 6> numeric{};
+    for (int q = 0; q < 6; ++q) {
+      double energy[2];
+      for (int side = 0; side < 2; ++side) {
+        const double s = side == 0 ? h : -h;
+        const double d[3] = {q % 3 == 0 ? s : 0, q % 3 == 1 ? s : 0, q % 3 == 2 ? s : 0};
+        const Polygon pa = q < 3 ? moved(a, ca, d[0], d[1], d[2]) : a;
+        const Polygon pb = q >= 3 ? moved(b, cb, d[0], d[1], d[2]) : b;
+        const double area = convex_overlap_area(pa.data(), static_cast<int>(pa.size()), pb.data(),
+                                                static_cast<int>(pb.size()));
+        energy[side] = 0.5 * k * area * area;
+      }
+      numeric[q] = -(energy[0] - energy[1]) / (2 * h);
+    }
+    double scale = 0, error = 0;
+    for (int q = 0; q < 6; ++q) scale = std::max(scale, std::abs(numeric[q]));
+    for (int q = 0; q < 6; ++q) error = std::max(error, std::abs(force[q] - numeric[q]) / scale);
+    if (error > worst) worst = error, worst_case = trial;
+    ++tested;
+  }
+  std::printf("[ contact ] potential law vs central differences of V, 200 pairs: worst %.2g\n", worst);
+  EXPECT_EQ(tested, 200);
+  EXPECT_LT(worst, 1e-5) << "worst trial " << worst_case;
+}
+
+// Work done by the contact on b while b goes once around a closed loop in (x, phi) against a
+// fixed a (a square), by the midpoint rule over 4000 steps. A potential force does none, up to
+// the quadrature (~1e-6 of the work on one leg); the paper's law does.
+double loop_work(ContactLaw law, double* leg_work) {
+  const Polygon a = rectangle(-1, -0.5, 0, 0.5);
+  const Polygon b0 = rectangle(0, -0.5, 1, 0.5);
+  const Vec2 ca(-0.5, 0), cb(0.5, 0);
+  const double r = 1.0;
+  const int steps = 4000;
+  // Loop: x from overlap 0.02 to 0.06 cm and back, phi from 0 to 0.04 rad and back, as an ellipse.
+  auto config = [](double t) {
+    return std::array<double, 2>{-0.04 - 0.02 * std::cos(t), 0.02 + 0.02 * std::sin(t)};
+  };
+  double work = 0, leg = 0;
+  for (int s = 0; s < steps; ++s) {
+    const double t0 = 2 * M_PI * s / steps, t1 = 2 * M_PI * (s + 1) / steps, tm = 0.5 * (t0 + t1);
+    const auto q0 = config(t0), q1 = config(t1), qm = config(tm);
+    const Polygon b = moved(b0, cb, qm[0], 0, qm[1]);
+    const auto f = generalised_force(a, ca, b, Vec2(cb.x() + qm[0], cb.y()), r, law);
+    const double dw = f[3] * (q1[0] - q0[0]) + f[5] * (q1[1] - q0[1]);
+    work += dw;
+    if (s < steps / 2) leg += dw;
+  }
+  *leg_work = std::abs(leg);
+  return work;
+}
+
+TEST(ContactPotential, NoWorkAroundAClosedLoop) {
+  double leg = 0;
+  const double work = loop_work(ContactLaw::kPotential, &leg);
+  std::printf("[ contact ] potential law: work around the loop %.3g erg, one leg %.4g erg\n", work, leg);
+  EXPECT_GT(leg, 0);
+  EXPECT_LT(std::abs(work), 1e-5 * leg) << "work " << work << " erg, one leg " << leg << " erg";
+}
+
+// The paper's force Y A / L_c along the contact line's normal, at its midpoint, is not the
+// gradient of any function: the same loop gives work of the order of a percent of a leg's. This
+// is the measured reason a vibrating solid gains energy under that law (README, "Contact law").
+TEST(ContactPotential, ThePapersLawDoesWorkAroundAClosedLoop) {
+  double leg = 0;
+  const double work = loop_work(ContactLaw::kPaper, &leg);
+  std::printf("[ contact ] paper law: work around the loop %.4g erg, one leg %.4g erg (ratio %.3g)\n", work, leg,
+              work / leg);
+  EXPECT_GT(std::abs(work), 1e-3 * leg);
+}
+
+// Face-to-face contact of two unit squares pressed together by d: the potential law's force is
+// Y A |P1P2| / (L_c h) = Y d / (L_c h) with A = d and |P1P2| = 1, at the centre of the shared
+// side by symmetry; the paper's is Y d / L_c. With h = kHexagonSide L_c they agree when the
+// contact line is as long as h.
+TEST(ContactPotential, FaceContactMagnitudeAndPoint) {
+  const double d = 0.01;
+  const Body a = body(rectangle(-1, -0.5, 0, 0.5));
+  const Body b = body(rectangle(-d, -0.5, 1 - d, 0.5));
+  Contact c;
+  ASSERT_TRUE(compute_contact(a.vertices.data(), 4, a.properties.centroid, 1.0, b.vertices.data(), 4,
+                              b.properties.centroid, 1.0, 1.0, kY, &c, -1, ContactLaw::kPotential));
+  EXPECT_NEAR(c.force, kY * d * 1.0 / kHexagonSide, 1e-9 * c.force);
+  expect_vec_near(c.normal, Vec2(1, 0), 1e-12, "normal");
+  EXPECT_NEAR(c.point.y(), 0.0, 1e-12);
+  // Contained: the area does not change with small motions, so the law falls back to the paper's.
+  const Body big = body(rectangle(-2, -2, 2, 2));
+  const Body small = body(rectangle(-0.5, -0.25, 0.5, 0.25));
+  ASSERT_TRUE(compute_contact(big.vertices.data(), 4, big.properties.centroid, 4.5, small.vertices.data(), 4,
+                              small.properties.centroid, 0.8, 0.5, kY, &c, -1, ContactLaw::kPotential));
+  EXPECT_EQ(c.kind, ContactKind::kContained);
+  EXPECT_NEAR(c.force, kY * 0.5 * 0.5 * (1 / 4.5 + 1 / 0.8), 1e-6 * c.force);
 }
 
 }  // namespace

@@ -99,6 +99,50 @@ TEST(World, BeamLatticeEnergyDriftShrinksWithStep) {
   EXPECT_FALSE(drift_large < 100 * drift);  // also true when it overflows to inf
 }
 
+// Contacts and beams, no breaking, random kicks of ~1 m/s for 5 ms: every pair of neighbours
+// touches, so overlaps open and close all the time. Returns the largest |K + U_beam + V - E0| / E0
+// seen, with V the energy stored in the overlaps (potential law), and sets *gain to
+// (K + U_beam - E0) / E0 at the end.
+double contact_energy_error(ContactLaw law, double dt, double* gain) {
+  PhysicsDef def;
+  def.breaking_enabled = false;
+  def.contact_law = law;
+  def.dt = dt;
+  World world(small_disc_model(16, 5), def);
+  kick_randomly(world, 11);
+  const double e0 = world.energies().total();
+  const int steps = static_cast<int>(std::lround(5e-3 / dt));
+  double worst = 0;
+  for (int s = 0; s < steps; ++s) {
+    world.step();
+    if (law == ContactLaw::kPotential && s % 100 == 99) {
+      const Energies e = world.energies();
+      worst = std::max(worst, std::abs(e.kinetic() + e.beam + world.contact_energy() - e0) / e0);
+    }
+  }
+  const Energies e = world.energies();
+  *gain = (e.kinetic() + e.beam - e0) / e0;
+  return worst;
+}
+
+// The potential contact law conserves K + U_beam + V (V computed from the state, not integrated):
+// measured 6.1e-4 over 5 ms at dt = 1e-6 s and 1.4e-5 at dt = 2.5e-7 s (the stiffness of an
+// overlap switches on and off, so the Gear step loses its 5th order here). The paper's law on
+// the same solid gains kinetic plus beam energy steadily: measured +8.6 % of the input in 5 ms
+// (README, "Contact law"); a gain above 2 % is asserted, since the law is the paper's.
+TEST(World, PotentialContactLawConservesEnergy) {
+  double gain = 0, gain_fine = 0, gain_paper = 0;
+  const double error = contact_energy_error(ContactLaw::kPotential, 1e-6, &gain);
+  const double error_fine = contact_energy_error(ContactLaw::kPotential, 2.5e-7, &gain_fine);
+  contact_energy_error(ContactLaw::kPaper, 1e-6, &gain_paper);
+  std::printf("potential law: |K + U + V - E0| / E0 <= %.2e at dt = 1e-6 s, %.2e at 2.5e-7 s; "
+              "K + U_beam change over 5 ms: %+.3e (potential, energy moves into V), %+.3e (paper law)\n",
+              error, error_fine, gain, gain_paper);
+  EXPECT_LT(error, 2e-3);
+  EXPECT_LT(error_fine, error / 8);
+  EXPECT_GT(gain_paper, 0.02);
+}
+
 // The same model and initial state give bit-identical states.
 TEST(World, Deterministic) {
   PhysicsDef def;
