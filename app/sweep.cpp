@@ -394,11 +394,11 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
   fs::create_directories(options.out_dir + "/pooled");
   std::ostringstream results;
   results << "series,name,key,value,runs,fragments,singles,beta_mle,beta_mle_err,xmin_g,tail,tail_decades,beta_slope,"
-             "beta_slope_err,llr_powerlaw_vs_exp,llr_p,llr_full_range,llr_full_range_p,p0,paper_beta\n";
+             "beta_slope_err,llr_powerlaw_vs_exp,llr_p,llr_full_range,llr_full_range_p,p0,runs_at_t_max,paper_beta\n";
   std::ostringstream table;
   table << "| series | " << "value | seeds | fragments (2+ polygons) | singles | beta_mle | x_min (g) | tail | decades | "
-           "beta_slope | LLR at x_min (p) | LLR full range (p) | p0 | paper beta |\n";
-  table << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           "beta_slope | LLR at x_min (p) | LLR full range (p) | p0 | ended at t_max | paper beta |\n";
+  table << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::ostringstream differences;
   std::ostringstream plots_md;
   double run_seconds = 0;
@@ -427,6 +427,7 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
       const Pooled p = pool(point, def.bootstrap);
       run_seconds += p.wall_s;
       const FragmentAnalysis& a = p.fragments;
+      const auto at_t_max = std::count(p.stop_reasons.begin(), p.stop_reasons.end(), std::string("t_max"));
       const double paper = v < series.paper_beta.size() ? series.paper_beta[v] : NAN;
       char base[64];
       std::snprintf(base, sizeof base, "s%zu_v%zu", s, v);
@@ -444,7 +445,7 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
               << format_exact(a.tail_decades) << ',' << format_exact(a.slope.beta) << ','
               << format_exact(a.slope.beta_err) << ',' << format_exact(a.mle.llr) << ',' << format_exact(a.mle.llr_p)
               << ',' << format_exact(a.mle.llr_full) << ',' << format_exact(a.mle.llr_full_p) << ','
-              << format_exact(p.p0) << ',' << (std::isfinite(paper) ? format_exact(paper) : "") << '\n';
+              << format_exact(p.p0) << ',' << at_t_max << ',' << (std::isfinite(paper) ? format_exact(paper) : "") << '\n';
       table << "| " << series.name << " | " << value_text(series.values[v]) << " | " << p.runs << " | "
             << a.fragments - a.singles << " | " << a.singles << " | "
             << (a.mle.valid ? fixed(a.mle.beta, 2) + " ± " + fixed(a.mle.beta_err, 2) : "-") << " | "
@@ -452,7 +453,7 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
             << " | " << (a.slope.valid ? fixed(a.slope.beta, 2) + " ± " + fixed(a.slope.beta_err, 2) : "-") << " | "
             << (a.mle.valid ? fixed(a.mle.llr, 1) + " (" + general(a.mle.llr_p) + ")" : "-") << " | "
             << (a.mle.valid ? fixed(a.mle.llr_full, 1) + " (" + general(a.mle.llr_full_p) + ")" : "-") << " | "
-            << fixed(p.p0, 3) << " | " << (std::isfinite(paper) ? fixed(paper, 2) : "") << " |\n";
+            << fixed(p.p0, 3) << " | " << at_t_max << " of " << p.runs << " | " << (std::isfinite(paper) ? fixed(paper, 2) : "") << " |\n";
       if (std::isfinite(paper) && a.mle.valid) {
         const double d = a.mle.beta - paper;
         const double sigma = a.mle.beta_err > 0 ? std::abs(d) / a.mle.beta_err : INFINITY;
@@ -496,7 +497,8 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
          << kHistogramBinsPerDecade << " log bins per decade, ± its standard error.\n";
   report << "- LLR: log-likelihood ratio of the power law against an exponential (> 0 favours the power law), with "
             "Vuong's p-value, on the tail above x_min and over the full range of fragments of 2+ polygons. p0: fraction "
-            "of beams broken.\n\n";
+            "of beams broken. Ended at t_max: runs stopped by the safety limit run.t_max rather than by the stop rule "
+            "(run.quiet_steps steps without a break).\n\n";
   report << table.str() << "\n";
   report << "## Where ours differs from the paper\n\n";
   report << (differences.str().empty() ? std::string("No point with a paper value differs by more than two standard errors.\n")
@@ -544,7 +546,7 @@ int run_reproduction(const ReproduceOptions& options) {
   prepare_output_dir(figure_dir.string());
   std::ostringstream body;
   int failed = 0;
-  for (const char* name : {"table2", "paper"}) {
+  for (const char* name : {"table2", "paper", "potential"}) {
     const SweepDef def = load_sweep(std::string(FRAGSIM_ASSETS_DIR) + "/sweeps/" + name + ".toml");
     SweepOptions o;
     o.out_dir = options.out_dir + "/" + name;
@@ -595,6 +597,10 @@ int run_reproduction(const ReproduceOptions& options) {
       << "The paper's values are in the `paper beta` column; it pooled 32 seeds per entry. Ours are "
          "measured with the model of `../shared/MODEL.md` (see README, section Model), not tuned to the paper. "
          "Differences beyond two standard errors are listed under each table.\n\n"
+         "Sweeps `table2` and `paper` use the paper's contact force law (the default, `contacts.law = \"paper\"`). "
+         "That law is not conservative: in these runs it feeds energy into the vibrating fragments, beams keep "
+         "breaking and many runs end at `run.t_max` rather than by the stop rule (README, \"Contact law\"). "
+         "Sweep `potential` repeats the experiments with the energy-conserving law `contacts.law = \"potential\"`.\n\n"
       << body.str();
   write_file_atomic(doc_dir.string(), doc.filename().string(), out.str());
   std::printf("reproduction report: %s\n", options.doc.c_str());
