@@ -1,7 +1,11 @@
 // Draws a FrameGeometry with OpenGL 3.3 core: one shader, one vertex buffer, the font atlas as
 // a texture. Needs a current context (OSMesa or a GLFW window) for its whole life; knows
-// nothing about how that context was made.
+// nothing about how that context was made. draw() does a whole frame at once (the offscreen
+// path); upload(), clear() and draw_vertices() are its steps, for a caller that spreads a frame
+// over several calls (the desktop app's ChunkedRenderer draws a slice of it per UI frame).
 #pragma once
+
+#include <cstddef>
 
 #include "render/frame_geometry.h"
 #include "render/gl.h"
@@ -23,6 +27,16 @@ class GlRenderer {
   // frame. flip_y draws it upside down, so that glReadPixels (bottom row first) returns the
   // rows top first, as PNG wants them.
   void draw(const FrameGeometry& frame, bool flip_y);
+
+  // The steps of draw():
+  // Copies the frame's vertices into the vertex buffer: the shapes, then the text.
+  void upload(const FrameGeometry& frame);
+  // Sets the viewport to the frame's (0, 0, width, height) and clears it to the background.
+  static void clear(const FrameGeometry& frame);
+  // Draws vertices [first, end) of the frame last uploaded, numbered as upload() stores them
+  // (shapes, then text), into the bound framebuffer's viewport: blending on; no depth test,
+  // culling or scissor. first and end are multiples of 3 (whole triangles).
+  void draw_vertices(const FrameGeometry& frame, size_t first, size_t end, bool flip_y);
 
  private:
   GLuint program_ = 0, vertex_array_ = 0, buffer_ = 0, atlas_ = 0;

@@ -4,9 +4,9 @@
 // that long. Here each UI frame draws at most `budget` vertices into the back target and
 // flushes; the finished picture becomes the front one, which the UI shows meanwhile.
 //
-// Why not render/'s GlRenderer: its draw() clears the target and draws a whole frame in one go.
-// This class uses the same vertex layout and the same shader logic, and draws vertex ranges.
-// UI thread only; needs the UI's GL context for its whole life.
+// The drawing is render/'s GlRenderer (the offscreen path's too), in its steps: upload() and
+// clear() in begin(), draw_vertices() of a range per advance(), never flipped (the view is GL's
+// way up). UI thread only; needs the UI's GL context for its whole life.
 #pragma once
 
 #include <cstddef>
@@ -14,14 +14,13 @@
 
 #include "app/gui/frame_builder.h"
 #include "app/gui/view_target.h"
-#include "render/gl.h"
+#include "render/gl_renderer.h"
 
 namespace fragsim {
 
 class ChunkedRenderer {
  public:
   ChunkedRenderer();  // compiles the shader; throws std::runtime_error with the GL log
-  ~ChunkedRenderer();
   ChunkedRenderer(const ChunkedRenderer&) = delete;
   ChunkedRenderer& operator=(const ChunkedRenderer&) = delete;
 
@@ -42,12 +41,7 @@ class ChunkedRenderer {
   ViewTarget& front_target() { return *front_; }
 
  private:
-  void upload_font(const FontAtlas& font);
-
-  GLuint program_ = 0, vertex_array_ = 0, buffer_ = 0, atlas_ = 0;
-  GLint viewport_location_ = -1, textured_location_ = -1, atlas_location_ = -1;
-  const FontAtlas* atlas_font_ = nullptr;
-  unsigned long atlas_generation_ = 0;
+  GlRenderer renderer_;
   std::unique_ptr<ViewTarget> front_, back_;
   std::shared_ptr<const BuiltFrame> front_frame_, drawing_;
   size_t next_ = 0;  // vertices of drawing_ done (shapes, then text)
