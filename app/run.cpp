@@ -324,6 +324,10 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
   summary["energy"] = {{"kinetic_erg", energies.kinetic()}, {"beam_erg", energies.beam},
                        {"contact_work_erg", energies.contact_work}, {"broken_erg", energies.broken},
                        {"total_erg", energies.total()}};
+  // The potential contact law has a stored energy; the exact balance is kinetic + beam +
+  // contact_energy + broken = input (contact_work_erg is the integrated work, first order in dt).
+  if (world.physics().contact_law == ContactLaw::kPotential && world.physics().contacts_enabled)
+    summary["energy"]["contact_energy_erg"] = world.contact_energy();
   summary["stability"] = {{"omega_dt_lower", stability.lower_omega_dt()},
                           {"omega_dt_upper", stability.upper_omega_dt()},
                           {"gear_limit", kGearStableOmegaDt}};
