@@ -76,7 +76,7 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
 }  // namespace
 
 bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap* out,
-                    double area_tolerance, int first_edge) {
+                    double area_tolerance, int first_edge, bool area_gradient) {
   *out = ConvexOverlap{};
   TaggedVertex v[kBufferSize];
   const int n = clip_tagged(a, na, b, nb, v, first_edge);
@@ -95,7 +95,7 @@ bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap*
   if (!(area > area_tolerance)) return false;
   out->area = area;
   out->centroid = o + moment / (3.0 * twice_area);
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; area_gradient && i < n; ++i) {
     if (v[i].tag >= 0) continue;  // on A's boundary
     const Vec2 p = v[i].p, q = v[(i + 1) % n].p;
     const Vec2 normal_ds(q.y() - p.y(), p.x() - q.x());  // outward (the overlap is CCW)

@@ -34,8 +34,9 @@ struct ConvexOverlap {
 // along a side or at a point. Overlaps with area <= area_tolerance are treated as touching.
 // first_edge: the edge of b to clip by first (the one facing a makes the rest cheaper); any
 // choice gives the same overlap up to round-off.
+// area_gradient: also fill b_normal_sum and b_moment (the potential contact law needs them).
 bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap* out,
-                    double area_tolerance = 0, int first_edge = 0);
+                    double area_tolerance = 0, int first_edge = 0, bool area_gradient = true);
 
 // Area of the intersection only (same algorithm), for tests and tools.
 double convex_overlap_area(const Vec2* a, int na, const Vec2* b, int nb);

@@ -46,7 +46,9 @@ bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec
     if (outside_edge(a, na, facing(a, na, cb - ca), b, nb, depth)) return false;
   }
   ConvexOverlap overlap;
-  if (!convex_overlap(a, na, b, nb, &overlap, kTouchingAreaFraction * min_area, first_edge)) return false;
+  if (!convex_overlap(a, na, b, nb, &overlap, kTouchingAreaFraction * min_area, first_edge,
+                      law == ContactLaw::kPotential))
+    return false;
   const double inverse_length = 0.5 * (1.0 / ra + 1.0 / rb);  // 1/L_c
   const Vec2 centre_line = cb - ca;
   const double gradient_length = overlap.b_normal_sum.norm();  // |d A / d x_b|: the contact line's length
