@@ -1,5 +1,6 @@
 #include "sim/contact.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace fragsim {
@@ -32,7 +33,7 @@ bool outside_edge(const Vec2* edges, int ne, int k, const Vec2* points, int np, 
 
 bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec2* b, int nb,
                      const Vec2& cb, double rb, double min_area, double Y, Contact* out, int facing_edge,
-                     ContactLaw law) {
+                     ContactLaw law, double shared_side) {
   *out = Contact{};
   int first_edge = facing_edge;
   if (first_edge < 0) {
@@ -53,11 +54,12 @@ bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec
   const Vec2 centre_line = cb - ca;
   const double gradient_length = overlap.b_normal_sum.norm();  // |d A / d x_b|: the contact line's length
   if (law == ContactLaw::kPotential && overlap.crossing_count >= 2 && gradient_length > 1e-12 * (ra + rb)) {
-    // V = k A^2 / 2 with k = Y / (L_c h): the force on b is -k A dA/dx_b, the torque on b
+    // V = k A^2 / 2 with k = Y / (L_c h), h fixed for the pair: the force on b is -k A dA/dx_b, the torque on b
     // -k A dA/dphi_b. The pair of forces is equal and opposite with a common line of action
     // (V is invariant under rigid motions of the pair); `point` is the point of that line
     // nearest the overlap centroid, so torques follow from it as for the paper's law.
-    const double k = Y * inverse_length * inverse_length / kHexagonSide;
+    const double h = std::max(shared_side, kHexagonSide / inverse_length);
+    const double k = Y * inverse_length / h;
     const Vec2 normal = -overlap.b_normal_sum / gradient_length;  // from a towards b
     const Vec2 tangent(normal.y(), -normal.x());                   // cross(tangent, normal) = 1
     // cross(point - centroid, normal) * |F| = torque on b about the centroid = -k A b_moment.

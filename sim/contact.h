@@ -14,11 +14,13 @@ enum class ContactKind { kNone, kTwoCrossings, kManyCrossings, kContained };
 // kPaper: the paper's force law above (MODEL.md section 3). It is not the gradient of any
 // potential: its magnitude follows A but the area's gradient follows the contact line's length,
 // so a vibrating solid gains energy from its contacts (README, "Contact law").
-// kPotential: the exact negative gradient of V = Y A^2 / (2 L_c h), h = kHexagonSide * L_c,
-// with respect to both polygons' positions and angles. Its magnitude Y A |P1P2| / (L_c h)
-// equals the paper's Y A / L_c when the contact line is as long as h, the side of the regular
-// hexagon of equal-area diameter L_c (a typical shared side). Energy is conserved. Containment
-// (no crossing: the area does not change with small motions) keeps the paper's force.
+// kPotential: the exact negative gradient of V = Y A^2 / (2 L_c h) with respect to both
+// polygons' positions and angles, h a length fixed for the pair: the length S of their shared
+// Voronoi side when they are neighbours, but at least kHexagonSide * L_c, the side of the
+// regular hexagon of equal-area diameter L_c (and that when they are not neighbours). Its
+// magnitude is Y A |P1P2| / (L_c h): for neighbours pressed face to face (|P1P2| = S >= the
+// hexagon side) exactly the paper's Y A / L_c. Energy is conserved. Containment (no crossing:
+// the area does not change with small motions) keeps the paper's force.
 enum class ContactLaw { kPaper, kPotential };
 
 // Side of the regular hexagon of equal-area diameter 1: sqrt(pi / (6 sqrt 3)).
@@ -46,8 +48,10 @@ inline constexpr double kTouchingDepthFraction = 1e-12;
 // min_area: the smaller polygon's area (cm^2); Y: dyn/cm^2.
 // facing_edge: b's edge facing a, if known (bonded neighbours: their common side); then the
 // separation early-out is skipped (the caller has tested it) and clipping starts at that edge.
+// shared_side: the length of their shared Voronoi side (cm; 0 when they are not neighbours),
+// which sets h of the potential law.
 bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec2* b, int nb,
                      const Vec2& cb, double rb, double min_area, double Y, Contact* out, int facing_edge = -1,
-                     ContactLaw law = ContactLaw::kPaper);
+                     ContactLaw law = ContactLaw::kPaper, double shared_side = 0);
 
 }  // namespace fragsim

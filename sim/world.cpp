@@ -393,7 +393,8 @@ void World::accumulate_contacts() {
       Contact contact;
       if (!compute_contact(&vertices_[vi], ni, ci, model_.equal_area_diameter[i], &vertices_[vj], nj, cj,
                            model_.equal_area_diameter[j], min_area, model_.Y, &contact,
-                           hint ? model_.beam_edge_j[beam] : -1, def_.contact_law))
+                           hint ? model_.beam_edge_j[beam] : -1, def_.contact_law,
+                           beam >= 0 ? model_.beam_section[beam] : 0.0))
         continue;
       ++active;
       const Vec2 arm_i = contact.point - ci, arm_j = contact.point - cj;
@@ -557,14 +558,15 @@ double World::contact_energy() const {
   if (!def_.contacts_enabled) return 0;
   double energy = 0;
   Vec2 a[kMaxPolygonVertices], b[kMaxPolygonVertices];
-  for (const auto& pair : pairs_) {  // the Verlet list holds every pair within its margin
-    const int i = pair.i, j = pair.j;
+  for (size_t p = 0; p < pairs_.size(); ++p) {  // the Verlet list holds every pair within its margin
+    const int i = pairs_[p].i, j = pairs_[p].j, beam = pair_beam_[p];
     world_vertices(i, a);
     world_vertices(j, b);
     Contact contact;
     if (compute_contact(a, model_.vertex_count(i), position(i), model_.equal_area_diameter[i], b,
                         model_.vertex_count(j), position(j), model_.equal_area_diameter[j],
-                        std::min(model_.area[i], model_.area[j]), model_.Y, &contact, -1, def_.contact_law))
+                        std::min(model_.area[i], model_.area[j]), model_.Y, &contact, -1, def_.contact_law,
+                        beam >= 0 ? model_.beam_section[beam] : 0.0))
       energy += contact.energy;
   }
   return energy;
@@ -597,7 +599,7 @@ Stability World::stability() const {
     }
     if (def_.contacts_enabled) {
       // Compressing the touching side: stiffness Y S / L_c (paper law) or Y S^2 / (L_c h)
-      // (potential law, h = kHexagonSide L_c) along the side normal, at its midpoint.
+      // (potential law, h = max(S, kHexagonSide L_c)) along the side normal, at its midpoint.
       const Vec2 nrm = model_.beam_side_normal[b];
       const Vec2 arm_i = model_.beam_side_midpoint[b] - model_.initial_position[i];
       const Vec2 arm_j = model_.beam_side_midpoint[b] - model_.initial_position[j];
@@ -605,9 +607,9 @@ Stability World::stability() const {
       g << -nrm.x(), -nrm.y(), -cross(arm_i, nrm), nrm.x(), nrm.y(), cross(arm_j, nrm);
       const double inverse_length = 0.5 * (1 / model_.equal_area_diameter[i] + 1 / model_.equal_area_diameter[j]);
       const double side = model_.beam_section[b];
-      const double stiffness = def_.contact_law == ContactLaw::kPotential
-                                   ? model_.Y * side * side * inverse_length * inverse_length / kHexagonSide
-                                   : model_.Y * side * inverse_length;
+      const double h = std::max(side, kHexagonSide / inverse_length);  // potential law, sim/contact.h
+      const double stiffness = def_.contact_law == ContactLaw::kPotential ? model_.Y * side * side * inverse_length / h
+                                                                           : model_.Y * side * inverse_length;
       H += stiffness * g * g.transpose();
     }
     for (int r = 0; r < 6; ++r)

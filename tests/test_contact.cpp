@@ -221,7 +221,7 @@ Polygon random_convex(std::mt19937_64& rng, const Vec2& centre, double radius) {
 }
 
 // The potential law is the exact negative gradient of V = Y A^2 / (2 L_c h), h = kHexagonSide
-// L_c: central differences of V (A from the clipper) against the returned forces and torques,
+// L_c for polygons that are not neighbours (shared_side = 0): central differences of V (A from the clipper) against the returned forces and torques,
 // on 200 random overlapping pairs. Tolerance 1e-5 of the largest component: the truncation error
 // of the differences at step 1e-6 cm on centimetre polygons is ~1e-8 relative, but a vertex
 // crossing an edge inside the stencil makes A only piecewise smooth.
@@ -315,18 +315,27 @@ TEST(ContactPotential, ThePapersLawDoesWorkAroundAClosedLoop) {
 
 // Face-to-face contact of two unit squares pressed together by d: the potential law's force is
 // Y A |P1P2| / (L_c h) = Y d / (L_c h) with A = d and |P1P2| = 1, at the centre of the shared
-// side by symmetry; the paper's is Y d / L_c. With h = kHexagonSide L_c they agree when the
-// contact line is as long as h.
+// side by symmetry; the paper's is Y d / L_c. As neighbours (shared side 1 = h) the two agree
+// exactly; as strangers h = kHexagonSide L_c. A shared side shorter than that does not lower h.
 TEST(ContactPotential, FaceContactMagnitudeAndPoint) {
   const double d = 0.01;
   const Body a = body(rectangle(-1, -0.5, 0, 0.5));
   const Body b = body(rectangle(-d, -0.5, 1 - d, 0.5));
-  Contact c;
+  Contact c, paper;
   ASSERT_TRUE(compute_contact(a.vertices.data(), 4, a.properties.centroid, 1.0, b.vertices.data(), 4,
-                              b.properties.centroid, 1.0, 1.0, kY, &c, -1, ContactLaw::kPotential));
-  EXPECT_NEAR(c.force, kY * d * 1.0 / kHexagonSide, 1e-9 * c.force);
+                              b.properties.centroid, 1.0, 1.0, kY, &paper));
+  ASSERT_TRUE(compute_contact(a.vertices.data(), 4, a.properties.centroid, 1.0, b.vertices.data(), 4,
+                              b.properties.centroid, 1.0, 1.0, kY, &c, -1, ContactLaw::kPotential, 1.0));
+  EXPECT_NEAR(c.force, paper.force, 1e-9 * paper.force);
+  EXPECT_NEAR(c.force, kY * d, 1e-9 * c.force);
   expect_vec_near(c.normal, Vec2(1, 0), 1e-12, "normal");
   EXPECT_NEAR(c.point.y(), 0.0, 1e-12);
+  ASSERT_TRUE(compute_contact(a.vertices.data(), 4, a.properties.centroid, 1.0, b.vertices.data(), 4,
+                              b.properties.centroid, 1.0, 1.0, kY, &c, -1, ContactLaw::kPotential, 0.0));
+  EXPECT_NEAR(c.force, kY * d / kHexagonSide, 1e-9 * c.force);
+  ASSERT_TRUE(compute_contact(a.vertices.data(), 4, a.properties.centroid, 1.0, b.vertices.data(), 4,
+                              b.properties.centroid, 1.0, 1.0, kY, &c, -1, ContactLaw::kPotential, 0.1));
+  EXPECT_NEAR(c.force, kY * d / kHexagonSide, 1e-9 * c.force);
   // Contained: the area does not change with small motions, so the law falls back to the paper's.
   const Body big = body(rectangle(-2, -2, 2, 2));
   const Body small = body(rectangle(-0.5, -0.25, 0.5, 0.25));
