@@ -593,7 +593,8 @@ int run_reproduction(const ReproduceOptions& options) {
       << (options.seeds > 0 ? " --seeds " + std::to_string(options.seeds) : std::string()) << "` (fragsim "
       << FRAGSIM_VERSION << "), in " << fixed(wall, 0) << " s on " << std::thread::hardware_concurrency()
       << " cores of " << cpu << ". Do not edit by hand: rerun the command; finished runs in `" << options.out_dir
-      << "` are reused.\n\n"
+      << "` are reused, so this time covers only the runs made by this invocation and the pooling; each sweep's "
+         "\"Run time\" gives the sum of its runs' own wall times.\n\n"
       << "The paper's values are in the `paper beta` column; it pooled 32 seeds per entry. Ours are "
          "measured with the model of `../shared/MODEL.md` (see README, section Model), not tuned to the paper. "
          "Differences beyond two standard errors are listed under each table.\n\n"
