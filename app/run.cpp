@@ -393,7 +393,9 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
       }
     }
     summary["impact"] = {{"block_centre_of_mass_vy_cm_per_s", block_momentum / block_mass},
-                         {"far_face_layer_vy_cm_per_s", layer_mass > 0 ? layer_momentum / layer_mass : 0.0},
+                         // null: no fragment starts near the far face (no layer came off)
+                         {"far_face_layer_vy_cm_per_s",
+                          layer_mass > 0 ? nlohmann::json(layer_momentum / layer_mass) : nlohmann::json(nullptr)},
                          {"far_face_layer_mass_g", layer_mass}};
   }
 
