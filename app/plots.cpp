@@ -42,15 +42,16 @@ bool plot_mass_histograms(const std::vector<PlotCurve>& curves, const std::strin
     if (std::isfinite(c.beta) && c.xmin > 0) {
       // The fitted density of the tail: tail_fraction (beta-1)/xmin (m/xmin)^-beta for m >= xmin.
       char f[256];
-      std::snprintf(f, sizeof f, "(x >= %.9g ? %.9g * (x / %.9g)**(-%.9g) : 1/0)", c.xmin,
+      const double xmax = std::isfinite(c.xmax) && c.xmax > c.xmin ? c.xmax : 1e300;  // over the fitted range only
+      std::snprintf(f, sizeof f, "(x >= %.9g && x <= %.9g ? %.9g * (x / %.9g)**(-%.9g) : 1/0)", c.xmin, xmax,
                     c.tail_fraction * (c.beta - 1) / c.xmin, c.xmin, c.beta);
       char t[64];
       std::snprintf(t, sizeof t, "beta = %.2f", c.beta);
       plot << ", \\\n  " << f << " with lines lc " << k + 1 << " dt 2 lw 1.5 title " << quoted(t);
       if (c.exp_lambda > 0) {
         // The exponential fit of the same tail: tail_fraction lambda exp(-lambda (m - xmin)).
-        std::snprintf(f, sizeof f, "(x >= %.9g ? %.9g * exp(-%.9g * (x - %.9g)) : 1/0)", c.xmin,
-                      c.tail_fraction * c.exp_lambda, c.exp_lambda, c.xmin);
+        std::snprintf(f, sizeof f, "(x >= %.9g && x <= %.9g ? %.9g * exp(-%.9g * (x - %.9g)) : 1/0)", c.xmin,
+                      xmax, c.tail_fraction * c.exp_lambda, c.exp_lambda, c.xmin);
         plot << ", \\\n  " << f << " with lines lc " << k + 1 << " dt 3 lw 1.5 title 'exponential fit'";
       }
     }

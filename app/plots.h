@@ -2,6 +2,7 @@
 // Every function returns false, and draws nothing, when gnuplot is not on the PATH or fails.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@ struct PlotCurve {
   double xmin = 0;     // g, where the fit starts
   double tail_fraction = 1;  // fraction of the fitted fragments at or above x_min
   double exp_lambda = 0;     // 1/g, > 0: also draw the exponential fit of the tail
+  double xmax = INFINITY;    // g, where the fit lines end (the largest fragment)
 };
 
 bool gnuplot_available();

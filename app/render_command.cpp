@@ -375,6 +375,7 @@ void plot_fragment_statistics(const std::string& dir, const std::string& title, 
   curve.xmin = f["xmin"].is_null() ? 0 : f["xmin"].get<double>();
   const int multi = f["multi"];
   curve.tail_fraction = multi > 0 ? f["tail"].get<int>() / static_cast<double>(multi) : 1.0;
+  if (f.contains("largest_mass_g") && f["largest_mass_g"].is_number()) curve.xmax = f["largest_mass_g"];
   if (scene.physics.break_mode == BreakMode::kAll && !f["exp_lambda_per_g"].is_null())
     curve.exp_lambda = f["exp_lambda_per_g"];
   if (plot_mass_histograms({curve}, dir + "/mass_histogram.png", title + ": F(m)"))

@@ -324,8 +324,9 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
   summary["energy"] = {{"kinetic_erg", energies.kinetic()}, {"beam_erg", energies.beam},
                        {"contact_work_erg", energies.contact_work}, {"broken_erg", energies.broken},
                        {"total_erg", energies.total()}};
-  // The potential contact law has a stored energy; the exact balance is kinetic + beam +
-  // contact_energy + broken = input (contact_work_erg is the integrated work, first order in dt).
+  // The potential contact law has a stored energy: kinetic + beam + contact_energy + broken =
+  // input up to the integration error, without damping (contact_work_erg is the integrated
+  // work, first order in dt, and includes the damping work).
   if (world.physics().contact_law == ContactLaw::kPotential && world.physics().contacts_enabled)
     summary["energy"]["contact_energy_erg"] = world.contact_energy();
   summary["stability"] = {{"omega_dt_lower", stability.lower_omega_dt()},

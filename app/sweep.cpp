@@ -437,7 +437,8 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
                         broken_fraction_csv(p.broken));
       const int multi = a.fragments - a.singles;
       curves.push_back({options.out_dir + "/pooled/" + base + "_histogram.csv", label, a.mle.valid ? a.mle.beta : NAN,
-                        a.mle.valid ? a.mle.xmin : NAN, multi > 0 ? a.mle.tail / static_cast<double>(multi) : 1.0});
+                        a.mle.valid ? a.mle.xmin : NAN, multi > 0 ? a.mle.tail / static_cast<double>(multi) : 1.0,
+                        0.0, a.largest_mass});
       fraction_curves.push_back({options.out_dir + "/pooled/" + base + "_broken_fraction.csv", label, NAN, NAN, 1.0});
       results << s << ",\"" << series.name << "\"," << series.vary << ',' << value_text(series.values[v]) << ','
               << p.runs << ',' << a.fragments << ',' << a.singles << ',' << format_exact(a.mle.beta) << ','

@@ -36,7 +36,7 @@ struct ConvexOverlap {
 // choice gives the same overlap up to round-off.
 // area_gradient: also fill b_normal_sum and b_moment (the potential contact law needs them).
 bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap* out,
-                    double area_tolerance = 0, int first_edge = 0, bool area_gradient = true);
+                    double area_tolerance = 0, int first_edge = 0, bool area_gradient = false);
 
 // Area of the intersection only (same algorithm), for tests and tools.
 double convex_overlap_area(const Vec2* a, int na, const Vec2* b, int nb);

@@ -18,13 +18,15 @@ enum class ContactKind { kNone, kTwoCrossings, kManyCrossings, kContained };
 // polygons' positions and angles, h a length fixed for the pair: the length S of their shared
 // Voronoi side when they are neighbours, but at least kHexagonSide * L_c, the side of the
 // regular hexagon of equal-area diameter L_c (and that when they are not neighbours). Its
-// magnitude is Y A |P1P2| / (L_c h): for neighbours pressed face to face (|P1P2| = S >= the
-// hexagon side) exactly the paper's Y A / L_c. Energy is conserved. Containment (no crossing:
-// the area does not change with small motions) keeps the paper's force.
+// magnitude is Y A |P1P2| / (L_c h): for neighbours pressed face to face (|P1P2| = S, to first
+// order in the depth) with S >= the hexagon side exactly the paper's Y A / L_c; S/h of it for
+// shorter sides; |P1P2|/h of it for a contact line longer than h. Energy is conserved.
+// Containment (no crossing: the area does not change with small motions) keeps the paper's
+// force, so the force jumps there from ~0 to Y A / L_c and no energy is counted for it.
 enum class ContactLaw { kPaper, kPotential };
 
 // Side of the regular hexagon of equal-area diameter 1: sqrt(pi / (6 sqrt 3)).
-inline constexpr double kHexagonSide = 0.54989;
+inline constexpr double kHexagonSide = 0.5498180553956339;
 
 struct Contact {
   ContactKind kind = ContactKind::kNone;

@@ -154,7 +154,8 @@ class World {
   Energies energies() const;
   // Elastic energy stored in the overlaps at the current state, sum of Y A^2 / (2 L_c h) (the
   // potential contact law; NaN under the paper's law, which has no potential). Under the
-  // potential law it equals Energies::contact_work up to the integration error.
+  // potential law and without damping it equals Energies::contact_work up to the integration
+  // error (contained pairs keep the paper's force and count no energy).
   double contact_energy() const;
   Stability stability() const;
   const StepProfile& profile() const { return profile_; }

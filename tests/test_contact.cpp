@@ -221,25 +221,20 @@ Polygon random_convex(std::mt19937_64& rng, const Vec2& centre, double radius) {
 }
 
 // The potential law is the exact negative gradient of V = Y A^2 / (2 L_c h), h = kHexagonSide
-// L_c for polygons that are not neighbours (shared_side = 0): central differences of V (A from the clipper) against the returned forces and torques,
-// on 200 random overlapping pairs. Tolerance 1e-5 of the largest component: the truncation error
-// of the differences at step 1e-6 cm on centimetre polygons is ~1e-8 relative, but a vertex
-// crossing an edge inside the stencil makes A only piecewise smooth.
+// L_c for polygons that are not neighbours (shared_side = 0): central differences of V (A from
+// the clipper) against the returned forces and torques, on 200 random overlapping pairs (two
+// crossings) and 40 pairs of squares turned ~45 degrees against each other (eight crossings).
+// Measured worst 7e-9 of the largest component; tolerance 1e-7: central differences at step
+// 1e-6 cm on centimetre polygons are accurate to ~1e-10, and a vertex crossing an edge inside
+// the stencil makes A only piecewise smooth.
 TEST(ContactPotential, ForcesAreTheExactGradientOfTheEnergy) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
   const double r = 1.0;  // equal-area diameter of both (sets L_c = 1)
-  const double k = kY / (r * r * kHexagonSide);
-  int tested = 0, worst_case = -1;
-  double worst = 0;
-  for (int trial = 0; tested < 200 && trial < 2000; ++trial) {
-    const Polygon a = random_convex(rng, Vec2(0, 0), 0.5);
-    const Polygon b = random_convex(rng, Vec2(0.8 + 0.1 * u(rng), 0.3 * u(rng)), 0.5);
+  const double k = kY / (r * kHexagonSide * r);
+  // Largest relative error over the six components; NaN if any is not finite.
+  auto gradient_error = [&](const Polygon& a, const Polygon& b) {
     const Vec2 ca = polygon_properties(a, 1, 1).centroid, cb = polygon_properties(b, 1, 1).centroid;
-    ConvexOverlap overlap;
-    if (!convex_overlap(a.data(), static_cast<int>(a.size()), b.data(), static_cast<int>(b.size()), &overlap) ||
-        overlap.crossing_count < 2 || overlap.area < 1e-4)
-      continue;
     const auto force = generalised_force(a, ca, b, cb, r, ContactLaw::kPotential);
     const double h = 1e-6;
     std::array<double, 6> numeric{};
@@ -258,13 +253,40 @@ TEST(ContactPotential, ForcesAreTheExactGradientOfTheEnergy) {
     }
     double scale = 0, error = 0;
     for (int q = 0; q < 6; ++q) scale = std::max(scale, std::abs(numeric[q]));
-    for (int q = 0; q < 6; ++q) error = std::max(error, std::abs(force[q] - numeric[q]) / scale);
-    if (error > worst) worst = error, worst_case = trial;
+    for (int q = 0; q < 6; ++q) {
+      const double e = std::abs(force[q] - numeric[q]) / scale;
+      if (!(e <= error)) error = e;  // keeps a NaN
+    }
+    return scale > 0 ? error : NAN;
+  };
+  int tested = 0, many = 0;
+  double worst = 0;
+  for (int trial = 0; tested < 200 && trial < 2000; ++trial) {
+    const Polygon a = random_convex(rng, Vec2(0, 0), 0.5);
+    const Polygon b = random_convex(rng, Vec2(0.8 + 0.1 * u(rng), 0.3 * u(rng)), 0.5);
+    ConvexOverlap overlap;
+    if (!convex_overlap(a.data(), static_cast<int>(a.size()), b.data(), static_cast<int>(b.size()), &overlap) ||
+        overlap.crossing_count < 2 || overlap.area < 1e-4)
+      continue;
+    const double e = gradient_error(a, b);
+    if (!(e <= worst)) worst = e;
     ++tested;
   }
-  std::printf("[ contact ] potential law vs central differences of V, 200 pairs: worst %.2g\n", worst);
+  const Polygon square = rectangle(-0.5, -0.5, 0.5, 0.5);
+  for (int trial = 0; trial < 40; ++trial) {
+    const Polygon a = moved(square, Vec2(0, 0), 0, 0, 0.2 * u(rng));
+    const Polygon b = moved(square, Vec2(0, 0), 0.05 * u(rng), 0.05 * u(rng), M_PI / 4 + 0.05 * u(rng));
+    ConvexOverlap overlap;
+    ASSERT_TRUE(convex_overlap(a.data(), 4, b.data(), 4, &overlap));
+    many += overlap.crossing_count > 2;
+    const double e = gradient_error(a, b);
+    if (!(e <= worst)) worst = e;
+  }
+  std::printf("[ contact ] potential law vs central differences of V, %d + 40 pairs (%d with > 2 crossings): worst %.2g\n",
+              tested, many, worst);
   EXPECT_EQ(tested, 200);
-  EXPECT_LT(worst, 1e-5) << "worst trial " << worst_case;
+  EXPECT_GE(many, 30);
+  EXPECT_LT(worst, 1e-7);  // also fails on NaN
 }
 
 // Work done by the contact on b while b goes once around a closed loop in (x, phi) against a

@@ -102,8 +102,8 @@ TEST(World, BeamLatticeEnergyDriftShrinksWithStep) {
 // Contacts and beams, no breaking, random kicks of ~1 m/s for 5 ms: every pair of neighbours
 // touches, so overlaps open and close all the time. Returns the largest |K + U_beam + V - E0| / E0
 // seen, with V the energy stored in the overlaps (potential law), and sets *gain to
-// (K + U_beam - E0) / E0 at the end.
-double contact_energy_error(ContactLaw law, double dt, double* gain) {
+// (K + U_beam - E0) / E0 at the end and *stored to the largest V / E0 seen.
+double contact_energy_error(ContactLaw law, double dt, double* gain, double* stored) {
   PhysicsDef def;
   def.breaking_enabled = false;
   def.contact_law = law;
@@ -113,11 +113,16 @@ double contact_energy_error(ContactLaw law, double dt, double* gain) {
   const double e0 = world.energies().total();
   const int steps = static_cast<int>(std::lround(5e-3 / dt));
   double worst = 0;
+  *stored = 0;
   for (int s = 0; s < steps; ++s) {
     world.step();
-    if (law == ContactLaw::kPotential && s % 100 == 99) {
+    if (s % 100 == 99) {
       const Energies e = world.energies();
-      worst = std::max(worst, std::abs(e.kinetic() + e.beam + world.contact_energy() - e0) / e0);
+      const double v = law == ContactLaw::kPotential ? world.contact_energy() : 0.0;
+      const double error = std::abs(e.kinetic() + e.beam + v - e0) / e0;
+      if (law == ContactLaw::kPotential && !(error <= worst)) worst = error;  // keeps a NaN
+      if (!std::isfinite(e.kinetic())) return INFINITY;
+      *stored = std::max(*stored, v / e0);
     }
   }
   const Energies e = world.energies();
@@ -126,20 +131,21 @@ double contact_energy_error(ContactLaw law, double dt, double* gain) {
 }
 
 // The potential contact law conserves K + U_beam + V (V computed from the state, not integrated):
-// measured 1.8e-4 over 5 ms at dt = 1e-6 s and 9.2e-6 at dt = 2.5e-7 s (the stiffness of an
+// measured 1.7e-4 over 5 ms at dt = 1e-6 s and 8.8e-6 at dt = 2.5e-7 s (the stiffness of an
 // overlap switches on and off, so the Gear step loses its 5th order here). The paper's law on
 // the same solid gains kinetic plus beam energy steadily: measured +8.6 % of the input in 5 ms
 // (README, "Contact law"); a gain above 2 % is asserted, since the law is the paper's.
 TEST(World, PotentialContactLawConservesEnergy) {
-  double gain = 0, gain_fine = 0, gain_paper = 0;
-  const double error = contact_energy_error(ContactLaw::kPotential, 1e-6, &gain);
-  const double error_fine = contact_energy_error(ContactLaw::kPotential, 2.5e-7, &gain_fine);
-  contact_energy_error(ContactLaw::kPaper, 1e-6, &gain_paper);
-  std::printf("potential law: |K + U + V - E0| / E0 <= %.2e at dt = 1e-6 s, %.2e at 2.5e-7 s; "
+  double gain = 0, gain_fine = 0, gain_paper = 0, stored = 0, unused = 0;
+  const double error = contact_energy_error(ContactLaw::kPotential, 1e-6, &gain, &stored);
+  const double error_fine = contact_energy_error(ContactLaw::kPotential, 2.5e-7, &gain_fine, &unused);
+  contact_energy_error(ContactLaw::kPaper, 1e-6, &gain_paper, &unused);
+  std::printf("potential law: |K + U + V - E0| / E0 <= %.2e at dt = 1e-6 s, %.2e at 2.5e-7 s; largest V / E0 %.3f; "
               "K + U_beam change over 5 ms: %+.3e (potential, energy moves into V), %+.3e (paper law)\n",
-              error, error_fine, gain, gain_paper);
-  EXPECT_LT(error, 2e-3);
+              error, error_fine, stored, gain, gain_paper);
+  EXPECT_LT(error, 2e-3);  // also fails on NaN
   EXPECT_LT(error_fine, error / 8);
+  EXPECT_GT(stored, 1e-2);  // the overlaps do engage (largest stored V printed above)
   EXPECT_GT(gain_paper, 0.02);
 }
 
@@ -287,23 +293,27 @@ TEST(World, BitIdenticalAcrossThreadCounts) {
   LatticeDef lattice;
   lattice.diameter = 24;
   const Model model = build_model(build_lattice(lattice), 5.0, 5e9, 1e10, lattice.cell);
-  std::vector<uint64_t> hashes;
-  for (int threads : {1, 2, 3}) {
-    World world(model, PhysicsDef{}, threads);
-    world.set_parallel_grain(8);
-    ASSERT_EQ(world.thread_count(), threads);
-    // A violent kick so that beams break and polygons collide within the test.
-    Random rng(5);
-    for (int k = 0; k < model.polygon_count; ++k)
-      world.set_velocity(k, Vec2(4e3 * (rng.uniform() - 0.5), 4e3 * (rng.uniform() - 0.5)), 0);
-    world.initialize();
-    for (int s = 0; s < 400; ++s) world.step();
-    EXPECT_LT(world.intact_beam_count(), model.beam_count);  // something broke
-    EXPECT_GT(world.contact_count(), 0);
-    hashes.push_back(state_hash(world.state()));
+  for (ContactLaw law : {ContactLaw::kPaper, ContactLaw::kPotential}) {
+    std::vector<uint64_t> hashes;
+    for (int threads : {1, 2, 3}) {
+      PhysicsDef def;
+      def.contact_law = law;
+      World world(model, def, threads);
+      world.set_parallel_grain(8);
+      ASSERT_EQ(world.thread_count(), threads);
+      // A violent kick so that beams break and polygons collide within the test.
+      Random rng(5);
+      for (int k = 0; k < model.polygon_count; ++k)
+        world.set_velocity(k, Vec2(4e3 * (rng.uniform() - 0.5), 4e3 * (rng.uniform() - 0.5)), 0);
+      world.initialize();
+      for (int s = 0; s < 400; ++s) world.step();
+      EXPECT_LT(world.intact_beam_count(), model.beam_count);  // something broke
+      EXPECT_GT(world.contact_count(), 0);
+      hashes.push_back(state_hash(world.state()));
+    }
+    EXPECT_EQ(hashes[0], hashes[1]);
+    EXPECT_EQ(hashes[0], hashes[2]);
   }
-  EXPECT_EQ(hashes[0], hashes[1]);
-  EXPECT_EQ(hashes[0], hashes[2]);
 }
 
 }  // namespace
