@@ -52,25 +52,28 @@ bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec
     return false;
   const double inverse_length = 0.5 * (1.0 / ra + 1.0 / rb);  // 1/L_c
   const Vec2 centre_line = cb - ca;
-  const double gradient_length = overlap.b_normal_sum.norm();  // |d A / d x_b|: the contact line's length
-  if (law == ContactLaw::kPotential && overlap.crossing_count >= 2 && gradient_length > 1e-12 * (ra + rb)) {
-    // V = k A^2 / 2 with k = Y / (L_c h), h fixed for the pair: the force on b is -k A dA/dx_b, the torque on b
-    // -k A dA/dphi_b. The pair of forces is equal and opposite with a common line of action
-    // (V is invariant under rigid motions of the pair); `point` is the point of that line
-    // nearest the overlap centroid, so torques follow from it as for the paper's law.
-    const double h = std::max(shared_side, kHexagonSide / inverse_length);
-    const double k = Y * inverse_length / h;
-    const Vec2 normal = -overlap.b_normal_sum / gradient_length;  // from a towards b
-    const Vec2 tangent(normal.y(), -normal.x());                   // cross(tangent, normal) = 1
-    // cross(point - centroid, normal) * |F| = torque on b about the centroid = -k A b_moment.
-    out->kind = overlap.crossing_count == 2 ? ContactKind::kTwoCrossings : ContactKind::kManyCrossings;
-    out->area = overlap.area;
-    out->normal = normal;
-    out->point = overlap.centroid - (overlap.b_moment / gradient_length) * tangent;
-    out->force = k * overlap.area * gradient_length;
-    out->energy = 0.5 * k * overlap.area * overlap.area;
-    out->stiffness = k * gradient_length * gradient_length;
-    return true;
+  if (law == ContactLaw::kPotential && overlap.crossing_count >= 2) {
+    const double gradient_length = overlap.b_normal_sum.norm();  // |d A / d x_b|: the contact line's length
+    if (gradient_length > 1e-12 * (ra + rb)) {
+      // V = k A^2 / 2 with k = Y / (L_c h), h fixed for the pair: the force on b is
+      // -k A dA/dx_b, the torque on b -k A dA/dphi_b. The pair of forces is equal and opposite
+      // with a common line of action (V is invariant under rigid motions of the pair); `point`
+      // is the point of that line nearest the overlap centroid, so torques follow from it as
+      // for the paper's law.
+      const double h = std::max(shared_side, kHexagonSide / inverse_length);
+      const double k = Y * inverse_length / h;
+      const Vec2 normal = -overlap.b_normal_sum / gradient_length;  // from a towards b
+      const Vec2 tangent(normal.y(), -normal.x());                   // cross(tangent, normal) = 1
+      // cross(point - centroid, normal) * |F| = torque on b about the centroid = -k A b_moment.
+      out->kind = overlap.crossing_count == 2 ? ContactKind::kTwoCrossings : ContactKind::kManyCrossings;
+      out->area = overlap.area;
+      out->normal = normal;
+      out->point = overlap.centroid - (overlap.b_moment / gradient_length) * tangent;
+      out->force = k * overlap.area * gradient_length;
+      out->energy = 0.5 * k * overlap.area * overlap.area;
+      out->stiffness = k * gradient_length * gradient_length;
+      return true;
+    }
   }
   Vec2 normal;
   Vec2 point;
