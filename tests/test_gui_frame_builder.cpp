@@ -9,19 +9,10 @@
 #include <thread>
 
 #include "test_render_fixtures.h"
+#include "test_wait.h"
 
 namespace fragsim {
 namespace {
-
-template <typename Done>
-bool wait_for(Done done, double seconds = 30) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < end) {
-    if (done()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  return done();
-}
 
 ViewRequest request_for(std::shared_ptr<const Snapshot> s, int width) {
   ViewRequest r;

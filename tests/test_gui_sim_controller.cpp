@@ -11,6 +11,7 @@
 
 #include "app/config.h"
 #include "app/gui/scene_params.h"
+#include "test_wait.h"
 
 namespace fragsim {
 namespace {
@@ -20,17 +21,6 @@ SceneDef small_scene() {
   SceneDef d;
   d.lattice.diameter = 10;
   return d;
-}
-
-// Polls `done` every millisecond for up to `seconds`.
-template <typename Done>
-bool wait_for(Done done, double seconds = 30) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < end) {
-    if (done()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  return done();
 }
 
 SimController::Options unpaced() {
