@@ -9,7 +9,9 @@
 #include <iomanip>
 #include <optional>
 #include <sstream>
+#include <utility>
 #include <variant>
+#include <vector>
 
 #include <toml++/toml.h>
 
@@ -90,6 +92,32 @@ Key bool_key(const char* name, const char* description, Field field) {
           [field](const SceneDef& d) { return Value(field(const_cast<SceneDef&>(d))); }};
 }
 
+// A string key naming one of a fixed set of values: choices are (name, value) pairs, in the order
+// the error message lists them.
+template <typename Field, typename E>
+Key enum_key(const char* name, const char* description, Field field,
+             std::vector<std::pair<const char*, E>> choices) {
+  return {name, Type::kString, "", description,
+          [field, choices](SceneDef& d, const Value& v) {
+            const auto& s = std::get<std::string>(v);
+            for (const auto& [text, value] : choices)
+              if (s == text) {
+                field(d) = value;
+                return std::string();
+              }
+            std::string message = "must be ";
+            for (size_t k = 0; k < choices.size(); ++k)
+              message += std::string(k == 0 ? "" : k + 1 == choices.size() ? " or " : ", ") + "\"" + choices[k].first + "\"";
+            return message;
+          },
+          [field, choices](const SceneDef& d) {
+            const E current = field(const_cast<SceneDef&>(d));
+            for (const auto& [text, value] : choices)
+              if (value == current) return Value(std::string(text));
+            return Value(std::string(choices.front().first));
+          }};
+}
+
 template <typename Field>
 Key int_key(const char* name, const char* unit, const char* description, Field field, int64_t minimum) {
   return {name, Type::kInt, unit, description,
@@ -104,29 +132,13 @@ Key int_key(const char* name, const char* unit, const char* description, Field f
 
 const std::vector<Key>& keys() {
   static const std::vector<Key> table = {
-      {"scene.kind", Type::kString, "", "initial condition: \"explosion\" (disc blown from inside), \"impact\" (block hit from below) or \"uniaxial\" (block pulled or pushed, elastic moduli)",
-       [](SceneDef& d, const Value& v) {
-         const auto& s = std::get<std::string>(v);
-         if (s == "explosion") d.kind = SceneKind::kExplosion;
-         else if (s == "impact") d.kind = SceneKind::kImpact;
-         else if (s == "uniaxial") d.kind = SceneKind::kUniaxial;
-         else return std::string("must be \"explosion\", \"impact\" or \"uniaxial\"");
-         return std::string();
-       },
-       [](const SceneDef& d) {
-         return Value(std::string(d.kind == SceneKind::kExplosion ? "explosion"
-                                  : d.kind == SceneKind::kImpact  ? "impact"
-                                                                  : "uniaxial"));
-       }},
-      {"solid.shape", Type::kString, "", "\"disc\" (default for explosion) or \"block\" (default for impact and uniaxial)",
-       [](SceneDef& d, const Value& v) {
-         const auto& s = std::get<std::string>(v);
-         if (s == "disc") d.lattice.shape = SolidShape::kDisc;
-         else if (s == "block") d.lattice.shape = SolidShape::kBlock;
-         else return std::string("must be \"disc\" or \"block\"");
-         return std::string();
-       },
-       [](const SceneDef& d) { return Value(std::string(d.lattice.shape == SolidShape::kDisc ? "disc" : "block")); }},
+      enum_key("scene.kind", "initial condition: \"explosion\" (disc blown from inside), \"impact\" (block hit from below) or \"uniaxial\" (block pulled or pushed, elastic moduli)",
+               [](SceneDef& d) -> SceneKind& { return d.kind; },
+               std::vector<std::pair<const char*, SceneKind>>{
+                   {"explosion", SceneKind::kExplosion}, {"impact", SceneKind::kImpact}, {"uniaxial", SceneKind::kUniaxial}}),
+      enum_key("solid.shape", "\"disc\" (default for explosion) or \"block\" (default for impact and uniaxial)",
+               [](SceneDef& d) -> SolidShape& { return d.lattice.shape; },
+               std::vector<std::pair<const char*, SolidShape>>{{"disc", SolidShape::kDisc}, {"block", SolidShape::kBlock}}),
       int_key("solid.seed", "", "random seed of the Voronoi lattice", [](SceneDef& d) -> uint64_t& { return d.lattice.seed; }, 0),
       number_key("solid.cell", "cm", "side of the lattice grid cell (one polygon per cell)", [](SceneDef& d) -> double& { return d.lattice.cell; }),
       number_key("solid.disorder", "", "seed disorder a in (0, 1]: seeds uniform in a centred square of side a*cell",
@@ -140,28 +152,15 @@ const std::vector<Key>& keys() {
       number_key("material.Y", "dyn/cm^2", "grain bulk Young modulus Y of the overlap repulsion", [](SceneDef& d) -> double& { return d.material.Y; }),
       bool_key("beams.enabled", "elastic beams between neighbouring polygons", [](SceneDef& d) -> bool& { return d.physics.beams_enabled; }),
       bool_key("contacts.enabled", "overlap repulsion between polygons", [](SceneDef& d) -> bool& { return d.physics.contacts_enabled; }),
-      {"contacts.law", Type::kString, "",
-       "\"paper\" (F = Y A / L_c, not conservative) or \"potential\" (gradient of Y A^2 / (2 L_c h), conserves energy)",
-       [](SceneDef& d, const Value& v) {
-         const auto& s = std::get<std::string>(v);
-         if (s == "paper") d.physics.contact_law = ContactLaw::kPaper;
-         else if (s == "potential") d.physics.contact_law = ContactLaw::kPotential;
-         else return std::string("must be \"paper\" or \"potential\"");
-         return std::string();
-       },
-       [](const SceneDef& d) {
-         return Value(std::string(d.physics.contact_law == ContactLaw::kPaper ? "paper" : "potential"));
-       }},
+      enum_key("contacts.law",
+               "\"paper\" (F = Y A / L_c, not conservative) or \"potential\" (gradient of Y A^2 / (2 L_c h), conserves energy)",
+               [](SceneDef& d) -> ContactLaw& { return d.physics.contact_law; },
+               std::vector<std::pair<const char*, ContactLaw>>{{"paper", ContactLaw::kPaper},
+                                                               {"potential", ContactLaw::kPotential}}),
       bool_key("breaking.enabled", "beams break by the von Mises-like rule", [](SceneDef& d) -> bool& { return d.physics.breaking_enabled; }),
-      {"breaking.mode", Type::kString, "", "\"stretch\" (only beams with eps > 0 break) or \"all\"",
-       [](SceneDef& d, const Value& v) {
-         const auto& s = std::get<std::string>(v);
-         if (s == "stretch") d.physics.break_mode = BreakMode::kStretch;
-         else if (s == "all") d.physics.break_mode = BreakMode::kAll;
-         else return std::string("must be \"stretch\" or \"all\"");
-         return std::string();
-       },
-       [](const SceneDef& d) { return Value(std::string(d.physics.break_mode == BreakMode::kStretch ? "stretch" : "all")); }},
+      enum_key("breaking.mode", "\"stretch\" (only beams with eps > 0 break) or \"all\"",
+               [](SceneDef& d) -> BreakMode& { return d.physics.break_mode; },
+               std::vector<std::pair<const char*, BreakMode>>{{"stretch", BreakMode::kStretch}, {"all", BreakMode::kAll}}),
       number_key("breaking.t_eps", "", "stretching threshold t_eps (fraction: 0.03 is 3 %)", [](SceneDef& d) -> double& { return d.physics.t_eps; }),
       {"breaking.t_theta_deg", Type::kNumber, "deg", "bending threshold t_theta",
        [](SceneDef& d, const Value& v) {
@@ -176,15 +175,9 @@ const std::vector<Key>& keys() {
       number_key("damping.beam_ratio", "", "beam stretch damping as a fraction of critical", [](SceneDef& d) -> double& { return d.physics.beam_damping_ratio; }, non_negative),
       number_key("explosion.energy", "erg", "explosion energy E0 given to the explosive's neighbours", [](SceneDef& d) -> double& { return d.explosion_energy; }),
       number_key("impact.speed", "cm/s", "speed of the projectile polygon (4e4 cm/s = 400 m/s)", [](SceneDef& d) -> double& { return d.impact_speed; }),
-      {"uniaxial.mode", Type::kString, "", "\"elongation\" (layers pulled apart) or \"compression\" (pushed together)",
-       [](SceneDef& d, const Value& v) {
-         const auto& s = std::get<std::string>(v);
-         if (s == "elongation") d.uniaxial_compression = false;
-         else if (s == "compression") d.uniaxial_compression = true;
-         else return std::string("must be \"elongation\" or \"compression\"");
-         return std::string();
-       },
-       [](const SceneDef& d) { return Value(std::string(d.uniaxial_compression ? "compression" : "elongation")); }},
+      enum_key("uniaxial.mode", "\"elongation\" (layers pulled apart) or \"compression\" (pushed together)",
+               [](SceneDef& d) -> bool& { return d.uniaxial_compression; },
+               std::vector<std::pair<const char*, bool>>{{"elongation", false}, {"compression", true}}),
       number_key("uniaxial.speed", "cm/s", "final speed of each driven boundary layer", [](SceneDef& d) -> double& { return d.uniaxial_speed; }),
       number_key("uniaxial.ramp_time", "s", "time over which the layers accelerate from rest", [](SceneDef& d) -> double& { return d.uniaxial_ramp_time; }, non_negative),
       number_key("uniaxial.layer", "cm", "thickness of each driven boundary layer (top and bottom)", [](SceneDef& d) -> double& { return d.uniaxial_layer; }),
