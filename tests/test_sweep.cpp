@@ -3,9 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "app/config.h"
 
@@ -46,6 +49,36 @@ TEST(Sweep, RunsResumesAndIsThreadCountIndependent) {
   const std::string report = read(one.out_dir + "/report.md");
   EXPECT_NE(report.find("| t_eps | 0.02 | 2 |"), std::string::npos) << report;
   EXPECT_NE(report.find("| t_eps | 0.04 | 2 |"), std::string::npos) << report;
+  // runs_at_t_max counts the point's runs whose summary.json says they ended at run.t_max.
+  {
+    std::istringstream rows(results);
+    std::string header, row;
+    std::getline(rows, header);
+    const auto columns = [](const std::string& line) {
+      std::vector<std::string> out;
+      std::string cell;
+      bool quoted = false;
+      for (char c : line) {
+        if (c == '"') quoted = !quoted;
+        else if (c == ',' && !quoted) out.push_back(cell), cell.clear();
+        else cell += c;
+      }
+      out.push_back(cell);
+      return out;
+    };
+    const auto names = columns(header);
+    const size_t at = std::find(names.begin(), names.end(), "runs_at_t_max") - names.begin();
+    ASSERT_LT(at, names.size());
+    for (int v = 0; v < 2 && std::getline(rows, row); ++v) {
+      int expected = 0;
+      for (int seed = 1; seed <= 2; ++seed) {
+        std::ifstream in(one.out_dir + "/runs/s0_v" + std::to_string(v) + "_seed" + std::to_string(seed) +
+                         "/summary.json");
+        expected += nlohmann::json::parse(in).value("stop_reason", std::string()) == "t_max";
+      }
+      EXPECT_EQ(columns(row)[at], std::to_string(expected)) << row;
+    }
+  }
 
   // Two threads: the same numbers.
   SweepOptions two = one;
