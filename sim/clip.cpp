@@ -17,6 +17,17 @@ struct TaggedVertex {
 
 // Clips A by every edge line of B (inside = left of the directed edge, points on the line count
 // as inside). Returns the vertex count of the tagged overlap polygon (0 if empty), deduplicated.
+//
+// Thin overlaps (the touching case: neighbours pressed together across a side): once A is clipped
+// by B's first edge k, let delta be the deepest that any of A's vertices reaches past that edge's
+// line into B. Within the band of depth <= delta, B's edges k-1 and k+1 bound the quadrilateral
+// b[k], b[k+1] and the two points at depth delta on those edges; when delta is at most the depth
+// of b[k-1] and of b[k+2], those points lie on B's boundary, so the quadrilateral (convex, its
+// corners in B) lies inside B and no other edge can cut anything. Those edges are then skipped
+// (with a factor 2 of margin). The overlap is the same; its vertices may differ by round-off from
+// clipping by every edge in turn, because an edge skipped here could have cut a part of A that
+// edge k-1 (clipped last) removes anyway. Tests: test_clip_cgal.cpp (pressed neighbours) and
+// test_clip.cpp (a press into a thin rectangle, deeper than the skip allows).
 int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* result, int first_edge = 0) {
   if (na < 3 || nb < 3 || na > kMaxPolygonVertices || nb > kMaxPolygonVertices) return 0;
   TaggedVertex buffer[2][kBufferSize];
@@ -31,17 +42,22 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
   }
   const double duplicate_tolerance_sq = (1e-13 * scale) * (1e-13 * scale);
 
+  auto successor = [nb](int k) { return (k + 1) & -static_cast<int>(k + 1 < nb); };  // (k + 1) mod nb, branch-free
   double side[kBufferSize];
-  int k = first_edge;
-  for (int step = 0; step < nb && n >= 3; ++step, k = k + 1 == nb ? 0 : k + 1) {
+  // Clips the current polygon by edge k's line; returns the largest side value before clipping
+  // (cross(edge, p - start): |edge| times the depth past the line into B).
+  auto clip_by_edge = [&](int k) {
     const Vec2 e0 = b[k];
-    const Vec2 d = b[k + 1 == nb ? 0 : k + 1] - e0;
-    double min_side = INFINITY;
+    const Vec2 d = b[successor(k)] - e0;
+    double min_side = INFINITY, max_side = -INFINITY;
     for (int i = 0; i < n; ++i) {
       side[i] = cross(d, current[i].p - e0);
       min_side = std::min(min_side, side[i]);
+      max_side = std::max(max_side, side[i]);
     }
-    if (min_side >= 0) continue;  // this edge cuts nothing off
+    if (min_side >= 0) return max_side;  // this edge cuts nothing off
+    // Branch-free: each candidate is written and kept by advancing m (whether an edge is crossed
+    // is data-dependent and mispredicts often; a rejected candidate is overwritten).
     int m = 0;
     int previous = n - 1;
     for (int i = 0; i < n; previous = i++) {
@@ -49,16 +65,33 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
       const TaggedVertex& w = current[i];
       const double s_v = side[previous], s_w = side[i];
       const bool v_in = s_v >= 0, w_in = s_w >= 0;
-      if (v_in != w_in) {
-        const double t = s_v / (s_v - s_w);
-        const Vec2 crossing = v.p + t * (w.p - v.p);
-        // Leaving B's half-plane: the boundary continues along B's edge k.
-        next[m++] = {crossing, v_in ? ~k : v.tag};
-      }
-      if (w_in) next[m++] = w;
+      const double denominator = s_v - s_w;
+      const double t = s_v / (denominator != 0 ? denominator : 1.0);
+      // Leaving B's half-plane: the boundary continues along B's edge k.
+      const int keep_mask = -static_cast<int>(v_in);  // all ones when v is inside: the tag becomes ~k
+      next[m] = {v.p + t * (w.p - v.p), v.tag ^ ((v.tag ^ ~k) & keep_mask)};
+      m += v_in != w_in;
+      next[m] = w;
+      m += w_in;
     }
     std::swap(current, next);
     n = m;
+    return max_side;
+  };
+
+  const int k0 = first_edge, k1 = successor(k0), k_last = k0 == 0 ? nb - 1 : k0 - 1;
+  const double deepest = clip_by_edge(k0);
+  bool thin = false;
+  if (nb > 3 && n >= 3) {
+    const Vec2 d = b[k1] - b[k0];
+    const double reach = std::min(cross(d, b[k_last] - b[k0]), cross(d, b[successor(k1)] - b[k0]));
+    thin = 2 * deepest <= reach;
+  }
+  if (thin) {
+    if (n >= 3) clip_by_edge(k1);
+    if (n >= 3) clip_by_edge(k_last);
+  } else {
+    for (int step = 1, k = k1; step < nb && n >= 3; ++step, k = successor(k)) clip_by_edge(k);
   }
   if (n < 3) return 0;
 
@@ -67,8 +100,8 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
   for (int i = 0; i < n; ++i) {
     const TaggedVertex& v = current[i];
     const TaggedVertex& w = current[i + 1 == n ? 0 : i + 1];
-    if ((w.p - v.p).squaredNorm() <= duplicate_tolerance_sq) continue;
-    result[m++] = v;
+    result[m] = v;
+    m += (w.p - v.p).squaredNorm() > duplicate_tolerance_sq;
   }
   return m >= 3 ? m : 0;
 }
@@ -86,7 +119,7 @@ bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap*
   double twice_area = 0;
   Vec2 moment = Vec2::Zero();
   for (int i = 0; i < n; ++i) {
-    const Vec2 p = v[i].p - o, q = v[(i + 1) % n].p - o;
+    const Vec2 p = v[i].p - o, q = v[i + 1 == n ? 0 : i + 1].p - o;
     const double w = cross(p, q);
     twice_area += w;
     moment += w * (p + q);
@@ -97,38 +130,38 @@ bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap*
   out->centroid = o + moment / (3.0 * twice_area);
   for (int i = 0; area_gradient && i < n; ++i) {
     if (v[i].tag >= 0) continue;  // on A's boundary
-    const Vec2 p = v[i].p, q = v[(i + 1) % n].p;
+    const Vec2 p = v[i].p, q = v[i + 1 == n ? 0 : i + 1].p;
     const Vec2 normal_ds(q.y() - p.y(), p.x() - q.x());  // outward (the overlap is CCW)
     out->b_normal_sum += normal_ds;
     out->b_moment += cross(0.5 * (p + q) - out->centroid, normal_ds);
   }
 
-  // Crossings: where the boundary switches between A and B.
-  int start_of_first_portion = -1;
+  // Crossings: where the boundary switches between A and B. Vertex i starts an A-portion when
+  // its outgoing segment is on A and the one before it on B; it ends one in the opposite case.
+  // The chords sum to (sum of ends) - (sum of starts). P1 is the first start in vertex order,
+  // P2 the first end after it (cyclically).
+  int first_start = -1, first_end = -1, end_after_start = -1;
+  Vec2 chord_sum = Vec2::Zero();
+  bool previous_on_a = v[n - 1].tag >= 0;
   for (int i = 0; i < n; ++i) {
-    const bool previous_on_a = v[(i + n - 1) % n].tag >= 0;
     const bool on_a = v[i].tag >= 0;
-    if (previous_on_a == on_a) continue;
-    ++out->crossing_count;
-    if (on_a && start_of_first_portion < 0) start_of_first_portion = i;
+    if (on_a != previous_on_a) {
+      ++out->crossing_count;
+      if (on_a) {
+        chord_sum -= v[i].p - o;  // relative to o: the chords are short, the positions not
+        if (first_start < 0) first_start = i;
+      } else {
+        chord_sum += v[i].p - o;
+        if (first_end < 0) first_end = i;
+        if (first_start >= 0 && end_after_start < 0) end_after_start = i;
+      }
+    }
+    previous_on_a = on_a;
   }
   if (out->crossing_count == 0) return true;
-
-  // Walk each A-portion from its start crossing to its end crossing, summing the chords.
-  bool first_portion = true;
-  for (int step = 0; step < n; ++step) {
-    const int i = (start_of_first_portion + step) % n;
-    const bool starts_a = v[i].tag >= 0 && v[(i + n - 1) % n].tag < 0;
-    if (!starts_a) continue;
-    int j = i;
-    while (v[j].tag >= 0) j = (j + 1) % n;  // first vertex whose outgoing segment is on B
-    out->chord_sum += v[j].p - v[i].p;
-    if (first_portion) {
-      out->first_crossing = v[i].p;
-      out->second_crossing = v[j].p;
-      first_portion = false;
-    }
-  }
+  out->chord_sum = chord_sum;
+  out->first_crossing = v[first_start].p;
+  out->second_crossing = v[end_after_start >= 0 ? end_after_start : first_end].p;
   return true;
 }
 

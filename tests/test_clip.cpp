@@ -208,6 +208,23 @@ TEST(Clip, TouchingAtAVertex) {
   expect_touching(rectangle(0, 0, 1, 1), diamond);
 }
 
+// A wide square pressed by depth d into the long side of a thin rectangle B (height h = 0.1),
+// clipped from that side first, as the simulator clips neighbours: the overlap is the strip
+// 2 x min(d, h). Thin overlaps (d <= h/2) skip B's far edge; deeper ones must still be cut by it.
+TEST(Clip, PressIntoAThinRectangleIsCutByItsFarSideWhenDeep) {
+  const Polygon b = rectangle(0, 0, 2, 0.1);  // edge 0: y = 0, from (0,0) to (2,0)
+  for (double d : {1e-9, 1e-3, 0.04, 0.05, 0.06, 0.099, 0.1, 0.2, 0.5}) {
+    const Polygon a = rectangle(-1, -3, 3, -3 + 3 + d);  // top side at y = d
+    ConvexOverlap o;
+    ASSERT_TRUE(convex_overlap(a.data(), 4, b.data(), 4, &o, 0, 0)) << d;
+    EXPECT_NEAR(o.area, 2 * std::min(d, 0.1), 1e-15) << d;
+    expect_vec_near(o.centroid, Vec2(1, 0.5 * std::min(d, 0.1)), 1e-14, "centroid");
+    // Clipping the thin rectangle by the square, from the square's top side (its edge 2).
+    ASSERT_TRUE(convex_overlap(b.data(), 4, a.data(), 4, &o, 0, 2)) << d;
+    EXPECT_NEAR(o.area, 2 * std::min(d, 0.1), 1e-15) << d;
+  }
+}
+
 TEST(Clip, Disjoint) {
   expect_touching(rectangle(0, 0, 1, 1), rectangle(2, 0, 3, 1));
   // Bounding boxes overlap but a diagonal separates them: the triangle lies below x + y = 1,

@@ -295,6 +295,56 @@ TEST(ClipCgal, AreaMatchesExactIntersection) {
   EXPECT_LT(stats[kGeneric].overlapping, stats[kGeneric].pairs * 9 / 10);
 }
 
+// Neighbours pressed into each other, clipped as the simulator clips them: starting from the
+// edge on their common side (first_edge), where the clipper skips the edges of B that a thin
+// overlap cannot reach (sim/clip.cpp). B is A mirrored across a side, turned about the side's
+// midpoint by up to 0.05 rad and pushed into A by 1e-9 .. 0.5 of A's size (log-uniform): from
+// slivers, where the skip applies, to overlaps that reach B's far edges, where it must not.
+TEST(ClipCgal, PressedNeighboursFromTheCommonSideMatchExactIntersection) {
+  TestRandom rng(20261213);
+  double worst = 0;
+  int overlapping = 0, deep = 0;
+  const int kPairs = 3000;
+  for (int trial = 0; trial < kPairs; ++trial) {
+    const Polygon a = random_convex(rng, Vec2(rng.uniform(-5, 5), rng.uniform(-5, 5)), 1.0, false);
+    const int n = static_cast<int>(a.size());
+    const int edge = rng.integer(0, n - 1);
+    const Vec2 p = a[edge], q = a[(edge + 1) % n];
+    const Vec2 mid = 0.5 * (p + q), inward = perp((q - p).normalized());  // into A
+    const double angle = rng.uniform(-0.05, 0.05), depth = std::pow(10.0, rng.uniform(-9, std::log10(0.5)));
+    const Polygon image = mirrored(a, edge);
+    Polygon b;
+    for (const Vec2& v : image) {
+      const Vec2 r = v - mid;
+      b.push_back(mid + Vec2(std::cos(angle) * r.x() - std::sin(angle) * r.y(),
+                             std::sin(angle) * r.x() + std::cos(angle) * r.y()) + depth * inward);
+    }
+    ASSERT_TRUE(strictly_convex_ccw(b)) << trial;
+    // The common side is B's edge from (the image of) q to p, and A's edge `edge`.
+    int b_edge = -1;
+    for (int k = 0; k < n; ++k)
+      if (image[k] == q && image[(k + 1) % n] == p) b_edge = k;
+    ASSERT_GE(b_edge, 0) << trial;
+    const double smaller = std::min(polygon_properties(a, 1, 1).area, polygon_properties(b, 1, 1).area);
+    const double exact = exact_intersection_area(a, b);
+    ConvexOverlap ab, ba;
+    convex_overlap(a.data(), n, b.data(), n, &ab, 0, b_edge);
+    convex_overlap(b.data(), n, a.data(), n, &ba, 0, edge);
+    const double error = std::max(std::abs(ab.area - exact), std::abs(ba.area - exact)) / smaller;
+    worst = std::max(worst, error);
+    overlapping += exact > 0;
+    deep += exact > 0.1 * smaller;
+    EXPECT_LE(error, kTolerance) << "#" << trial << ": depth " << depth << ", angle " << angle << ", exact " << exact
+                                 << ", clip(A,B) " << ab.area << ", clip(B,A) " << ba.area;
+  }
+  std::printf("[ clip/cgal ] pressed neighbours: %d pairs, %d overlapping, %d by more than 0.1 of the smaller area, "
+              "worst relative error %.3g\n",
+              kPairs, overlapping, deep, worst);
+  // The sample covers both regimes: every pair overlaps, and ~7 % by more than a tenth.
+  EXPECT_GT(overlapping, kPairs / 2);
+  EXPECT_GT(deep, kPairs / 20);
+}
+
 TEST(ClipCgal, LatticeNeighboursHaveZeroExactOverlap) {
   // Bonded pairs of a real lattice touch along their common side: compare the clipper with
   // the exact area of the cells as built (CGAL's circumcentres are rounded, so it need not be 0).
