@@ -32,15 +32,31 @@ struct BeamEvaluation {
   double torque_j = 0;   // dyn cm
 };
 
-// d = x_j - x_i (cm), phi_i, phi_j (rad), initial direction psi0 as its unit vector u0.
+// atan2(y, x): for the small angles of a bending beam (|y| <= x / 8) an odd Taylor series to
+// t^17, t = y / x (the first term left out, t^19 / 19, is below 1e-17 t: under half an ulp),
+// about a third of the cost of the library's atan2; std::atan2 otherwise.
+inline double small_angle_atan2(double y, double x) {
+  if (!(x > 0 && std::abs(y) <= 0.125 * x)) return std::atan2(y, x);
+  // atan t = t (1 - z/3 + z^2/5 - ... + z^8/17), z = t^2, in Estrin's scheme (short dependency chains).
+  const double t = y / x, z = t * t, z2 = z * z, z4 = z2 * z2;
+  const double q0 = (1.0 - z * (1.0 / 3)) + z2 * (1.0 / 5 - z * (1.0 / 7));
+  const double q1 = (1.0 / 9 - z * (1.0 / 11)) + z2 * (1.0 / 13 - z * (1.0 / 15));
+  return t * (q0 + z4 * (q1 + z4 * (1.0 / 17)));
+}
+
+// d = x_j - x_i (cm), phi_i, phi_j (rad), initial direction psi0 as its unit vector u0;
+// (cos_i, sin_i) = (cos phi_i, sin phi_i).
+// theta_i = wrap(phi_i - (psi - psi0)) is minus the angle from u0 turned by phi_i to the current
+// direction: computed so, it is a small angle (accurate, and cheap by small_angle_atan2) however
+// far the polygons have turned; theta_j = wrap(phi_j - phi_i + theta_i).
 inline BeamEvaluation evaluate_beam(const BeamConstants& k, double l0, const Vec2& u0, const Vec2& d,
-                                    double phi_i, double phi_j) {
+                                    double phi_i, double phi_j, double cos_i, double sin_i) {
   BeamEvaluation b;
   const double l = d.norm();
   const Vec2 e = d / l;
-  const double turn = std::atan2(cross(u0, e), u0.dot(e));  // psi - psi0 in (-pi, pi]
-  b.theta_i = wrap_angle(phi_i - turn);
-  b.theta_j = wrap_angle(phi_j - turn);
+  const Vec2 u_i = rotate(u0, cos_i, sin_i);
+  b.theta_i = -small_angle_atan2(cross(u_i, e), u_i.dot(e));
+  b.theta_j = wrap_angle(phi_j - phi_i + b.theta_i);
   b.strain = (l - l0) / l0;
   const double sum = b.theta_i + b.theta_j, diff = b.theta_j - b.theta_i;
   const double shear = k.beta * 0.25 * l0 * l0;  // beta (l0/2)^2, dyn cm
@@ -51,6 +67,12 @@ inline BeamEvaluation evaluate_beam(const BeamConstants& k, double l0, const Vec
   b.torque_i = -shear * sum + flex * diff;
   b.torque_j = -shear * sum - flex * diff;
   return b;
+}
+
+// The same, computing cos and sin of phi_i (diagnostics and tests; the step keeps them per polygon).
+inline BeamEvaluation evaluate_beam(const BeamConstants& k, double l0, const Vec2& u0, const Vec2& d,
+                                    double phi_i, double phi_j) {
+  return evaluate_beam(k, l0, u0, d, phi_i, phi_j, std::cos(phi_i), std::sin(phi_i));
 }
 
 // Left-hand side of the paper's von Mises-like rule: (eps/t_eps)^2 + max(|theta_i|,|theta_j|)/t_theta.

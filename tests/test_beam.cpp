@@ -7,6 +7,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <utility>
 
 #include "sim/random.h"
 
@@ -137,6 +139,44 @@ TEST(Beam, AnglesAreWrapped) {
   const BeamEvaluation e = evaluate_beam(k, kL0, Vec2(1, 0), Vec2(kL0, 0), 2 * M_PI + 0.01, -4 * M_PI);
   EXPECT_NEAR(e.theta_i, 0.01, 1e-12);
   EXPECT_NEAR(e.theta_j, 0.0, 1e-12);
+}
+
+// The beam angle's series (small_angle_atan2): within 2 ulp of the library's atan2 for the
+// small angles it serves (|y| <= x/8, 10^6 log-uniform angles down to 1e-8 rad and vector lengths
+// 0.5..1.5), and exactly std::atan2 outside them. Measured worst: 2.0 ulp.
+TEST(Beam, SmallAngleAtan2MatchesTheLibrary) {
+  Random rng(11);
+  double worst_ulp = 0;
+  for (int trial = 0; trial < 1000000; ++trial) {
+    const double angle = (rng.uniform() < 0.5 ? -1 : 1) * std::atan(0.125) * std::pow(10.0, -8 * rng.uniform());
+    const double length = 0.5 + rng.uniform();
+    const double y = length * std::sin(angle), x = length * std::cos(angle);
+    const double reference = std::atan2(y, x);
+    const double ulp = std::nextafter(std::abs(reference), INFINITY) - std::abs(reference);
+    worst_ulp = std::max(worst_ulp, std::abs(small_angle_atan2(y, x) - reference) / ulp);
+  }
+  std::printf("[ beam ] small_angle_atan2: worst %.2f ulp from std::atan2\n", worst_ulp);
+  EXPECT_LE(worst_ulp, 2.0);
+  for (const auto& [y, x] : {std::pair{0.2, 1.0}, std::pair{-0.2, 1.0}, std::pair{1.0, 0.0}, std::pair{0.01, -1.0},
+                             std::pair{0.0, -1.0}, std::pair{-3.0, -4.0}})
+    EXPECT_EQ(small_angle_atan2(y, x), std::atan2(y, x)) << y << ", " << x;
+}
+
+// theta_i comes from the direction turned by phi_i (a small angle however far the pair has
+// turned): a bent beam of a fragment that has spun through 10 turns has the same angles as the
+// unturned one, to round-off of the turn.
+TEST(Beam, AnglesOfASpunFragmentAreThoseOfTheUnturnedOne) {
+  const BeamConstants k = beam_constants(kE, kL0, kS);
+  const double th_i = 0.03, th_j = -0.02, spin = 20 * M_PI + 0.7;
+  const Vec2 u0(std::cos(0.3), std::sin(0.3));
+  const BeamEvaluation rest = evaluate_beam(k, kL0, u0, kL0 * u0, th_i, th_j);
+  const Vec2 turned(std::cos(0.3 + spin), std::sin(0.3 + spin));
+  const BeamEvaluation spun = evaluate_beam(k, kL0, u0, kL0 * turned, th_i + spin, th_j + spin);
+  EXPECT_NEAR(rest.theta_i, th_i, 1e-15);
+  EXPECT_NEAR(rest.theta_j, th_j, 1e-15);
+  EXPECT_NEAR(spun.theta_i, th_i, 1e-13);  // spin ~ 63.5 rad: its ulp is 7e-15
+  EXPECT_NEAR(spun.theta_j, th_j, 1e-13);
+  EXPECT_NEAR(spun.energy, rest.energy, 1e-10 * rest.energy);
 }
 
 }  // namespace
