@@ -16,14 +16,16 @@ inline constexpr double kGearCorrector[6] = {3.0 / 20.0, 251.0 / 360.0, 1.0, 11.
 inline constexpr double kGearCorrectorVelocityDependent0 = 3.0 / 16.0;
 
 // Predictor: the Pascal triangle (Taylor expansion of the scaled derivatives).
+// The six arrays never overlap: __restrict lets the compiler vectorise the loops (each element's
+// arithmetic is unchanged, so are the results).
 inline void gear_predict(GearArrays& r, size_t begin, size_t end) {
   const size_t n = end;
-  double* r0 = r[0].data();
-  double* r1 = r[1].data();
-  double* r2 = r[2].data();
-  double* r3 = r[3].data();
-  double* r4 = r[4].data();
-  const double* r5 = r[5].data();
+  double* __restrict r0 = r[0].data();
+  double* __restrict r1 = r[1].data();
+  double* __restrict r2 = r[2].data();
+  double* __restrict r3 = r[3].data();
+  double* __restrict r4 = r[4].data();
+  const double* __restrict r5 = r[5].data();
   for (size_t k = begin; k < n; ++k) {
     r0[k] += r1[k] + r2[k] + r3[k] + r4[k] + r5[k];
     r1[k] += 2 * r2[k] + 3 * r3[k] + 4 * r4[k] + 5 * r5[k];
@@ -34,16 +36,22 @@ inline void gear_predict(GearArrays& r, size_t begin, size_t end) {
 }
 
 // Corrector: Delta = dt^2/2 * force/mass - r2 (predicted); r_k += c_k Delta.
-inline void gear_correct(GearArrays& r, const double* force, const double* mass, double half_dt2, double c0,
-                         size_t begin, size_t end) {
+inline void gear_correct(GearArrays& r, const double* __restrict force, const double* __restrict mass,
+                         double half_dt2, double c0, size_t begin, size_t end) {
+  double* __restrict r0 = r[0].data();
+  double* __restrict r1 = r[1].data();
+  double* __restrict r2 = r[2].data();
+  double* __restrict r3 = r[3].data();
+  double* __restrict r4 = r[4].data();
+  double* __restrict r5 = r[5].data();
   for (size_t k = begin; k < end; ++k) {
-    const double delta = half_dt2 * force[k] / mass[k] - r[2][k];
-    r[0][k] += c0 * delta;
-    r[1][k] += kGearCorrector[1] * delta;
-    r[2][k] += delta;
-    r[3][k] += kGearCorrector[3] * delta;
-    r[4][k] += kGearCorrector[4] * delta;
-    r[5][k] += kGearCorrector[5] * delta;
+    const double delta = half_dt2 * force[k] / mass[k] - r2[k];
+    r0[k] += c0 * delta;
+    r1[k] += kGearCorrector[1] * delta;
+    r2[k] += delta;
+    r3[k] += kGearCorrector[3] * delta;
+    r4[k] += kGearCorrector[4] * delta;
+    r5[k] += kGearCorrector[5] * delta;
   }
 }
 

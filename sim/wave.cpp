@@ -12,12 +12,14 @@ WaveMonitor::WaveMonitor(const Model& model, const Vec2& source, double ring_wid
   // Rings counted inwards from the outermost polygon, so the last ring is the free boundary.
   const int rings = std::max(1, static_cast<int>((outer - inner_radius) / ring_width));
   ring_members_.assign(rings, {});
+  ring_directions_.assign(rings, {});
   ring_radius_.assign(rings, 0);
   for (int k = 0; k < model.polygon_count; ++k) {
     const double r = (model.initial_position[k] - source).norm();
     const int ring = rings - 1 - static_cast<int>((outer - r) / ring_width);
     if (ring < 0 || r < inner_radius) continue;
     ring_members_[ring].push_back(k);
+    ring_directions_[ring].push_back(r > 0 ? Vec2((model.initial_position[k] - source) / r) : Vec2::Zero());
     ring_radius_[ring] += r;
   }
   for (int q = 0; q < rings; ++q)
@@ -31,10 +33,7 @@ void WaveMonitor::record(const World& world) {
     const auto& members = ring_members_[q];
     if (members.empty()) continue;
     double sum = 0;
-    for (int k : members) {
-      const Vec2 r = world.model().initial_position[k] - source_;
-      sum += world.velocity(k).dot(r) / r.norm();
-    }
+    for (size_t m = 0; m < members.size(); ++m) sum += world.velocity(members[m]).dot(ring_directions_[q][m]);
     v[q] = sum / static_cast<double>(members.size());
   }
   radial_velocity_.push_back(std::move(v));

@@ -40,6 +40,7 @@ class WaveMonitor {
  private:
   Vec2 source_;
   std::vector<std::vector<int>> ring_members_;
+  std::vector<std::vector<Vec2>> ring_directions_;  // unit vector from the source to each member
   std::vector<double> ring_radius_;
   std::vector<double> time_;
   std::vector<std::vector<double>> radial_velocity_;  // [sample][ring], cm/s

@@ -31,6 +31,18 @@ World::World(Model model, const PhysicsDef& def, int threads)
   const int n = model_.polygon_count, m = model_.beam_count;
   vertices_.resize(model_.local_vertices.size());
   for (auto* box : {&box_min_x_, &box_min_y_, &box_max_x_, &box_max_y_}) box->assign(n, 0);
+  cos_phi_.assign(n, 1);
+  sin_phi_.assign(n, 0);
+  // The bonded pairs' touching test (accumulate_contacts): cross(edge, p - start) <= |edge| *
+  // depth, depth = kTouchingDepthFraction * sqrt(smaller area), |edge| from the rigid body frame.
+  beam_touch_limit_.assign(m, 0);
+  for (int b = 0; b < m; ++b) {
+    const int i = model_.beam_i[b], j = model_.beam_j[b], k = model_.beam_edge_i[b];
+    if (k < 0) continue;
+    const Vec2* v = &model_.local_vertices[model_.vertex_begin[i]];
+    const Vec2 edge = v[k + 1 == model_.vertex_count(i) ? 0 : k + 1] - v[k];
+    beam_touch_limit_[b] = kTouchingDepthFraction * std::sqrt(std::min(model_.area[i], model_.area[j])) * edge.norm();
+  }
   force_x_.assign(n, 0);
   force_y_.assign(n, 0);
   torque_.assign(n, 0);
@@ -290,6 +302,13 @@ void World::evaluate_forces() {
     profile_.contacts += seconds_since(t0);
   }
   auto t0 = Clock::now();
+  if (def_.beams_enabled && !def_.contacts_enabled) {
+    // The beams need each polygon's cos and sin of phi, otherwise kept by update_geometry.
+    parallel(model_.polygon_count, [this](int k) {
+      cos_phi_[k] = std::cos(state_.phi[0][k]);
+      sin_phi_[k] = std::sin(state_.phi[0][k]);
+    });
+  }
   if (def_.beams_enabled) accumulate_beams();
   profile_.beams += seconds_since(t0);
   t0 = Clock::now();
@@ -300,13 +319,17 @@ void World::evaluate_forces() {
 // Reads predicted x, y, phi; writes world-frame vertices and bounding boxes.
 void World::update_geometry() {
   parallel(model_.polygon_count, [this](int k) {
-    Vec2* out = &vertices_[model_.vertex_begin[k]];
-    world_vertices(k, out);
-    const int n = model_.vertex_count(k);
-    double x0 = out[0].x(), x1 = x0, y0 = out[0].y(), y1 = y0;
-    for (int v = 1; v < n; ++v) {
-      x0 = std::min(x0, out[v].x()), x1 = std::max(x1, out[v].x());
-      y0 = std::min(y0, out[v].y()), y1 = std::max(y1, out[v].y());
+    const double c = std::cos(state_.phi[0][k]), s = std::sin(state_.phi[0][k]);
+    cos_phi_[k] = c;
+    sin_phi_[k] = s;
+    // The vertices (as world_vertices) and their bounding box in one pass.
+    const Vec2 centre = position(k);
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (int v = model_.vertex_begin[k]; v < model_.vertex_begin[k + 1]; ++v) {
+      const Vec2 p = centre + rotate(model_.local_vertices[v], c, s);
+      vertices_[v] = p;
+      x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
+      y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
     }
     box_min_x_[k] = x0, box_max_x_[k] = x1, box_min_y_[k] = y0, box_max_y_[k] = y1;
   });
@@ -369,6 +392,7 @@ void World::accumulate_contacts() {
     for (int64_t p = begin; p < end; ++p) {
       contact_active_[p] = 0;
       contact_power_pair_[p] = 0;
+      contact_force_[p] = PairForce{};
       const int i = pairs_[p].i, j = pairs_[p].j;
       // Separated boxes, or a bonded pair where j lies outside i's edge on their common side
       // (up to the clipper's touching tolerance, see compute_contact): no overlap.
@@ -383,11 +407,11 @@ void World::accumulate_contacts() {
       if (hint) {
         const int k = model_.beam_edge_i[beam];
         const Vec2 e0 = vertices_[vi + k];
-        const Vec2 d = vertices_[vi + (k + 1) % ni] - e0;
-        const double limit = kTouchingDepthFraction * std::sqrt(min_area) * d.norm();
-        bool outside = true;
-        for (int v = 0; v < nj && outside; ++v) outside = cross(d, vertices_[vj + v] - e0) <= limit;
-        if (outside) continue;
+        const Vec2 d = vertices_[vi + (k + 1 == ni ? 0 : k + 1)] - e0;
+        const double limit = beam_touch_limit_[beam];
+        double deepest = -INFINITY;  // over all of j's vertices: no early exit to mispredict
+        for (int v = 0; v < nj; ++v) deepest = std::max(deepest, cross(d, vertices_[vj + v] - e0));
+        if (deepest <= limit) continue;
       }
       const Vec2 ci = position(i), cj = position(j);
       Contact contact;
@@ -409,7 +433,7 @@ void World::accumulate_contacts() {
         f = std::max(f, 0.0);  // damping never makes the contact attractive
       }
       const Vec2 force_j = f * contact.normal;
-      contact_force_[p] = {force_j.x(), force_j.y(), -cross(arm_i, force_j), cross(arm_j, force_j)};
+      contact_force_[p] = {force_j.x(), force_j.y(), {cross(arm_j, force_j), -cross(arm_i, force_j)}};
       contact_active_[p] = 1;
       contact_power_pair_[p] = f * approach;
     }
@@ -432,11 +456,14 @@ void World::accumulate_beams() {
     int intact = 0, broke = 0;
     for (int64_t b = begin; b < end; ++b) {
       beam_broke_[b] = 0;
-      if (!state_.beam_intact[b]) continue;
+      if (!state_.beam_intact[b]) {
+        beam_force_[b] = PairForce{};
+        continue;
+      }
       const int i = model_.beam_i[b], j = model_.beam_j[b];
       const Vec2 d(state_.x[0][j] - state_.x[0][i], state_.y[0][j] - state_.y[0][i]);
       const BeamEvaluation e = evaluate_beam(model_.beam[b], model_.beam_length[b], beam_direction0_[b], d,
-                                             state_.phi[0][i], state_.phi[0][j]);
+                                             state_.phi[0][i], state_.phi[0][j], cos_phi_[i], sin_phi_[i]);
       const double ratio = breaking_ratio(e.strain, e.theta_i, e.theta_j, def_.t_eps, def_.t_theta);
       beam_strain_[b] = e.strain;
       beam_theta_i_[b] = e.theta_i;
@@ -447,6 +474,7 @@ void World::accumulate_beams() {
         // Removed for good; its elastic energy counts as dissipated (MODEL.md section 2).
         state_.beam_intact[b] = 0;
         beam_broke_[b] = 1;
+        beam_force_[b] = PairForce{};
         ++broke;
         continue;
       }
@@ -459,7 +487,7 @@ void World::accumulate_beams() {
         const double reduced_mass = model_.mass[i] * model_.mass[j] / (model_.mass[i] + model_.mass[j]);
         force_j -= 2.0 * def_.beam_damping_ratio * std::sqrt(model_.beam[b].alpha * reduced_mass) * rate * unit;
       }
-      beam_force_[b] = {force_j.x(), force_j.y(), e.torque_i, e.torque_j};
+      beam_force_[b] = {force_j.x(), force_j.y(), {e.torque_j, e.torque_i}};
     }
     intact_count += intact;
     break_count += broke;
@@ -484,24 +512,20 @@ void World::accumulate_forces() {
   const bool contacts = def_.contacts_enabled, beams = def_.beams_enabled;
   parallel(model_.polygon_count, [&](int k) {
     double fx = 0, fy = 0, torque = 0;
-    if (contacts) {
-      for (int e = contact_start_[k]; e < contact_start_[k + 1]; ++e) {
-        const Incidence in = contact_incidence_[e];
-        if (!contact_active_[in.slot]) continue;
-        const PairForce& f = contact_force_[in.slot];
-        if (in.is_i) fx -= f.fx, fy -= f.fy, torque += f.torque_i;
-        else fx += f.fx, fy += f.fy, torque += f.torque_j;
-      }
-    }
-    if (beams) {
-      for (int e = beam_start_[k]; e < beam_start_[k + 1]; ++e) {
-        const Incidence in = beam_incidence_[e];
-        if (!state_.beam_intact[in.slot]) continue;
-        const PairForce& f = beam_force_[in.slot];
-        if (in.is_i) fx -= f.fx, fy -= f.fy, torque += f.torque_i;
-        else fx += f.fx, fy += f.fy, torque += f.torque_j;
-      }
-    }
+    // Without branches (which end is k, and whether the contact is active, mispredict often):
+    // inactive contacts and broken beams hold zero forces, and x - f == x + (-1 * f) exactly.
+    auto add = [&](const PairForce& f, int is_i) {
+      const double sign = is_i ? -1.0 : 1.0;
+      fx += sign * f.fx;
+      fy += sign * f.fy;
+      torque += f.torque[is_i];
+    };
+    if (contacts)
+      for (int e = contact_start_[k]; e < contact_start_[k + 1]; ++e)
+        add(contact_force_[contact_incidence_[e].slot], contact_incidence_[e].is_i);
+    if (beams)
+      for (int e = beam_start_[k]; e < beam_start_[k + 1]; ++e)
+        add(beam_force_[beam_incidence_[e].slot], beam_incidence_[e].is_i);
     force_x_[k] = fx;
     force_y_[k] = fy;
     torque_[k] = torque;
@@ -540,11 +564,14 @@ Energies World::energies() const {
     e.rotational += 0.5 * model_.inertia[k] * w * w;
   }
   if (def_.beams_enabled) {
+    // cos and sin of each polygon's angle once (a beam needs those of its end i).
+    std::vector<double> cos_phi(model_.polygon_count), sin_phi(model_.polygon_count);
+    for (int k = 0; k < model_.polygon_count; ++k) cos_phi[k] = std::cos(state_.phi[0][k]), sin_phi[k] = std::sin(state_.phi[0][k]);
     for (int b = 0; b < model_.beam_count; ++b) {
       if (!state_.beam_intact[b]) continue;
       const int i = model_.beam_i[b], j = model_.beam_j[b];
       e.beam += evaluate_beam(model_.beam[b], model_.beam_length[b], beam_direction0_[b], position(j) - position(i),
-                              state_.phi[0][i], state_.phi[0][j])
+                              state_.phi[0][i], state_.phi[0][j], cos_phi[i], sin_phi[i])
                     .energy;
     }
   }

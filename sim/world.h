@@ -167,8 +167,12 @@ class World {
   // Per-pair (contact) and per-beam results of a force evaluation: the force on j (on i it is
   // the negative) and the torques on both ends. Written by the parallel phases, summed per
   // polygon in a fixed order by accumulate_forces().
+  // The force on j (the force on i is its negative) and the torques, indexed by
+  // Incidence::is_i: torque[1] on i, torque[0] on j. Zero for an inactive contact or a broken
+  // beam, so that the accumulation adds every incidence without a branch.
   struct PairForce {
-    double fx = 0, fy = 0, torque_i = 0, torque_j = 0;
+    double fx = 0, fy = 0;
+    double torque[2] = {0, 0};
   };
   // Polygon k's share of a pair or beam: which slot, and whether k is its i (1) or j (0) end.
   struct Incidence {
@@ -199,6 +203,8 @@ class World {
   // Scratch of the step, reused.
   std::vector<Vec2> vertices_;              // world-frame vertices, laid out as model_.local_vertices
   std::vector<double> box_min_x_, box_min_y_, box_max_x_, box_max_y_;  // [polygon_count] cm
+  std::vector<double> cos_phi_, sin_phi_;  // [polygon_count] of the predicted angle (update_geometry)
+  std::vector<double> beam_touch_limit_;  // [beams] cm^2, touching tolerance of the bonded pair's test
   // Verlet pair list: pairs whose bounding circles come within 2 * pair_margin_, rebuilt when
   // the two largest displacements since the last build add up to more than that.
   std::vector<CandidatePair> pairs_;
