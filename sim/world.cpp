@@ -380,45 +380,55 @@ void World::update_pairs() {
   contact_force_.resize(m);
   contact_active_.resize(m);
   contact_power_pair_.resize(m);
+  // The bonded neighbours with their common side's edges (the touching test and the clipper's
+  // first edge), and the other pairs.
+  pair_hint_i_.assign(m, -1);
+  pair_hint_j_.assign(m, -1);
+  hinted_pairs_.clear();
+  plain_pairs_.clear();
+  for (size_t p = 0; p < m; ++p) {
+    const int beam = pair_beam_[p];
+    if (beam >= 0 && model_.beam_edge_i[beam] >= 0 && model_.beam_edge_j[beam] >= 0) {
+      pair_hint_i_[p] = model_.beam_edge_i[beam];
+      pair_hint_j_[p] = model_.beam_edge_j[beam];
+      hinted_pairs_.push_back(static_cast<int>(p));
+    } else {
+      plain_pairs_.push_back(static_cast<int>(p));
+    }
+  }
+  contact_candidates_.resize(m);
 }
 
 // Reads vertices, boxes and pairs; writes each pair's force, activity and power.
+//
+// Each chunk of pairs is first sifted without branches (whether two boxes overlap or a bonded
+// neighbour reaches past the common side is data-dependent and mispredicts often) into a list
+// of the pairs that may overlap, which are then clipped. Bonded neighbours (the pairs with a
+// common side, hinted_pairs_) and the others (plain_pairs_) are sifted in separate passes, so
+// the kind of test is not a branch either. Every pair's slot is written by one task: the results
+// do not depend on the thread count.
 void World::accumulate_contacts() {
   const bool damping = def_.damping_enabled && def_.contact_damping_ratio > 0;
   const double inv_dt = 1.0 / state_.dt;
   std::atomic<int> active_count{0};
-  pool_->parallel_for(static_cast<int64_t>(pairs_.size()), grain_, [&](int64_t begin, int64_t end) {
+  auto boxes_overlap = [this](int i, int j) {
+    return !((box_min_x_[i] > box_max_x_[j]) | (box_min_x_[j] > box_max_x_[i]) | (box_min_y_[i] > box_max_y_[j]) |
+             (box_min_y_[j] > box_max_y_[i]));
+  };
+  // Clips the sifted pairs candidates[0, count) and writes their results.
+  auto clip_candidates = [&](const int* candidates, int count) {
     int active = 0;
-    for (int64_t p = begin; p < end; ++p) {
-      contact_active_[p] = 0;
-      contact_power_pair_[p] = 0;
-      contact_force_[p] = PairForce{};
+    for (int c = 0; c < count; ++c) {
+      const int p = candidates[c];
       const int i = pairs_[p].i, j = pairs_[p].j;
-      // Separated boxes, or a bonded pair where j lies outside i's edge on their common side
-      // (up to the clipper's touching tolerance, see compute_contact): no overlap.
-      if (box_min_x_[i] > box_max_x_[j] || box_min_x_[j] > box_max_x_[i] || box_min_y_[i] > box_max_y_[j] ||
-          box_min_y_[j] > box_max_y_[i])
-        continue;
       const int vi = model_.vertex_begin[i], vj = model_.vertex_begin[j];
       const int ni = model_.vertex_count(i), nj = model_.vertex_count(j);
-      const double min_area = std::min(model_.area[i], model_.area[j]);
       const int beam = pair_beam_[p];
-      const bool hint = beam >= 0 && model_.beam_edge_i[beam] >= 0 && model_.beam_edge_j[beam] >= 0;
-      if (hint) {
-        const int k = model_.beam_edge_i[beam];
-        const Vec2 e0 = vertices_[vi + k];
-        const Vec2 d = vertices_[vi + (k + 1 == ni ? 0 : k + 1)] - e0;
-        const double limit = beam_touch_limit_[beam];
-        double deepest = -INFINITY;  // over all of j's vertices: no early exit to mispredict
-        for (int v = 0; v < nj; ++v) deepest = std::max(deepest, cross(d, vertices_[vj + v] - e0));
-        if (deepest <= limit) continue;
-      }
       const Vec2 ci = position(i), cj = position(j);
       Contact contact;
       if (!compute_contact(&vertices_[vi], ni, ci, model_.equal_area_diameter[i], &vertices_[vj], nj, cj,
-                           model_.equal_area_diameter[j], min_area, model_.Y, &contact,
-                           hint ? model_.beam_edge_j[beam] : -1, def_.contact_law,
-                           beam >= 0 ? model_.beam_section[beam] : 0.0))
+                           model_.equal_area_diameter[j], std::min(model_.area[i], model_.area[j]), model_.Y,
+                           &contact, pair_hint_j_[p], def_.contact_law, beam >= 0 ? model_.beam_section[beam] : 0.0))
         continue;
       ++active;
       const Vec2 arm_i = contact.point - ci, arm_j = contact.point - cj;
@@ -438,6 +448,42 @@ void World::accumulate_contacts() {
       contact_power_pair_[p] = f * approach;
     }
     active_count += active;
+  };
+  auto clear = [this](int p) {
+    contact_active_[p] = 0;
+    contact_power_pair_[p] = 0;
+    contact_force_[p] = PairForce{};
+  };
+  // Bonded neighbours: no overlap when all of j's vertices lie outside i's edge on their common
+  // side, up to the clipper's touching tolerance (see compute_contact).
+  pool_->parallel_for(static_cast<int64_t>(hinted_pairs_.size()), grain_, [&](int64_t begin, int64_t end) {
+    int* candidates = &contact_candidates_[begin];
+    int count = 0;
+    for (int64_t h = begin; h < end; ++h) {
+      const int p = hinted_pairs_[h];
+      clear(p);
+      const int i = pairs_[p].i, j = pairs_[p].j;
+      const int vi = model_.vertex_begin[i], vj = model_.vertex_begin[j], ni = model_.vertex_count(i);
+      const int k = pair_hint_i_[p];
+      const Vec2 e0 = vertices_[vi + k];
+      const Vec2 d = vertices_[vi + (k + 1 == ni ? 0 : k + 1)] - e0;
+      double deepest = -INFINITY;
+      for (int v = vj; v < model_.vertex_begin[j + 1]; ++v) deepest = std::max(deepest, cross(d, vertices_[v] - e0));
+      candidates[count] = p;
+      count += boxes_overlap(i, j) & (deepest > beam_touch_limit_[pair_beam_[p]]);
+    }
+    clip_candidates(candidates, count);
+  });
+  pool_->parallel_for(static_cast<int64_t>(plain_pairs_.size()), grain_, [&](int64_t begin, int64_t end) {
+    int* candidates = &contact_candidates_[hinted_pairs_.size() + begin];
+    int count = 0;
+    for (int64_t q = begin; q < end; ++q) {
+      const int p = plain_pairs_[q];
+      clear(p);
+      candidates[count] = p;
+      count += boxes_overlap(pairs_[p].i, pairs_[p].j);
+    }
+    clip_candidates(candidates, count);
   });
   contact_count_ = active_count;
   // Power summed in pair order: the same for any thread count.
