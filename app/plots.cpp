@@ -25,8 +25,8 @@ bool run_gnuplot(const std::string& script) {
   return pclose(pipe) == 0;
 }
 
-bool plot_mass_histograms(const std::vector<PlotCurve>& curves, const std::string& png, const std::string& title) {
-  if (curves.empty() || !gnuplot_available()) return false;
+std::string mass_histogram_script(const std::vector<PlotCurve>& curves, const std::string& png,
+                                  const std::string& title) {
   std::ostringstream g;
   g << "set terminal pngcairo size 900,650 enhanced font 'DejaVu Sans,11'\n"
     << "set output " << quoted(png) << "\n"
@@ -57,7 +57,12 @@ bool plot_mass_histograms(const std::vector<PlotCurve>& curves, const std::strin
     }
   }
   g << plot.str() << "\n";
-  return run_gnuplot(g.str());
+  return g.str();
+}
+
+bool plot_mass_histograms(const std::vector<PlotCurve>& curves, const std::string& png, const std::string& title) {
+  if (curves.empty() || !gnuplot_available()) return false;
+  return run_gnuplot(mass_histogram_script(curves, png, title));
 }
 
 bool plot_broken_fractions(const std::vector<PlotCurve>& curves, const std::string& png, const std::string& title) {

@@ -22,7 +22,10 @@ bool gnuplot_available();
 // Runs a gnuplot script; the script's output file is written only if gnuplot succeeds.
 bool run_gnuplot(const std::string& script);
 
-// F(m) of fragments of 2+ polygons on log-log axes, with the fitted power laws.
+// F(m) of fragments of 2+ polygons on log-log axes, with the fitted power laws: the script, and
+// the plot drawn by it.
+std::string mass_histogram_script(const std::vector<PlotCurve>& curves, const std::string& png,
+                                  const std::string& title);
 bool plot_mass_histograms(const std::vector<PlotCurve>& curves, const std::string& png, const std::string& title);
 // p(s/l), normalised so that it integrates to the broken fraction p0.
 bool plot_broken_fractions(const std::vector<PlotCurve>& curves, const std::string& png, const std::string& title);

@@ -81,9 +81,10 @@ TailFit best_tail(const std::vector<double>& x, int min_tail) {
   TailFit best;
   const size_t n = x.size();
   if (n < static_cast<size_t>(min_tail) || min_tail < 2) return best;
-  // Suffix sums of ln x for alpha-hat in O(1) per candidate.
-  std::vector<double> suffix(n + 1, 0.0);
-  for (size_t k = n; k-- > 0;) suffix[k] = suffix[k + 1] + std::log(x[k]);
+  // ln x once; suffix sums of it for alpha-hat in O(1) per candidate.
+  std::vector<double> log_x(n), suffix(n + 1, 0.0);
+  for (size_t k = 0; k < n; ++k) log_x[k] = std::log(x[k]);
+  for (size_t k = n; k-- > 0;) suffix[k] = suffix[k + 1] + log_x[k];
   std::vector<size_t> candidates;
   for (size_t k = 0; k + min_tail <= n; ++k)
     if (k == 0 || x[k] != x[k - 1]) candidates.push_back(k);
@@ -96,12 +97,12 @@ TailFit best_tail(const std::vector<double>& x, int min_tail) {
   for (size_t start : candidates) {
     const double xmin = x[start];
     const double tail = static_cast<double>(n - start);
-    const double log_sum = suffix[start] - tail * std::log(xmin);
+    const double log_sum = suffix[start] - tail * log_x[start];
     if (!(log_sum > 0)) continue;
     const double alpha = 1 + tail / log_sum;
     double ks = 0;
     for (size_t k = start; k < n; ++k) {
-      const double model = 1 - std::pow(x[k] / xmin, 1 - alpha);
+      const double model = 1 - std::exp((1 - alpha) * (log_x[k] - log_x[start]));  // 1 - (x / xmin)^(1 - alpha)
       const double below = static_cast<double>(k - start) / tail, above = static_cast<double>(k - start + 1) / tail;
       ks = std::max(ks, std::max(std::abs(model - below), std::abs(above - model)));
     }

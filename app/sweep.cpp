@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <exception>
 #include <filesystem>
 #include <iomanip>
 #include <fstream>
@@ -404,27 +405,62 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
   double run_seconds = 0;
   int failed_points = 0;
   std::vector<std::string> missing;
-  for (size_t s = 0; s < def.series.size(); ++s) {
-    const SweepSeries& series = def.series[s];
-    std::vector<PlotCurve> curves, fraction_curves;
-    for (size_t v = 0; v < series.values.size(); ++v) {
-      std::vector<const PlannedRun*> point;
-      bool failed = false;
+  // Each point's runs (failed: a run failed or is missing), then the points pooled and fitted in
+  // parallel (each fit is seeded by itself, so the results do not depend on the threads).
+  struct Point {
+    size_t series, value;
+    std::vector<const PlannedRun*> runs;
+    bool failed = false;
+    Pooled pooled;
+    std::exception_ptr error;
+  };
+  std::vector<Point> points;
+  for (size_t s = 0; s < def.series.size(); ++s)
+    for (size_t v = 0; v < def.series[s].values.size(); ++v) {
+      Point point{s, v, {}, false, {}, nullptr};
       for (size_t k = 0; k < runs.size(); ++k)
         if (runs[k].series == static_cast<int>(s) && runs[k].value == static_cast<int>(v)) {
           bool run_failed = false;
           for (const auto& [f, message] : failures) run_failed = run_failed || runs[f].dir == runs[k].dir;
-          if (run_failed) failed = true;
-          else if (!finished(runs[k])) missing.push_back(runs[k].dir), failed = true;
-          else point.push_back(&runs[k]);
+          if (run_failed) point.failed = true;
+          else if (!finished(runs[k])) missing.push_back(runs[k].dir), point.failed = true;
+          else point.runs.push_back(&runs[k]);
         }
+      point.failed = point.failed || point.runs.empty();
+      points.push_back(std::move(point));
+    }
+  {
+    std::atomic<size_t> next{0};
+    auto worker = [&] {
+      for (size_t k = next++; k < points.size(); k = next++) {
+        if (points[k].failed) continue;
+        try {
+          points[k].pooled = pool(points[k].runs, def.bootstrap);
+        } catch (...) {
+          points[k].error = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::thread> pool_threads;
+    const int pool_count = std::max(1, std::min<int>(options.threads > 0 ? options.threads : hardware,
+                                                     static_cast<int>(points.size())));
+    for (int k = 0; k < pool_count; ++k) pool_threads.emplace_back(worker);
+    for (auto& t : pool_threads) t.join();
+  }
+  size_t point_index = 0;
+  for (size_t s = 0; s < def.series.size(); ++s) {
+    const SweepSeries& series = def.series[s];
+    std::vector<PlotCurve> curves, fraction_curves;
+    for (size_t v = 0; v < series.values.size(); ++v) {
+      const Point& point = points[point_index++];
       const std::string label = series.vary + " = " + value_text(series.values[v]);
-      if (failed || point.empty()) {
+      if (point.failed) {
         ++failed_points;
         table << "| " << series.name << " | " << value_text(series.values[v]) << " | incomplete: failed or missing runs, see below |\n";
         continue;
       }
-      const Pooled p = pool(point, def.bootstrap);
+      if (point.error) std::rethrow_exception(point.error);
+      const Pooled& p = point.pooled;
       run_seconds += p.wall_s;
       const FragmentAnalysis& a = p.fragments;
       const auto at_t_max = std::count(p.stop_reasons.begin(), p.stop_reasons.end(), std::string("t_max"));

@@ -76,3 +76,41 @@ execute_process(COMMAND ${FRAGSIM} run ${WORK}/frag/config.toml --set run.t_max=
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the resolved config.toml does not load")
 endif()
+
+# The impact's far-face layer (summary.json "impact", MODEL.md section 5) on a 20 x 10 cm block.
+# With breaking off the block stays one fragment, whose initial centre is mid-block: no layer,
+# reported as null with zero mass (not as a speed of 0). With breaking on, run long enough for
+# the reflected wave to spall the far face, a layer is reported.
+execute_process(COMMAND ${FRAGSIM} run impact --set solid.width=20 --set solid.height=10
+    --set breaking.enabled=false --set run.t_max=1e-4 --quiet --out ${WORK}/impact_whole
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "impact run failed (${rc}): ${out} ${err}")
+endif()
+file(READ ${WORK}/impact_whole/summary.json summary)
+string(JSON layer_vy_type TYPE "${summary}" impact far_face_layer_vy_cm_per_s)
+string(JSON layer_mass GET "${summary}" impact far_face_layer_mass_g)
+string(JSON count GET "${summary}" fragments count)
+if(NOT layer_vy_type STREQUAL "NULL" OR NOT layer_mass EQUAL 0)
+  message(FATAL_ERROR "unbroken block: far-face layer should be null with mass 0, got ${layer_vy_type}, ${layer_mass} g "
+                      "(${count} fragments)")
+endif()
+execute_process(COMMAND ${FRAGSIM} run impact --set solid.width=20 --set solid.height=10 --set run.t_max=2e-3
+    --quiet --out ${WORK}/impact_spall
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "impact run failed (${rc}): ${out} ${err}")
+endif()
+file(READ ${WORK}/impact_spall/summary.json summary)
+string(JSON layer_vy_type TYPE "${summary}" impact far_face_layer_vy_cm_per_s)
+string(JSON layer_vy GET "${summary}" impact far_face_layer_vy_cm_per_s)
+string(JSON layer_mass GET "${summary}" impact far_face_layer_mass_g)
+string(JSON block_vy GET "${summary}" impact block_centre_of_mass_vy_cm_per_s)
+if(NOT layer_vy_type STREQUAL "NUMBER" OR NOT layer_mass GREATER 0)
+  message(FATAL_ERROR "no far-face layer reported after the impact: ${layer_vy}, ${layer_mass} g")
+endif()
+# The spalled layer leaves faster than the block as a whole (measured: 22 m/s against 1.9 m/s).
+if(NOT layer_vy GREATER block_vy)
+  message(FATAL_ERROR "far-face layer ${layer_vy} cm/s is not faster than the block's ${block_vy} cm/s")
+endif()
+message(STATUS "impact 20 x 10 cm, 2 ms: far-face layer ${layer_vy} cm/s (${layer_mass} g), block ${block_vy} cm/s")
