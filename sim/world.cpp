@@ -388,9 +388,10 @@ void World::update_pairs() {
   plain_pairs_.clear();
   for (size_t p = 0; p < m; ++p) {
     const int beam = pair_beam_[p];
-    if (beam >= 0 && model_.beam_edge_i[beam] >= 0 && model_.beam_edge_j[beam] >= 0) {
-      pair_hint_i_[p] = model_.beam_edge_i[beam];
-      pair_hint_j_[p] = model_.beam_edge_j[beam];
+    const auto fits = [](int edge) { return edge >= 0 && edge <= INT8_MAX; };
+    if (beam >= 0 && fits(model_.beam_edge_i[beam]) && fits(model_.beam_edge_j[beam])) {
+      pair_hint_i_[p] = static_cast<int8_t>(model_.beam_edge_i[beam]);
+      pair_hint_j_[p] = static_cast<int8_t>(model_.beam_edge_j[beam]);
       hinted_pairs_.push_back(static_cast<int>(p));
     } else {
       plain_pairs_.push_back(static_cast<int>(p));

@@ -209,7 +209,7 @@ class World {
   // the two largest displacements since the last build add up to more than that.
   std::vector<CandidatePair> pairs_;
   std::vector<int> pair_beam_;              // [pairs] beam between the pair, -1 if none
-  std::vector<int> pair_hint_i_, pair_hint_j_;  // [pairs] edges of i and j on their common side, or -1
+  std::vector<int8_t> pair_hint_i_, pair_hint_j_;  // [pairs] edges of i and j on their common side, or -1
   std::vector<int> hinted_pairs_, plain_pairs_;  // pairs with / without a common side's edges
   std::vector<int> contact_candidates_;     // [pairs] scratch: the pairs that may overlap, per chunk
   std::vector<int> contact_start_;          // [polygon_count + 1] CSR into contact_incidence_
