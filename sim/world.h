@@ -165,11 +165,10 @@ class World {
 
  private:
   // Per-pair (contact) and per-beam results of a force evaluation: the force on j (on i it is
-  // the negative) and the torques on both ends. Written by the parallel phases, summed per
-  // polygon in a fixed order by accumulate_forces().
-  // The force on j (the force on i is its negative) and the torques, indexed by
-  // Incidence::is_i: torque[1] on i, torque[0] on j. Zero for an inactive contact or a broken
-  // beam, so that the accumulation adds every incidence without a branch.
+  // the negative) and the torques, indexed by Incidence::is_i: torque[1] on i, torque[0] on j.
+  // Written by the parallel phases, summed per polygon in a fixed order by accumulate_forces().
+  // Zero for an inactive contact or a broken beam, so that the sum adds every incidence
+  // without a branch.
   struct PairForce {
     double fx = 0, fy = 0;
     double torque[2] = {0, 0};

@@ -141,9 +141,10 @@ TEST(Beam, AnglesAreWrapped) {
   EXPECT_NEAR(e.theta_j, 0.0, 1e-12);
 }
 
-// The beam angle's series (small_angle_atan2): within 2 ulp of the library's atan2 for the
+// The beam angle's series (small_angle_atan2): within 3 ulp of the library's atan2 for the
 // small angles it serves (|y| <= x/8, 10^6 log-uniform angles down to 1e-8 rad and vector lengths
-// 0.5..1.5), and exactly std::atan2 outside them. Measured worst: 2.0 ulp.
+// 0.5..1.5), and exactly std::atan2 outside them. Measured worst here: 2.0 ulp (glibc 2.36,
+// x86-64); the limit leaves an ulp for another libm's atan2 or for fused multiply-adds.
 TEST(Beam, SmallAngleAtan2MatchesTheLibrary) {
   Random rng(11);
   double worst_ulp = 0;
@@ -156,7 +157,7 @@ TEST(Beam, SmallAngleAtan2MatchesTheLibrary) {
     worst_ulp = std::max(worst_ulp, std::abs(small_angle_atan2(y, x) - reference) / ulp);
   }
   std::printf("[ beam ] small_angle_atan2: worst %.2f ulp from std::atan2\n", worst_ulp);
-  EXPECT_LE(worst_ulp, 2.0);
+  EXPECT_LE(worst_ulp, 3.0);
   for (const auto& [y, x] : {std::pair{0.2, 1.0}, std::pair{-0.2, 1.0}, std::pair{1.0, 0.0}, std::pair{0.01, -1.0},
                              std::pair{0.0, -1.0}, std::pair{-3.0, -4.0}})
     EXPECT_EQ(small_angle_atan2(y, x), std::atan2(y, x)) << y << ", " << x;

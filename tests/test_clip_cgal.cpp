@@ -332,6 +332,18 @@ TEST(ClipCgal, PressedNeighboursFromTheCommonSideMatchExactIntersection) {
     convex_overlap(b.data(), n, a.data(), n, &ba, 0, edge);
     const double error = std::max(std::abs(ab.area - exact), std::abs(ba.area - exact)) / smaller;
     worst = std::max(worst, error);
+    // The contact law's inputs against a clip in another order, from B's far edge (A mostly lies
+    // inside that edge's half-plane, so the first clip leaves it whole and nothing is skipped):
+    // the same crossings, to round-off of the coordinates.
+    ConvexOverlap full;
+    convex_overlap(a.data(), n, b.data(), n, &full, 0, (b_edge + n / 2) % n);
+    EXPECT_EQ(ab.crossing_count, full.crossing_count) << "#" << trial;
+    const double scale = 1e-12 * (1 + a[0].norm());
+    if (ab.crossing_count == 2 && full.crossing_count == 2) {
+      EXPECT_LE((ab.first_crossing - full.first_crossing).norm(), scale) << "#" << trial;
+      EXPECT_LE((ab.second_crossing - full.second_crossing).norm(), scale) << "#" << trial;
+    }
+    EXPECT_LE((ab.chord_sum - full.chord_sum).norm(), 4 * scale) << "#" << trial;
     overlapping += exact > 0;
     deep += exact > 0.1 * smaller;
     EXPECT_LE(error, kTolerance) << "#" << trial << ": depth " << depth << ", angle " << angle << ", exact " << exact
