@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <iomanip>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <utility>
@@ -122,9 +123,14 @@ template <typename Field>
 Key int_key(const char* name, const char* unit, const char* description, Field field, int64_t minimum) {
   return {name, Type::kInt, unit, description,
           [field, minimum](SceneDef& d, const Value& v) {
+            using Stored = std::decay_t<decltype(field(d))>;
             const int64_t x = std::get<int64_t>(v);
             if (x < minimum) return "must be an integer >= " + std::to_string(minimum);
-            field(d) = static_cast<std::decay_t<decltype(field(d))>>(x);
+            // Larger than the field holds (it would wrap round to another number).
+            if (x > 0 && static_cast<uint64_t>(x) > static_cast<uint64_t>(std::numeric_limits<Stored>::max()))
+              return "must be an integer from " + std::to_string(minimum) + " to " +
+                     std::to_string(std::numeric_limits<Stored>::max());
+            field(d) = static_cast<Stored>(x);
             return std::string();
           },
           [field](const SceneDef& d) { return Value(static_cast<int64_t>(field(const_cast<SceneDef&>(d)))); }};
