@@ -17,17 +17,7 @@ struct TaggedVertex {
 
 // Clips A by every edge line of B (inside = left of the directed edge, points on the line count
 // as inside). Returns the vertex count of the tagged overlap polygon (0 if empty), deduplicated.
-//
-// Thin overlaps (the touching case: neighbours pressed together across a side): once A is clipped
-// by B's first edge k, let delta be the deepest that any of A's vertices reaches past that edge's
-// line into B. Within the band of depth <= delta, B's edges k-1 and k+1 bound the quadrilateral
-// b[k], b[k+1] and the two points at depth delta on those edges; when delta is at most the depth
-// of b[k-1] and of b[k+2], those points lie on B's boundary, so the quadrilateral (convex, its
-// corners in B) lies inside B and no other edge can cut anything. Those edges are then skipped
-// (with a factor 2 of margin). The overlap is the same; its vertices may differ by round-off from
-// clipping by every edge in turn, because an edge skipped here could have cut a part of A that
-// edge k-1 (clipped last) removes anyway. Tests: test_clip_cgal.cpp (pressed neighbours) and
-// test_clip.cpp (a press into a thin rectangle, deeper than the skip allows).
+
 int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* result, int first_edge = 0) {
   if (na < 3 || nb < 3 || na > kMaxPolygonVertices || nb > kMaxPolygonVertices) return 0;
   TaggedVertex buffer[2][kBufferSize];
@@ -79,20 +69,7 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
     return max_side;
   };
 
-  const int k0 = first_edge, k1 = successor(k0), k_last = k0 == 0 ? nb - 1 : k0 - 1;
-  const double deepest = clip_by_edge(k0);
-  bool thin = false;
-  if (nb > 3 && n >= 3) {
-    const Vec2 d = b[k1] - b[k0];
-    const double reach = std::min(cross(d, b[k_last] - b[k0]), cross(d, b[successor(k1)] - b[k0]));
-    thin = 2 * deepest <= reach;
-  }
-  if (thin) {
-    if (n >= 3) clip_by_edge(k1);
-    if (n >= 3) clip_by_edge(k_last);
-  } else {
-    for (int step = 1, k = k1; step < nb && n >= 3; ++step, k = successor(k)) clip_by_edge(k);
-  }
+  for (int step = 0, k = first_edge; step < nb && n >= 3; ++step, k = successor(k)) clip_by_edge(k);
   if (n < 3) return 0;
 
   // Drop zero-length segments; the vertex that survives keeps the tag of the outgoing segment.
