@@ -34,18 +34,16 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
 
   auto successor = [nb](int k) { return (k + 1) & -static_cast<int>(k + 1 < nb); };  // (k + 1) mod nb, branch-free
   double side[kBufferSize];
-  // Clips the current polygon by edge k's line; returns the largest side value before clipping
-  // (cross(edge, p - start): |edge| times the depth past the line into B).
+  // Clips the current polygon by edge k's line.
   auto clip_by_edge = [&](int k) {
     const Vec2 e0 = b[k];
     const Vec2 d = b[successor(k)] - e0;
-    double min_side = INFINITY, max_side = -INFINITY;
+    double min_side = INFINITY;
     for (int i = 0; i < n; ++i) {
       side[i] = cross(d, current[i].p - e0);
       min_side = std::min(min_side, side[i]);
-      max_side = std::max(max_side, side[i]);
     }
-    if (min_side >= 0) return max_side;  // this edge cuts nothing off
+    if (min_side >= 0) return;  // this edge cuts nothing off
     // Branch-free: each candidate is written and kept by advancing m (whether an edge is crossed
     // is data-dependent and mispredicts often; a rejected candidate is overwritten).
     int m = 0;
@@ -66,7 +64,6 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
     }
     std::swap(current, next);
     n = m;
-    return max_side;
   };
 
   for (int step = 0, k = first_edge; step < nb && n >= 3; ++step, k = successor(k)) clip_by_edge(k);

@@ -210,7 +210,7 @@ TEST(Clip, TouchingAtAVertex) {
 
 // A wide square pressed by depth d into the long side of a thin rectangle B (height h = 0.1),
 // clipped from that side first, as the simulator clips neighbours: the overlap is the strip
-// 2 x min(d, h). Thin overlaps (d <= h/2) skip B's far edge; deeper ones must still be cut by it.
+// 2 x min(d, h): deeper presses must be cut by B's far edge.
 TEST(Clip, PressIntoAThinRectangleIsCutByItsFarSideWhenDeep) {
   const Polygon b = rectangle(0, 0, 2, 0.1);  // edge 0: y = 0, from (0,0) to (2,0)
   for (double d : {1e-9, 1e-3, 0.04, 0.05, 0.06, 0.099, 0.1, 0.2, 0.5}) {
