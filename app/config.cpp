@@ -385,25 +385,48 @@ Config build(const toml::table& table, const std::string& source, const std::vec
 // ---------------------------------------------------------------- public entry points
 
 void check_toml_input(const std::string& text, const std::string& source) {
-  // toml++ 3.3.0 (Debian 12) reaches __builtin_unreachable on some non-ASCII characters outside
-  // comments (upstream tomlplusplus issue #295, found here by tests/fuzz/fuzz_config.cpp), so
-  // those never reach it. Every key and value fragsim reads is ASCII; comments may be anything.
+  // toml++ 3.3.0 (Debian 12) reaches __builtin_unreachable when it asks whether some non-ASCII
+  // characters are whitespace (upstream tomlplusplus issue #295, found here twice by
+  // tests/fuzz/fuzz_config.cpp). It asks of characters outside strings and comments, of those it
+  // reads inside a malformed bare value (1"x), after a backslash in a multi-line string and after
+  // a line-ending backslash there. So only comments may hold non-ASCII text, and a comment is
+  // recognised only where that is certain:
+  // - without three quotes in a row anywhere, toml++ never opens a multi-line string, so every
+  //   line starts outside any string;
+  // - a '#' outside one-line strings, tracked by toggling at each quote (with \" and \\ escapes),
+  //   starts a comment. Where toml++ does not open a string at a quote (one inside a bare token),
+  //   it stops with an error at that token's end, before the next space, ',', ']', '}' or '#';
+  //   up to there the scan is inside its string, where non-ASCII is refused too.
+  // Every key and value fragsim reads is ASCII.
+  size_t k = 0;
+  if (text.compare(0, 3, "\xef\xbb\xbf") == 0) k = 3;  // toml++'s reader skips a UTF-8 byte order mark
+  const bool multi_line_strings = text.find("\"\"\"") != std::string::npos || text.find("'''") != std::string::npos;
   int line = 1;
-  bool in_comment = false, in_string = false;
-  for (size_t k = 0; k < text.size(); ++k) {
+  char quote = 0;  // the quote of the one-line string the scan is in, or 0
+  bool in_comment = false;
+  for (; k < text.size(); ++k) {
     const unsigned char c = static_cast<unsigned char>(text[k]);
     if (c == '\n') {
       ++line;
-      in_comment = in_string = false;
-      continue;
-    }
-    if (in_comment) continue;
-    if (c == '"' || c == '\'') in_string = !in_string;
-    else if (c == '#' && !in_string) in_comment = true;
-    else if (c >= 0x80)
+      quote = 0;
+      in_comment = false;
+    } else if (in_comment) {
+      if (c >= 0x80 && multi_line_strings)
+        throw ConfigError(source + ":" + std::to_string(line) +
+                          ": non-ASCII character in a file with a multi-line string (\"\"\" or '''); "
+                          "such a file must be ASCII throughout, comments included");
+    } else if (c >= 0x80) {
       throw ConfigError(source + ":" + std::to_string(line) + ": non-ASCII character (byte 0x" +
                         "0123456789abcdef"[c >> 4] + "0123456789abcdef"[c & 15] +
-                        "); keys and values must be ASCII (comments may hold any text)");
+                        ") outside a comment; keys and values must be ASCII (comments may hold any text)");
+    } else if (quote) {
+      if (c == static_cast<unsigned char>(quote)) quote = 0;
+      else if (c == '\\' && quote == '"' && k + 1 < text.size() && text[k + 1] != '\n') ++k;
+    } else if (c == '"' || c == '\'') {
+      quote = static_cast<char>(c);
+    } else if (c == '#') {
+      in_comment = true;
+    }
   }
 }
 

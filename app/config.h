@@ -33,7 +33,8 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
 Config parse_config(const std::string& text, const std::string& source,
                     const std::vector<std::string>& overrides = {});
 
-// Rejects input the TOML library cannot be trusted with (non-ASCII outside comments), with a
+// Rejects input the TOML library cannot be trusted with (non-ASCII outside comments, or anywhere
+// in a file with a multi-line string), with a
 // ConfigError naming source and line. parse_config and load_sweep call it.
 void check_toml_input(const std::string& text, const std::string& source);
 

@@ -2,8 +2,11 @@
 #include "app/config.h"
 
 #include <gtest/gtest.h>
+#include <toml++/toml.h>
 
 #include <cmath>
+#include <optional>
+#include <random>
 
 namespace fragsim {
 namespace {
@@ -130,6 +133,94 @@ TEST(Config, NonAsciiOutsideCommentsIsRefused) {
   EXPECT_NE(error_of("", {"breaking.mode=\xc3\xa9"}).find("non-ASCII"), std::string::npos);
   // Comments may hold any text.
   EXPECT_EQ(error_of("# d\xc3\xa9j\xc3\xa0 vu: 40 cm \xe2\x80\x94 the paper's disc\n[solid]\ndiameter = 40 # \xc3\xb8\n"), "");
+}
+
+// What the scan lets through: non-ASCII in comments only, and only where a comment is certain.
+// The second fuzzer find (tests/fuzz/corpus_config/regression_tomlpp_295_multiline_string_escape)
+// opened a multi-line string with four quotes and hid "\<U+FEEF>" behind what a quote-toggling
+// scan took for a comment; a generator of TOML fragments then found `a = 1"<U+00B0>"`, which
+// toml++ reads as one bare value.
+std::string scan_error(const std::string& text) {
+  try {
+    check_toml_input(text, "scan.toml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, NonAsciiOnlyInCertainComments) {
+  const std::string deg = "\xc2\xb0";  // U+00B0, one of the characters toml++ 3.3.0 mishandles
+  // Comments after values, after strings holding '#', quotes and escapes, and a byte order mark.
+  EXPECT_EQ(scan_error("a = 4 # 4" + deg + "\nb = \"x # \\\" '\" # " + deg + "\nc = 'x#\\' # " + deg + "\n"), "");
+  EXPECT_EQ(scan_error("\xef\xbb\xbf# byte order mark " + deg + "\na = 1\n"), "");
+  // Strings may not hold it: a quote inside a bare value does not open a string for toml++.
+  EXPECT_NE(scan_error("a = \"4" + deg + "\"\n").find("scan.toml:1: non-ASCII character (byte 0xc2) outside a comment"),
+            std::string::npos);
+  EXPECT_NE(scan_error("a = 1\"" + deg + "\"\n").find("outside a comment"), std::string::npos);
+  // A newline ends a one-line string for the scan (toml++ reports the unterminated string).
+  EXPECT_NE(scan_error("a = \"x\nb = 1" + deg + "\n").find("scan.toml:2"), std::string::npos);
+  EXPECT_EQ(scan_error("a = \"x\nb = 1 # " + deg + "\n"), "");
+  // A '#' inside a string is not a comment.
+  EXPECT_NE(scan_error("a = \"x # " + deg + "\"\n").find("outside a comment"), std::string::npos);
+  // With a multi-line string anywhere, no comment is certain: the CI find, shortened.
+  EXPECT_NE(scan_error("a = \"\"\"\"x \"\n# \\" + deg + "\n\"\"\"\n").find("scan.toml:2: non-ASCII character in a file with a multi-line string"),
+            std::string::npos);
+  EXPECT_NE(scan_error("a = '''x'''\n# " + deg + "\n").find("multi-line"), std::string::npos);
+  EXPECT_EQ(scan_error("a = \"\"\"x\"\"\"\n# ASCII comment\n"), "");
+}
+
+// Fragments of TOML built from the characters that matter here (quotes, backslashes, '#',
+// newlines, brackets, and non-ASCII characters toml++ 3.3.0 mishandles or not). For each one the
+// scan accepts, turning its non-ASCII bytes into 'x' must not change what toml++ makes of it: the
+// same table, or an error on the same line. So what the scan took for comments are comments to
+// toml++ (text changed inside a string would change the table). Under the sanitizer build in CI
+// the parse of the original also shows that toml++ reached no undefined behaviour. The same
+// generator, run for 12 million fragments under clang's UBSan, found the `1"<U+00B0>"` hole in an
+// earlier scan within a second, and nothing in the scan below.
+TEST(Config, FragmentsTheScanAcceptsReadAsTheirAsciiTwin) {
+  const char* atoms[] = {"\"", "'", "\\", "#", "\n", " ", "\t", "\r\n", "a", "=", "1", "[", "]",
+                         "{", "}", ",", "\"\"\"", "'''", "a = ", "t", "x.y", "\xc2\xb0", "\xc2\xa0",
+                         "\xef\xbb\xaf", "\xe3\x80\x81", "\xe2\x80\x80", "\xef\xbb\xbf"};
+  const size_t n_atoms = sizeof(atoms) / sizeof(*atoms);
+  std::mt19937_64 rng(20261214);
+  int accepted = 0, accepted_non_ascii = 0, mismatches = 0;
+  for (int it = 0; it < 200000; ++it) {
+    std::string text;
+    const int length = 1 + static_cast<int>(rng() % 16);
+    for (int i = 0; i < length; ++i) text += atoms[rng() % n_atoms];
+    try {
+      check_toml_input(text, "fragment.toml");
+    } catch (const ConfigError&) {
+      continue;
+    }
+    ++accepted;
+    std::string twin = text;
+    bool non_ascii = false;
+    for (size_t k = 0; k < twin.size(); ++k)
+      if (static_cast<unsigned char>(twin[k]) >= 0x80 && !(k < 3 && twin.compare(0, 3, "\xef\xbb\xbf") == 0)) {
+        twin[k] = 'x';
+        non_ascii = true;
+      }
+    if (!non_ascii) continue;
+    ++accepted_non_ascii;
+    auto outcome = [](const std::string& t) -> std::pair<std::optional<toml::table>, int> {
+      try {
+        return {toml::parse(t), 0};
+      } catch (const toml::parse_error& e) {
+        return {std::nullopt, static_cast<int>(e.source().begin.line)};
+      }
+    };
+    const auto a = outcome(text), b = outcome(twin);
+    const bool same = a.first.has_value() == b.first.has_value() && (a.first ? *a.first == *b.first : a.second == b.second);
+    if (!same && ++mismatches <= 3) ADD_FAILURE() << "scan accepted, toml++ reads it otherwise: " << ::testing::PrintToString(text);
+  }
+  EXPECT_EQ(mismatches, 0);
+  // The generator reaches the interesting cases: 49,839 accepted, 5,031 of them with non-ASCII
+  // text, for this seed (measured); the bounds only catch a generator that stopped producing them.
+  // Letting strings hold non-ASCII (the first scan's rule) fails this test (tried).
+  EXPECT_GT(accepted, 20000);
+  EXPECT_GT(accepted_non_ascii, 2000);
 }
 
 }  // namespace
