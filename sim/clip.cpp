@@ -17,6 +17,20 @@ struct TaggedVertex {
 
 // Clips A by every edge line of B (inside = left of the directed edge, points on the line count
 // as inside). Returns the vertex count of the tagged overlap polygon (0 if empty), deduplicated.
+//
+// Thin overlaps (the touching case: neighbours pressed together across a side) skip most edges.
+// Once A is clipped by B's first edge k, let delta be the deepest that any of A's vertices
+// reaches past that edge's line into B, and reach the shallowest that any other vertex of B lies
+// past it. When 0 < 2 delta <= reach, B's part of the band of depth <= delta is bounded by edges
+// k-1, k and k+1 alone (B is convex and its other vertices, hence its other edges, lie deeper
+// than the band), so no other edge can cut anything and those are skipped. The overlap is the
+// same; its vertices may differ by round-off from clipping by every edge in turn. reach > 0 is
+// needed: a zero-length edge k (repeated vertices) gives delta = reach = 0 and says nothing, and
+// the minimum over every other vertex, not only the two next to edge k, also refuses a vertex of
+// B that round-off left on edge k's line (the clip fuzzer's case with three repeated vertices;
+// tests/fuzz/corpus_clip/regression_thin_skip_repeated_vertex). Tests: test_clip_cgal.cpp
+// (pressed neighbours) and test_clip.cpp (a press into a thin rectangle, deeper than the skip
+// allows; repeated vertices).
 
 int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* result, int first_edge = 0) {
   if (na < 3 || nb < 3 || na > kMaxPolygonVertices || nb > kMaxPolygonVertices) return 0;
@@ -34,16 +48,18 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
 
   auto successor = [nb](int k) { return (k + 1) & -static_cast<int>(k + 1 < nb); };  // (k + 1) mod nb, branch-free
   double side[kBufferSize];
-  // Clips the current polygon by edge k's line.
+  // Clips the current polygon by edge k's line; returns the largest side value before clipping
+  // (cross(edge, p - start): |edge| times the depth past the line into B).
   auto clip_by_edge = [&](int k) {
     const Vec2 e0 = b[k];
     const Vec2 d = b[successor(k)] - e0;
-    double min_side = INFINITY;
+    double min_side = INFINITY, max_side = -INFINITY;
     for (int i = 0; i < n; ++i) {
       side[i] = cross(d, current[i].p - e0);
       min_side = std::min(min_side, side[i]);
+      max_side = std::max(max_side, side[i]);
     }
-    if (min_side >= 0) return;  // this edge cuts nothing off
+    if (min_side >= 0) return max_side;  // this edge cuts nothing off
     // Branch-free: each candidate is written and kept by advancing m (whether an edge is crossed
     // is data-dependent and mispredicts often; a rejected candidate is overwritten).
     int m = 0;
@@ -64,9 +80,27 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
     }
     std::swap(current, next);
     n = m;
+    return max_side;
   };
 
-  for (int step = 0, k = first_edge; step < nb && n >= 3; ++step, k = successor(k)) clip_by_edge(k);
+  const int k0 = first_edge, k1 = successor(k0), k_last = k0 == 0 ? nb - 1 : k0 - 1;
+  const double deepest = clip_by_edge(k0);
+  bool thin = false;
+  if (nb > 3 && n >= 3) {
+    const Vec2 d = b[k1] - b[k0];
+    double reach = INFINITY;
+    for (int j = 0; j < nb; ++j) {
+      const double depth = cross(d, b[j] - b[k0]);
+      reach = std::min(reach, j == k0 || j == k1 ? INFINITY : depth);
+    }
+    thin = reach > 0 && 2 * deepest <= reach;
+  }
+  if (thin) {
+    if (n >= 3) clip_by_edge(k1);
+    if (n >= 3) clip_by_edge(k_last);
+  } else {
+    for (int step = 1, k = k1; step < nb && n >= 3; ++step, k = successor(k)) clip_by_edge(k);
+  }
   if (n < 3) return 0;
 
   // Drop zero-length segments; the vertex that survives keeps the tag of the outgoing segment.

@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "sim/polygon.h"
@@ -391,6 +393,76 @@ TEST(Clip, AreaIsSymmetric) {
   // fixed, but only its order of magnitude matters).
   EXPECT_GT(overlapping, 1000);
   EXPECT_LT(overlapping, 4900);
+}
+
+// Polygons as tests/fuzz/fuzz_clip.cpp builds them (points on an ellipse at sorted angles from a
+// 2^-32 grid, 1e-3 to 1e3 in size), but with every third angle repeated or one or two grid steps
+// from the one before: repeated and nearly repeated vertices, zero-length and 1e-9-long edges.
+// The overlap area must be symmetric and at most the smaller area (the fuzzer's own limits), for
+// every first edge (the simulator starts from the facing one). The thin-overlap skip without its
+// reach > 0 guard failed 609,649 of 2,844,516 such pairs (a zero-length first edge: delta =
+// reach = 0), which is how the clip fuzzer found it (tests/fuzz/corpus_clip/
+// regression_thin_skip_repeated_vertex, checked below too); with the guard, and clipping by
+// every edge, none of 17 million failed (measured).
+TEST(Clip, RepeatedAndNearlyRepeatedVerticesKeepTheAreaSymmetric) {
+  std::mt19937_64 engine(20261214);
+  auto grid = [&engine]() { return static_cast<uint32_t>(engine()); };
+  auto unit = [&grid]() { return grid() / 4294967296.0; };
+  auto random_polygon = [&]() {
+    const int n = 3 + static_cast<int>(grid() % 6);
+    const double scale = std::pow(10.0, (unit() - 0.5) * 6);
+    const double cx = (unit() - 0.5) * 4 * scale, cy = (unit() - 0.5) * 4 * scale;
+    const double rx = scale * (0.1 + unit()), ry = scale * (0.1 + unit());
+    std::vector<uint32_t> k(n);
+    for (int i = 0; i < n; ++i) k[i] = i > 0 && grid() % 3 == 0 ? k[i - 1] + grid() % 3 : grid();
+    std::vector<double> angle(n);
+    for (int i = 0; i < n; ++i) angle[i] = 2 * M_PI * (k[i] / 4294967296.0);
+    std::sort(angle.begin(), angle.end());
+    Polygon p;
+    for (double a : angle) p.emplace_back(cx + rx * std::cos(a), cy + ry * std::sin(a));
+    return p;
+  };
+  auto check = [](const Polygon& a, const Polygon& b, const std::string& what) {
+    const double area_a = polygon_signed_area(a.data(), static_cast<int>(a.size()));
+    const double area_b = polygon_signed_area(b.data(), static_cast<int>(b.size()));
+    if (!(area_a > 0) || !(area_b > 0)) return false;  // collinear: not a polygon
+    double extent = 0, magnitude = 0;
+    for (const Polygon* p : {&a, &b})
+      for (const Vec2& v : *p) {
+        extent = std::max(extent, (v - (*p)[0]).norm());
+        magnitude = std::max(magnitude, v.norm());
+      }
+    const double floor = 1e-14 * magnitude * extent * 24;  // the fuzzer's round-off floor
+    const double limit = 1e-9 * std::max(area_a, area_b) + floor;
+    const double smaller = std::min(area_a, area_b);
+    const double ba = area_of(b, a);
+    for (int first = 0; first < static_cast<int>(b.size()); ++first) {
+      ConvexOverlap o;
+      convex_overlap(a.data(), static_cast<int>(a.size()), b.data(), static_cast<int>(b.size()), &o, 0, first);
+      EXPECT_NEAR(o.area, ba, limit) << what << " first edge " << first;
+      EXPECT_LE(o.area, smaller * (1 + 1e-9) + floor) << what;
+    }
+    return true;
+  };
+  int pairs = 0;
+  for (int trial = 0; trial < 100000 && !HasFailure(); ++trial) {
+    const Polygon a = random_polygon();
+    const Polygon b = engine() % 4 == 0 ? a : random_polygon();
+    pairs += check(a, b, "trial " + std::to_string(trial));
+  }
+  EXPECT_GT(pairs, 80000);  // most draws are polygons (91,487 measured; the rest are collinear)
+  // The clip fuzzer's find: B with three repeated vertices.
+  const Polygon a = {Vec2(-0.0020104741096674834, 0.0016476196082866863), Vec2(-0.0022333890992710958, 0.001962899594738261),
+                     Vec2(-0.0039503379716134841, 0.00076630424902348802), Vec2(-0.0026966761203951906, -0.0010344880857905052),
+                     Vec2(-0.0025610387976322752, -0.00098971662146408318), Vec2(-0.0023725441795023595, -0.00087877149958104578),
+                     Vec2(-0.0018167927684126996, 0.00011045525019949185)};
+  const Polygon b = {Vec2(0.026301854815577244, -0.06471468385756797), Vec2(0.026301854815577244, -0.06471468385756797),
+                     Vec2(0.026301854815577244, -0.06471468385756797), Vec2(0.0092290486390575639, -0.040725182455794845),
+                     Vec2(0.0089518516626308081, -0.04098698895110027), Vec2(0.007612414390668891, -0.042515444604155572),
+                     Vec2(0.006220827682881673, -0.084780083018592398), Vec2(0.024775364100566841, -0.077332348127304967),
+                     Vec2(0.025793934864056695, -0.072152596184285947)};
+  EXPECT_TRUE(check(a, b, "fuzzer find"));
+  EXPECT_TRUE(check(b, a, "fuzzer find, swapped"));
 }
 
 }  // namespace
