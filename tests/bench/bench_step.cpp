@@ -3,7 +3,7 @@
 // threads, and Box2D 2.4.1 as a speed baseline on the same polygons. Prints a table with the
 // targets beside the figures and writes a CSV. Never a test: machines are shared and noisy.
 //
-//   fragsim_bench [--quick] [--csv FILE] [--max-polygons N]
+//   fragsim_bench [--quick] [--rounds N] [--csv FILE] [--max-polygons N] [--only NAME]
 //   fragsim_bench --callgrind        (200 steps of the paper explosion, for valgrind)
 //
 // Each case runs in a child process (fork), so its peak resident memory (getrusage) is its own.
@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -214,6 +215,13 @@ void print(const Result& r, const char* target) {
   std::fflush(stdout);
 }
 
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -221,69 +229,123 @@ int main(int argc, char** argv) {
   std::string csv;
   std::string only;  // run only the cases whose name contains this
   double max_polygons = 1e6;
+  int rounds = 1;
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--quick")) quick = true;
     else if (!std::strcmp(argv[k], "--csv") && k + 1 < argc) csv = argv[++k];
     else if (!std::strcmp(argv[k], "--max-polygons") && k + 1 < argc) max_polygons = std::atof(argv[++k]);
     else if (!std::strcmp(argv[k], "--only") && k + 1 < argc) only = argv[++k];
+    else if (!std::strcmp(argv[k], "--rounds") && k + 1 < argc && std::atoi(argv[k + 1]) >= 1) rounds = std::atoi(argv[++k]);
     else if (!std::strcmp(argv[k], "--callgrind")) {
       SceneDef def;
       Scene scene = build_scene(def);
       for (int s = 0; s < 200; ++s) scene.world->step();
       return 0;
     } else {
-      std::fprintf(stderr, "usage: fragsim_bench [--quick] [--csv FILE] [--max-polygons N] [--only NAME] | --callgrind\n");
+      std::fprintf(stderr,
+                   "usage: fragsim_bench [--quick] [--rounds N] [--csv FILE] [--max-polygons N] [--only NAME] | --callgrind\n");
       return 2;
     }
   }
   if (quick) max_polygons = std::min(max_polygons, 1e5);
-  std::printf("fragsim_bench: full physics (beams, contacts, breaking); disc N: N polygons shaken at ~1 m/s\n");
+  const long small_steps = quick ? 300 : 2000;
+  struct Case {
+    const char* name;
+    const char* target;
+    std::function<Result()> run;
+  };
+  std::vector<Case> cases;
+  auto wanted = [&](const char* name) { return only.empty() || std::string(name).find(only) != std::string::npos; };
+  auto add_case = [&](const char* name, const char* target, std::function<Result()> run) {
+    if (wanted(name)) cases.push_back({name, target, std::move(run)});
+  };
+  add_case("paper explosion, to stop rule", ">= 2.0e6 polygon-steps/s on one core", [] { return explosion_to_stop(1); });
+  add_case("disc 1e3", "baseline of the scaling", [=] { return disc_case("disc 1e3", 1e3, small_steps, 1); });
+  add_case("disc 1e4", "", [=] { return disc_case("disc 1e4", 1e4, small_steps / 10, 1); });
+  add_case("disc 1e5", ">= 1.5e6 per core", [=] { return disc_case("disc 1e5", 1e5, quick ? 10 : 50, 1); });
+  add_case("disc 1e5, 2 threads", ">= 1.7x one thread", [=] { return disc_case("disc 1e5, 2 threads", 1e5, quick ? 10 : 50, 2); });
+  if (max_polygons >= 1e6)
+    add_case("disc 1e6", "cost/step <= 1.3x of 1e3; <= 2 KB/polygon", [] { return disc_case("disc 1e6", 1e6, 10, 1); });
+  add_case("contacts only, fragsim", ">= 2x Box2D", [=] { return contacts_only(false, 1e4, quick ? 50 : 200); });
+  add_case("contacts only, Box2D 2.4.1", "baseline", [=] { return contacts_only(true, 1e4, quick ? 50 : 200); });
+
+  // Rounds: every case once per round, in the same order, so a drift in the machine's speed
+  // (this project's machine drifts by up to ~30 % over minutes) touches all cases alike. Each
+  // figure below is the median over rounds; each ratio is taken within a round, then the median.
+  std::printf("fragsim_bench: full physics (beams, contacts, breaking); disc N: N polygons shaken at ~1 m/s; %d round%s\n",
+              rounds, rounds > 1 ? "s" : "");
   std::printf("%-34s %9s %3s %7s %8s %12s %8s | %% of step: pred  geom broad  cont beams  accu  corr | target\n",
               "case", "polygons", "thr", "steps", "build_s", "rate/s", "KB/poly");
-  std::vector<Result> results;
-  auto add = [&](const Result& r, const char* target) {
-    print(r, target);
-    results.push_back(r);
+  std::vector<std::vector<Result>> by_case(cases.size());
+  for (int round = 0; round < rounds; ++round) {
+    if (rounds > 1) std::printf("round %d\n", round + 1);
+    for (size_t c = 0; c < cases.size(); ++c) {
+      by_case[c].push_back(isolated(cases[c].run));
+      print(by_case[c].back(), cases[c].target);
+    }
+  }
+  auto index_of = [&](const char* name) {
+    for (size_t c = 0; c < cases.size(); ++c)
+      if (!std::strcmp(cases[c].name, name)) return static_cast<int>(c);
+    return -1;
   };
-  auto wanted = [&](const char* name) { return only.empty() || std::string(name).find(only) != std::string::npos; };
-  const long small_steps = quick ? 300 : 2000;
-  Result r3, r5, r5t, r6, ours, box;
-  if (wanted("paper explosion")) add(isolated([] { return explosion_to_stop(1); }), ">= 2.0e6 polygon-steps/s on one core");
-  if (wanted("disc 1e3")) add(r3 = isolated([&] { return disc_case("disc 1e3", 1e3, small_steps, 1); }), "baseline of the scaling");
-  if (wanted("disc 1e4")) add(isolated([&] { return disc_case("disc 1e4", 1e4, small_steps / 10, 1); }), "");
-  if (wanted("disc 1e5")) {
-    add(r5 = isolated([&] { return disc_case("disc 1e5", 1e5, quick ? 10 : 50, 1); }), ">= 1.5e6 per core");
-    add(r5t = isolated([&] { return disc_case("disc 1e5, 2 threads", 1e5, quick ? 10 : 50, 2); }), ">= 1.7x one thread");
+  auto rates = [&](int c) {
+    std::vector<double> v;
+    for (const Result& r : by_case[c]) v.push_back(r.rate);
+    return v;
+  };
+  auto ratios = [&](int top, int bottom) {
+    std::vector<double> v;
+    for (int round = 0; round < rounds; ++round) v.push_back(by_case[top][round].rate / by_case[bottom][round].rate);
+    return v;
+  };
+  auto spread = [&](const std::vector<double>& v, const char* format) {
+    if (rounds == 1) return std::string();
+    char text[96];
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    std::snprintf(text, sizeof text, format, *lo, *hi);
+    return std::string(text);
+  };
+  std::printf("\nsummary (%s):\n", rounds > 1 ? "medians over the rounds; ratios within a round, then the median" : "this run");
+  const int explosion = index_of("paper explosion, to stop rule"), d3 = index_of("disc 1e3"), d5 = index_of("disc 1e5"),
+            d5t = index_of("disc 1e5, 2 threads"), d6 = index_of("disc 1e6"), ours = index_of("contacts only, fragsim"),
+            box = index_of("contacts only, Box2D 2.4.1");
+  if (explosion >= 0)
+    std::printf("  paper explosion to stop rule, 1 thread: %.3g polygon-steps/s (target >= 2.0e6)%s\n", median(rates(explosion)),
+                spread(rates(explosion), "  [%.3g - %.3g]").c_str());
+  if (d5 >= 0) std::printf("  1e5 polygons, 1 thread: %.3g (target >= 1.5e6)%s\n", median(rates(d5)), spread(rates(d5), "  [%.3g - %.3g]").c_str());
+  if (d5 >= 0 && d5t >= 0)
+    std::printf("  2 threads / 1 thread at 1e5: %.2fx (target >= 1.7x)%s\n", median(ratios(d5t, d5)),
+                spread(ratios(d5t, d5), "  [%.2f - %.2f]").c_str());
+  if (d6 >= 0) {
+    if (d3 >= 0)
+      std::printf("  cost per polygon-step 1e6 / 1e3: %.2f (target <= 1.3)%s\n", median(ratios(d3, d6)),
+                  spread(ratios(d3, d6), "  [%.2f - %.2f]").c_str());
+    std::vector<double> peak;
+    for (const Result& r : by_case[d6]) peak.push_back(r.peak_kb_per_polygon);
+    std::printf("  peak %.2f KB/polygon at 1e6 (target <= 2)%s\n", median(peak), spread(peak, "  [%.2f - %.2f]").c_str());
   }
-  if (max_polygons >= 1e6 && wanted("disc 1e6"))
-    add(r6 = isolated([&] { return disc_case("disc 1e6", 1e6, 10, 1); }), "cost/step <= 1.3x of 1e3; <= 2 KB/polygon");
-  if (wanted("contacts only")) {
-    add(ours = isolated([&] { return contacts_only(false, 1e4, quick ? 50 : 200); }), ">= 2x Box2D");
-    add(box = isolated([&] { return contacts_only(true, 1e4, quick ? 50 : 200); }), "baseline");
-  }
-
-  std::printf("\nsummary (this run):\n");
-  if (!results.empty() && wanted("paper explosion"))
-    std::printf("  paper explosion to stop rule, 1 thread: %.3g polygon-steps/s (target >= 2.0e6)\n", results[0].rate);
-  if (r5.polygons) {
-    std::printf("  1e5 polygons, 1 thread: %.3g (target >= 1.5e6)\n", r5.rate);
-    std::printf("  2 threads / 1 thread at 1e5: %.2fx (target >= 1.7x)\n", r5t.rate / r5.rate);
-  }
-  if (r6.polygons) {
-    if (r3.polygons) std::printf("  cost per polygon-step 1e6 / 1e3: %.2f (target <= 1.3)\n", r3.rate / r6.rate);
-    std::printf("  peak %.2f KB/polygon at 1e6 (target <= 2)\n", r6.peak_kb_per_polygon);
-  }
-  if (box.polygons)
-    std::printf("  contacts only, fragsim / Box2D body-steps per second: %.2fx (target >= 2x)\n", ours.rate / box.rate);
+  if (ours >= 0 && box >= 0)
+    std::printf("  contacts only, fragsim / Box2D body-steps per second: %.2fx (target >= 2x)%s\n", median(ratios(ours, box)),
+                spread(ratios(ours, box), "  [%.2f - %.2f]").c_str());
   if (!csv.empty()) {
+    // One row per case: the median rate and its range; phases and memory of the median round
+    // (the upper middle one for an even count).
     std::ofstream out(csv);
     out << "case,polygons,threads,steps,build_s,rate_per_s,peak_kb_per_polygon,predict_pct,geometry_pct,broad_pct,"
-           "contacts_pct,beams_pct,accumulate_pct,correct_pct\n";
-    for (const Result& r : results) {
+           "contacts_pct,beams_pct,accumulate_pct,correct_pct,rounds,rate_min,rate_max\n";
+    for (size_t c = 0; c < cases.size(); ++c) {
+      std::vector<Result> sorted = by_case[c];
+      std::sort(sorted.begin(), sorted.end(), [](const Result& l, const Result& r) { return l.rate < r.rate; });
+      const Result& r = sorted[sorted.size() / 2];
       out << '"' << r.name << "\"," << r.polygons << ',' << r.threads << ',' << r.steps << ',' << r.build_s << ','
-          << r.rate << ',' << r.peak_kb_per_polygon;
+          << median(rates(static_cast<int>(c))) << ',' << r.peak_kb_per_polygon;
       for (double p : r.phase) out << ',' << p;
-      out << '\n';
+      out << ',' << rounds << ',' << sorted.front().rate << ',' << sorted.back().rate << '\n';
+    }
+    if (!out) {
+      std::fprintf(stderr, "fragsim_bench: cannot write %s\n", csv.c_str());
+      return 1;
     }
     std::printf("wrote %s\n", csv.c_str());
   }
