@@ -14,7 +14,7 @@
 #include <variant>
 #include <vector>
 
-#include <toml++/toml.h>
+#include "app/toml.h"
 
 namespace fragsim {
 namespace {
@@ -317,9 +317,10 @@ std::pair<const Key*, Value> parse_override(const std::string& text) {
   const Key* key = find_key(name);
   if (!key) throw ConfigError(at + ": unknown key '" + name + "' (`fragsim keys` lists them)");
   std::optional<Value> value;
-  check_toml_input(raw, at);
+  const std::string text_parsed = "v = " + raw;
+  check_toml_input(text_parsed, at);
   try {
-    const toml::table t = toml::parse("v = " + raw);
+    const toml::table t = toml::parse(text_parsed);
     if (const toml::node* node = t.get("v")) value = to_value(*node, key->type);
   } catch (const toml::parse_error&) {
     if (key->type == Type::kString) value = Value(raw);
@@ -421,7 +422,9 @@ void check_toml_input(const std::string& text, const std::string& source) {
                         ") outside a comment; keys and values must be ASCII (comments may hold any text)");
     } else if (quote) {
       if (c == static_cast<unsigned char>(quote)) quote = 0;
-      else if (c == '\\' && quote == '"' && k + 1 < text.size() && text[k + 1] != '\n') ++k;
+      else if (c == '\\' && quote == '"' && k + 1 < text.size() && text[k + 1] != '\n' &&
+               static_cast<unsigned char>(text[k + 1]) < 0x80)
+        ++k;  // the escaped character (a non-ASCII one is refused on the next pass of the loop)
     } else if (c == '"' || c == '\'') {
       quote = static_cast<char>(c);
     } else if (c == '#') {

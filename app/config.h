@@ -35,7 +35,7 @@ Config parse_config(const std::string& text, const std::string& source,
 
 // Rejects input the TOML library cannot be trusted with (non-ASCII outside comments, or anywhere
 // in a file with a multi-line string), with a
-// ConfigError naming source and line. parse_config and load_sweep call it.
+// ConfigError naming source and line. parse_config, the --set overrides and load_sweep call it.
 void check_toml_input(const std::string& text, const std::string& source);
 
 // Every key with its resolved value, as TOML that load_config accepts and that reproduces the run.

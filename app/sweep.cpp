@@ -17,7 +17,7 @@
 #include <thread>
 
 #include <nlohmann/json.hpp>
-#include <toml++/toml.h>
+#include "app/toml.h"
 
 #include "app/config.h"
 #include "app/mpi_dispatch.h"

@@ -2,7 +2,7 @@
 #include "app/config.h"
 
 #include <gtest/gtest.h>
-#include <toml++/toml.h>
+#include "app/toml.h"
 
 #include <cmath>
 #include <optional>
@@ -168,6 +168,19 @@ TEST(Config, NonAsciiOnlyInCertainComments) {
             std::string::npos);
   EXPECT_NE(scan_error("a = '''x'''\n# " + deg + "\n").find("multi-line"), std::string::npos);
   EXPECT_EQ(scan_error("a = \"\"\"x\"\"\"\n# ASCII comment\n"), "");
+}
+
+// Malformed ASCII that breaks toml++ 3.3.0's stated invariants (TOML_ASSERT_ASSUME: an abort
+// without NDEBUG, undefined behaviour under clang with it; app/toml.h turns them off) is a
+// syntax error naming the file and line, in every build.
+TEST(Config, MalformedHeadersAndArraysAreSyntaxErrors) {
+  for (const char* text : {"[=]\n", "[\n", "[#\n", "[[[a]]]\n", "[solid]\nx = [}]\n", "[solid]\nx = [1,}]\n"}) {
+    const std::string e = error_of(text);
+    EXPECT_NE(e.find("test.toml:"), std::string::npos) << text << " -> " << e;
+    EXPECT_NE(e.find("TOML syntax error"), std::string::npos) << text << " -> " << e;
+  }
+  // A backslash does not hide the non-ASCII byte after it.
+  EXPECT_NE(scan_error("a = \"\\\xc2\xb0\"\n").find("outside a comment"), std::string::npos);
 }
 
 // Fragments of TOML built from the characters that matter here (quotes, backslashes, '#',
