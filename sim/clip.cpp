@@ -21,16 +21,17 @@ struct TaggedVertex {
 // Thin overlaps (the touching case: neighbours pressed together across a side) skip most edges.
 // Once A is clipped by B's first edge k, let delta be the deepest that any of A's vertices
 // reaches past that edge's line into B, and reach the shallowest that any other vertex of B lies
-// past it. When 0 < 2 delta <= reach, B's part of the band of depth <= delta is bounded by edges
-// k-1, k and k+1 alone (B is convex and its other vertices, hence its other edges, lie deeper
-// than the band), so no other edge can cut anything and those are skipped. The overlap is the
+// past it. When 2 delta <= reach and reach > 0, B's part of the band of depth <= delta is
+// bounded by edges k-1, k and k+1 alone (B is convex and its other vertices, hence its other
+// edges, lie deeper than the band), so no other edge can cut anything and those are skipped. The overlap is the
 // same; its vertices may differ by round-off from clipping by every edge in turn. reach > 0 is
-// needed: a zero-length edge k (repeated vertices) gives delta = reach = 0 and says nothing, and
-// the minimum over every other vertex, not only the two next to edge k, also refuses a vertex of
-// B that round-off left on edge k's line (the clip fuzzer's case with three repeated vertices;
-// tests/fuzz/corpus_clip/regression_thin_skip_repeated_vertex). Tests: test_clip_cgal.cpp
-// (pressed neighbours) and test_clip.cpp (a press into a thin rectangle, deeper than the skip
-// allows; repeated vertices).
+// needed: a zero-length edge k (repeated vertices) gives delta = reach = 0 and says nothing; the
+// first version lacked it, and the clip fuzzer found such a B with three repeated vertices
+// (tests/fuzz/corpus_clip/regression_thin_skip_repeated_vertex). For a convex B the minimum over
+// every other vertex is that of the two next to edge k (depth rises, then falls, around B); it
+// is taken over all of them anyway, a few products, so that a B made slightly non-convex by
+// round-off is judged by its real vertices. Tests: test_clip_cgal.cpp (pressed neighbours) and
+// test_clip.cpp (a press into a thin rectangle, deeper than the skip allows; repeated vertices).
 
 int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* result, int first_edge = 0) {
   if (na < 3 || nb < 3 || na > kMaxPolygonVertices || nb > kMaxPolygonVertices) return 0;

@@ -3,7 +3,7 @@
 // threads, and Box2D 2.4.1 as a speed baseline on the same polygons. Prints a table with the
 // targets beside the figures and writes a CSV. Never a test: machines are shared and noisy.
 //
-//   fragsim_bench [--quick] [--rounds N] [--csv FILE] [--max-polygons N] [--only NAME]
+//   fragsim_bench [--quick] [--rounds N] [--table2 [SEEDS]] [--csv FILE] [--max-polygons N] [--only NAME]
 //   fragsim_bench --callgrind        (200 steps of the paper explosion, for valgrind)
 //
 // Each case runs in a child process (fork), so its peak resident memory (getrusage) is its own.
@@ -16,13 +16,16 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <box2d/box2d.h>
 
+#include "app/sweep.h"
 #include "sim/random.h"
 #include "sim/scene.h"
 
@@ -216,7 +219,7 @@ void print(const Result& r, const char* target) {
 }
 
 double median(std::vector<double> v) {
-  if (v.empty()) return 0;
+  if (v.empty()) return NAN;  // prints as nan: no figure, never a pass
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
@@ -230,12 +233,14 @@ int main(int argc, char** argv) {
   std::string only;  // run only the cases whose name contains this
   double max_polygons = 1e6;
   int rounds = 1;
+  int table2_seeds = 0;  // > 0: also time the Table 2 sweep with this many seeds per point
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--quick")) quick = true;
     else if (!std::strcmp(argv[k], "--csv") && k + 1 < argc) csv = argv[++k];
     else if (!std::strcmp(argv[k], "--max-polygons") && k + 1 < argc) max_polygons = std::atof(argv[++k]);
     else if (!std::strcmp(argv[k], "--only") && k + 1 < argc) only = argv[++k];
     else if (!std::strcmp(argv[k], "--rounds") && k + 1 < argc && std::atoi(argv[k + 1]) >= 1) rounds = std::atoi(argv[++k]);
+    else if (!std::strcmp(argv[k], "--table2")) table2_seeds = k + 1 < argc && std::atoi(argv[k + 1]) >= 1 ? std::atoi(argv[++k]) : 32;
     else if (!std::strcmp(argv[k], "--callgrind")) {
       SceneDef def;
       Scene scene = build_scene(def);
@@ -243,7 +248,8 @@ int main(int argc, char** argv) {
       return 0;
     } else {
       std::fprintf(stderr,
-                   "usage: fragsim_bench [--quick] [--rounds N] [--csv FILE] [--max-polygons N] [--only NAME] | --callgrind\n");
+                   "usage: fragsim_bench [--quick] [--rounds N] [--table2 [SEEDS]] [--csv FILE] [--max-polygons N] [--only NAME]"
+                   " | --callgrind\n");
       return 2;
     }
   }
@@ -289,18 +295,27 @@ int main(int argc, char** argv) {
       if (!std::strcmp(cases[c].name, name)) return static_cast<int>(c);
     return -1;
   };
+  // A round whose child failed (killed for memory, say) reports no polygons: it is left out of
+  // every figure and ratio, and counted.
+  auto ok = [](const Result& r) { return r.polygons > 0 && r.rate > 0; };
+  for (size_t c = 0; c < cases.size(); ++c) {
+    const long failed = std::count_if(by_case[c].begin(), by_case[c].end(), [&](const Result& r) { return !ok(r); });
+    if (failed) std::printf("  %s: %ld of %d rounds failed and are left out\n", cases[c].name, failed, rounds);
+  }
   auto rates = [&](int c) {
     std::vector<double> v;
-    for (const Result& r : by_case[c]) v.push_back(r.rate);
+    for (const Result& r : by_case[c])
+      if (ok(r)) v.push_back(r.rate);
     return v;
   };
   auto ratios = [&](int top, int bottom) {
     std::vector<double> v;
-    for (int round = 0; round < rounds; ++round) v.push_back(by_case[top][round].rate / by_case[bottom][round].rate);
+    for (int round = 0; round < rounds; ++round)
+      if (ok(by_case[top][round]) && ok(by_case[bottom][round])) v.push_back(by_case[top][round].rate / by_case[bottom][round].rate);
     return v;
   };
   auto spread = [&](const std::vector<double>& v, const char* format) {
-    if (rounds == 1) return std::string();
+    if (v.size() < 2) return std::string();
     char text[96];
     const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
     std::snprintf(text, sizeof text, format, *lo, *hi);
@@ -322,27 +337,63 @@ int main(int argc, char** argv) {
       std::printf("  cost per polygon-step 1e6 / 1e3: %.2f (target <= 1.3)%s\n", median(ratios(d3, d6)),
                   spread(ratios(d3, d6), "  [%.2f - %.2f]").c_str());
     std::vector<double> peak;
-    for (const Result& r : by_case[d6]) peak.push_back(r.peak_kb_per_polygon);
+    for (const Result& r : by_case[d6])
+      if (ok(r)) peak.push_back(r.peak_kb_per_polygon);
     std::printf("  peak %.2f KB/polygon at 1e6 (target <= 2)%s\n", median(peak), spread(peak, "  [%.2f - %.2f]").c_str());
   }
   if (ours >= 0 && box >= 0)
     std::printf("  contacts only, fragsim / Box2D body-steps per second: %.2fx (target >= 2x)%s\n", median(ratios(ours, box)),
                 spread(ratios(ours, box), "  [%.2f - %.2f]").c_str());
+  // The Table 2 sweep (13 points x SEEDS seeds, the paper's contact law) timed end to end on all
+  // cores, as `fragsim sweep table2 --seeds SEEDS` runs it, into a scratch folder removed after.
+  double table2_wall = 0;
+  int table2_runs = 0;
+  if (table2_seeds > 0) {
+    namespace fs = std::filesystem;
+    const fs::path scratch = fs::temp_directory_path() / ("fragsim_bench_table2_" + std::to_string(getpid()));
+    fs::remove_all(scratch);
+    SweepOptions options;
+    options.out_dir = scratch.string();
+    options.seeds = table2_seeds;
+    const SweepDef def = load_sweep(std::string(FRAGSIM_ASSETS_DIR) + "/sweeps/table2.toml");
+    std::fflush(stdout);
+    const auto t0 = Clock::now();
+    const int status = run_sweep(def, options);
+    table2_wall = seconds(t0);
+    for (const auto& series : def.series) table2_runs += static_cast<int>(series.values.size()) * table2_seeds;
+    fs::remove_all(scratch);
+    if (status != 0) {
+      std::fprintf(stderr, "fragsim_bench: the Table 2 sweep failed (status %d)\n", status);
+      return 1;
+    }
+    std::printf("  Table 2 sweep, %d seeds per point (%d runs), %u threads: %.0f s = %.1f min (target < 15 min with 32 seeds)\n",
+                table2_seeds, table2_runs, std::max(1u, std::thread::hardware_concurrency()), table2_wall, table2_wall / 60);
+  }
   if (!csv.empty()) {
     // One row per case: the median rate and its range; phases and memory of the median round
     // (the upper middle one for an even count).
     std::ofstream out(csv);
     out << "case,polygons,threads,steps,build_s,rate_per_s,peak_kb_per_polygon,predict_pct,geometry_pct,broad_pct,"
-           "contacts_pct,beams_pct,accumulate_pct,correct_pct,rounds,rate_min,rate_max\n";
+           "contacts_pct,beams_pct,accumulate_pct,correct_pct,rounds,rate_min,rate_max,wall_s\n";
     for (size_t c = 0; c < cases.size(); ++c) {
-      std::vector<Result> sorted = by_case[c];
+      std::vector<Result> sorted;
+      for (const Result& r : by_case[c])
+        if (ok(r)) sorted.push_back(r);
+      if (sorted.empty()) {
+        out << '"' << cases[c].name << " (every round failed)\"" << std::string(16, ',') << '\n';
+        continue;
+      }
       std::sort(sorted.begin(), sorted.end(), [](const Result& l, const Result& r) { return l.rate < r.rate; });
       const Result& r = sorted[sorted.size() / 2];
       out << '"' << r.name << "\"," << r.polygons << ',' << r.threads << ',' << r.steps << ',' << r.build_s << ','
           << median(rates(static_cast<int>(c))) << ',' << r.peak_kb_per_polygon;
       for (double p : r.phase) out << ',' << p;
-      out << ',' << rounds << ',' << sorted.front().rate << ',' << sorted.back().rate << '\n';
+      out << ',' << sorted.size() << ',' << sorted.front().rate << ',' << sorted.back().rate << ",\n";
     }
+    // The sweep's row: its wall time; rate_per_s is runs per second.
+    if (table2_seeds > 0)
+      out << "\"Table 2 sweep, " << table2_seeds << " seeds\",0," << std::max(1u, std::thread::hardware_concurrency()) << ','
+          << table2_runs << ",0," << table2_runs / table2_wall << ",,,,,,,,,1,,," << table2_wall << '\n';
     if (!out) {
       std::fprintf(stderr, "fragsim_bench: cannot write %s\n", csv.c_str());
       return 1;
