@@ -23,9 +23,9 @@ struct TaggedVertex {
 // reaches past that edge's line into B, and reach the shallowest that any other vertex of B lies
 // past it. When 2 delta <= reach and reach > 0, B's part of the band of depth <= delta is
 // bounded by edges k-1, k and k+1 alone (B is convex and its other vertices, hence its other
-// edges, lie deeper than the band), so no other edge can cut anything and those are skipped. The overlap is the
-// same; its vertices may differ by round-off from clipping by every edge in turn. reach > 0 is
-// needed: a zero-length edge k (repeated vertices) gives delta = reach = 0 and says nothing; the
+// edges, lie deeper than the band), so no other edge can cut anything and those are skipped.
+// The overlap is the same; its vertices may differ by round-off from clipping by every edge in
+// turn. reach > 0 is needed: a zero-length edge k (repeated vertices) gives delta = reach = 0 and says nothing; the
 // first version lacked it, and the clip fuzzer found such a B with three repeated vertices
 // (tests/fuzz/corpus_clip/regression_thin_skip_repeated_vertex). For a convex B the minimum over
 // every other vertex is that of the two next to edge k (depth rises, then falls, around B); it

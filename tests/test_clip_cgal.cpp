@@ -296,7 +296,7 @@ TEST(ClipCgal, AreaMatchesExactIntersection) {
 }
 
 // Neighbours pressed into each other, clipped as the simulator clips them: starting from the
-// edge on their common side (first_edge), thin and deep overlaps alike (a removed shortcut skipped the edges of B that a thin
+// edge on their common side (first_edge), where the clipper skips the edges of B that a thin
 // overlap cannot reach (sim/clip.cpp). B is A mirrored across a side, turned about the side's
 // midpoint by up to 0.05 rad and pushed into A by 1e-9 .. 0.5 of A's size (log-uniform): from
 // slivers, where the skip applies, to overlaps that reach B's far edges, where it must not.
