@@ -29,23 +29,19 @@ struct TaggedVertex {
 // first version lacked it, and the clip fuzzer found such a B with three repeated vertices
 // (tests/fuzz/corpus_clip/regression_thin_skip_repeated_vertex). For a convex B the minimum over
 // every other vertex is that of the two next to edge k (depth rises, then falls, around B); it
-// is taken over all of them anyway, a few products, so that a B made slightly non-convex by
-// round-off is judged by its real vertices. Tests: test_clip_cgal.cpp (pressed neighbours) and
+// is taken over all of them anyway, so that a B made slightly non-convex by round-off is judged
+// by its real vertices. A caller that keeps reach (the simulator, from each bonded neighbour's
+// body frame: it does not change as B moves rigidly) passes it as first_edge_reach; the factor 2
+// covers the round-off between that value and the world frame's by many orders of magnitude. Tests: test_clip_cgal.cpp (pressed neighbours) and
 // test_clip.cpp (a press into a thin rectangle, deeper than the skip allows; repeated vertices).
 
-int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* result, int first_edge = 0) {
+int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* result, int first_edge = 0,
+                double first_edge_reach = NAN) {
   if (na < 3 || nb < 3 || na > kMaxPolygonVertices || nb > kMaxPolygonVertices) return 0;
   TaggedVertex buffer[2][kBufferSize];
   TaggedVertex* current = buffer[0];
   TaggedVertex* next = buffer[1];
-  int n = na;
-  // Scale for the duplicate test: the extent of A around its first vertex.
-  double scale = 0;
-  for (int k = 0; k < na; ++k) {
-    current[k] = {a[k], k};
-    scale = std::max(scale, std::max(std::abs(a[k].x() - a[0].x()), std::abs(a[k].y() - a[0].y())));
-  }
-  const double duplicate_tolerance_sq = (1e-13 * scale) * (1e-13 * scale);
+  int n = 0;
 
   auto successor = [nb](int k) { return (k + 1) & -static_cast<int>(k + 1 < nb); };  // (k + 1) mod nb, branch-free
   double side[kBufferSize];
@@ -85,14 +81,50 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
   };
 
   const int k0 = first_edge, k1 = successor(k0), k_last = k0 == 0 ? nb - 1 : k0 - 1;
-  const double deepest = clip_by_edge(k0);
+  // The first edge clips A itself, read in place (vertex k of A starts A's edge k: tag k): the
+  // loops of clip_by_edge, which also take the scale of the duplicate test on the way (A's
+  // extent around its first vertex).
+  double deepest = -INFINITY, scale = 0;
+  {
+    const Vec2 e0 = b[k0];
+    const Vec2 d = b[k1] - e0;
+    double min_side = INFINITY;
+    for (int i = 0; i < na; ++i) {
+      side[i] = cross(d, a[i] - e0);
+      min_side = std::min(min_side, side[i]);
+      deepest = std::max(deepest, side[i]);
+      scale = std::max(scale, std::max(std::abs(a[i].x() - a[0].x()), std::abs(a[i].y() - a[0].y())));
+    }
+    if (min_side >= 0) {
+      for (int i = 0; i < na; ++i) current[i] = {a[i], i};
+      n = na;
+    } else {
+      int m = 0;
+      for (int i = 0, previous = na - 1; i < na; previous = i++) {
+        const double s_v = side[previous], s_w = side[i];
+        const bool v_in = s_v >= 0, w_in = s_w >= 0;
+        const double denominator = s_v - s_w;
+        const double t = s_v / (denominator != 0 ? denominator : 1.0);
+        const int keep_mask = -static_cast<int>(v_in);
+        current[m] = {a[previous] + t * (a[i] - a[previous]), previous ^ ((previous ^ ~k0) & keep_mask)};
+        m += v_in != w_in;
+        current[m] = {a[i], i};
+        m += w_in;
+      }
+      n = m;
+    }
+  }
+  const double duplicate_tolerance_sq = (1e-13 * scale) * (1e-13 * scale);
   bool thin = false;
   if (nb > 3 && n >= 3) {
-    const Vec2 d = b[k1] - b[k0];
-    double reach = INFINITY;
-    for (int j = 0; j < nb; ++j) {
-      const double depth = cross(d, b[j] - b[k0]);
-      reach = std::min(reach, j == k0 || j == k1 ? INFINITY : depth);
+    double reach = first_edge_reach;
+    if (std::isnan(reach)) {  // not given: from b's vertices other than the edge's two
+      const Vec2 d = b[k1] - b[k0];
+      reach = INFINITY;
+      for (int j = 0; j < nb; ++j) {
+        const double depth = cross(d, b[j] - b[k0]);
+        reach = std::min(reach, j == k0 || j == k1 ? INFINITY : depth);
+      }
     }
     thin = reach > 0 && 2 * deepest <= reach;
   }
@@ -118,10 +150,10 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
 }  // namespace
 
 bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap* out,
-                    double area_tolerance, int first_edge, bool area_gradient) {
+                    double area_tolerance, int first_edge, bool area_gradient, double first_edge_reach) {
   *out = ConvexOverlap{};
   TaggedVertex v[kBufferSize];
-  const int n = clip_tagged(a, na, b, nb, v, first_edge);
+  const int n = clip_tagged(a, na, b, nb, v, first_edge, first_edge_reach);
   if (n == 0) return false;
 
   const Vec2 o = v[0].p;

@@ -7,6 +7,8 @@
 // crossings P1, P2 give the paper's contact line.
 #pragma once
 
+#include <cmath>
+
 #include "sim/vec2.h"
 
 namespace fragsim {
@@ -35,8 +37,14 @@ struct ConvexOverlap {
 // first_edge: the edge of b to clip by first (the one facing a makes the rest cheaper); any
 // choice gives the same overlap up to round-off.
 // area_gradient: also fill b_normal_sum and b_moment (the potential contact law needs them).
+// first_edge_reach: the least depth past first_edge's line, cross(b[k+1] - b[k], v - b[k]), of
+// b's vertices other than that edge's two, when the caller keeps it (it does not change as b
+// moves rigidly, so it can come from b's body frame); NaN: computed here. It decides whether
+// the thin-overlap shortcut holds (clip.cpp), whose factor-2 margin covers the round-off
+// between body-frame and world-frame values.
 bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap* out,
-                    double area_tolerance = 0, int first_edge = 0, bool area_gradient = false);
+                    double area_tolerance = 0, int first_edge = 0, bool area_gradient = false,
+                    double first_edge_reach = NAN);
 
 // Area of the intersection only (same algorithm), for tests and tools.
 double convex_overlap_area(const Vec2* a, int na, const Vec2* b, int nb);

@@ -33,9 +33,10 @@ bool outside_edge(const Vec2* edges, int ne, int k, const Vec2* points, int np, 
 
 bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec2* b, int nb,
                      const Vec2& cb, double rb, double min_area, double Y, Contact* out, int facing_edge,
-                     ContactLaw law, double shared_side) {
+                     ContactLaw law, double shared_side, double facing_edge_reach) {
   *out = Contact{};
   int first_edge = facing_edge;
+  double first_edge_reach = facing_edge_reach;
   if (first_edge < 0) {
     // Early out for separated and touching pairs: if one polygon lies outside an edge line of
     // the other, except for a strip of depth 1e-12 sqrt(min_area), the overlap is at most that
@@ -43,12 +44,13 @@ bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec
     // also report no contact. The edges tried are those facing the other polygon.
     const double depth = kTouchingDepthFraction * std::sqrt(min_area);
     first_edge = facing(b, nb, ca - cb);
+    first_edge_reach = NAN;
     if (outside_edge(b, nb, first_edge, a, na, depth)) return false;
     if (outside_edge(a, na, facing(a, na, cb - ca), b, nb, depth)) return false;
   }
   ConvexOverlap overlap;
   if (!convex_overlap(a, na, b, nb, &overlap, kTouchingAreaFraction * min_area, first_edge,
-                      law == ContactLaw::kPotential))
+                      law == ContactLaw::kPotential, first_edge_reach))
     return false;
   const double inverse_length = 0.5 * (1.0 / ra + 1.0 / rb);  // 1/L_c
   const Vec2 centre_line = cb - ca;

@@ -52,8 +52,9 @@ inline constexpr double kTouchingDepthFraction = 1e-12;
 // separation early-out is skipped (the caller has tested it) and clipping starts at that edge.
 // shared_side: the length of their shared Voronoi side (cm; 0 when they are not neighbours),
 // which sets h of the potential law.
+// facing_edge_reach: convex_overlap's first_edge_reach for facing_edge (NaN: computed there).
 bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec2* b, int nb,
                      const Vec2& cb, double rb, double min_area, double Y, Contact* out, int facing_edge = -1,
-                     ContactLaw law = ContactLaw::kPaper, double shared_side = 0);
+                     ContactLaw law = ContactLaw::kPaper, double shared_side = 0, double facing_edge_reach = NAN);
 
 }  // namespace fragsim

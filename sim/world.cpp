@@ -43,6 +43,19 @@ World::World(Model model, const PhysicsDef& def, int threads)
     const Vec2 edge = v[k + 1 == model_.vertex_count(i) ? 0 : k + 1] - v[k];
     beam_touch_limit_[b] = kTouchingDepthFraction * std::sqrt(std::min(model_.area[i], model_.area[j])) * edge.norm();
   }
+  // The clipper's first_edge_reach of each bonded pair's first edge, j's edge on the common side
+  // (accumulate_contacts clips i by j starting there), from j's body frame.
+  beam_reach_j_.assign(m, NAN);
+  for (int b = 0; b < m; ++b) {
+    const int j = model_.beam_j[b], k = model_.beam_edge_j[b], nj = model_.vertex_count(j);
+    if (k < 0) continue;
+    const Vec2* v = &model_.local_vertices[model_.vertex_begin[j]];
+    const int k1 = k + 1 == nj ? 0 : k + 1;
+    double reach = INFINITY;
+    for (int q = 0; q < nj; ++q)
+      if (q != k && q != k1) reach = std::min(reach, cross(v[k1] - v[k], v[q] - v[k]));
+    beam_reach_j_[b] = reach;
+  }
   force_x_.assign(n, 0);
   force_y_.assign(n, 0);
   torque_.assign(n, 0);
@@ -429,7 +442,8 @@ void World::accumulate_contacts() {
       Contact contact;
       if (!compute_contact(&vertices_[vi], ni, ci, model_.equal_area_diameter[i], &vertices_[vj], nj, cj,
                            model_.equal_area_diameter[j], std::min(model_.area[i], model_.area[j]), model_.Y,
-                           &contact, pair_hint_j_[p], def_.contact_law, beam >= 0 ? model_.beam_section[beam] : 0.0))
+                           &contact, pair_hint_j_[p], def_.contact_law, beam >= 0 ? model_.beam_section[beam] : 0.0,
+                           pair_hint_j_[p] >= 0 ? beam_reach_j_[beam] : NAN))
         continue;
       ++active;
       const Vec2 arm_i = contact.point - ci, arm_j = contact.point - cj;

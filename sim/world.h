@@ -204,6 +204,7 @@ class World {
   std::vector<double> box_min_x_, box_min_y_, box_max_x_, box_max_y_;  // [polygon_count] cm
   std::vector<double> cos_phi_, sin_phi_;  // [polygon_count] of the predicted angle (update_geometry)
   std::vector<double> beam_touch_limit_;  // [beams] cm^2, touching tolerance of the bonded pair's test
+  std::vector<double> beam_reach_j_;      // [beams] cm^2, the clipper's first_edge_reach of j's common-side edge
   // Verlet pair list: pairs whose bounding circles come within 2 * pair_margin_, rebuilt when
   // the two largest displacements since the last build add up to more than that.
   std::vector<CandidatePair> pairs_;

@@ -227,6 +227,58 @@ TEST(Clip, PressIntoAThinRectangleIsCutByItsFarSideWhenDeep) {
   }
 }
 
+// The caller may give the clip its first edge's reach (the least depth of B's other vertices
+// past that edge's line) from B's body frame, as the simulator does for bonded neighbours. In the
+// world frame B is rotated and moved, so the value differs from the one the clip would compute by
+// round-off; the overlap must be the same. Pressed neighbours as in SharedSidesOfRandomNeighboursTouch,
+// A pushed into B by a random depth of up to 20 % of B's size, both placed up to 1e3 cm away.
+TEST(Clip, FirstEdgeReachFromTheBodyFrameGivesTheSameOverlap) {
+  std::mt19937_64 engine(777);
+  auto uniform = [&engine]() { return static_cast<double>(engine() >> 11) * 0x1.0p-53; };
+  int compared = 0, thin = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Vec2 p(uniform() - 0.5, uniform() - 0.5);
+    const double angle = uniform() * 2 * M_PI;
+    const Vec2 d = (0.3 + uniform()) * Vec2(std::cos(angle), std::sin(angle));
+    const Vec2 q = p + d, n = perp(d);
+    // B (body frame): q, p, then two points on the right; its edge 0 runs q -> p.
+    const Polygon b_body = {q, p, p - (0.3 + uniform()) * n - 0.2 * d, q - (0.3 + uniform()) * n + 0.2 * d};
+    const Vec2 press = -(0.2 * uniform()) * n;
+    const Polygon a_body = {p + press, q + press, q + (0.3 + uniform()) * n + 0.2 * d + press,
+                            p + (0.3 + uniform()) * n - 0.2 * d + press};
+    double reach = INFINITY;
+    for (int k = 2; k < 4; ++k) reach = std::min(reach, cross(b_body[1] - b_body[0], b_body[k] - b_body[0]));
+    const double turn = uniform() * 2 * M_PI, c = std::cos(turn), s = std::sin(turn);
+    const Vec2 shift(2e3 * (uniform() - 0.5), 2e3 * (uniform() - 0.5));
+    Polygon a, b;
+    for (const Vec2& v : a_body) a.push_back(shift + rotate(v, c, s));
+    for (const Vec2& v : b_body) b.push_back(shift + rotate(v, c, s));
+    ConvexOverlap given, computed;
+    const bool hit_given = convex_overlap(a.data(), 4, b.data(), 4, &given, 0, 0, false, reach);
+    const bool hit_computed = convex_overlap(a.data(), 4, b.data(), 4, &computed, 0, 0, false);
+    ASSERT_EQ(hit_given, hit_computed) << trial;
+    if (!hit_given) continue;
+    ++compared;
+    thin += 2 * std::abs(cross(d, press)) <= reach;
+    // The same overlap up to round-off of coordinates ~1e3 cm (ulp ~1e-13 cm) on sides ~1 cm.
+    EXPECT_NEAR(given.area, computed.area, 1e-11) << trial;
+    expect_vec_near(given.centroid, computed.centroid, 1e-9, "centroid");
+    EXPECT_EQ(given.crossing_count, computed.crossing_count) << trial;
+  }
+  EXPECT_GT(compared, 19000);
+  EXPECT_GT(thin, 5000);  // the shortcut was taken on a good share of them (the rest are deeper)
+  // A reach of 0 (or NaN) never takes the shortcut: a deep press into the thin rectangle is cut
+  // by its far side (the true reach, 0.2, lets only presses of depth <= 0.1 skip it).
+  const Polygon b = rectangle(0, 0, 2, 0.1);
+  for (double depth : {0.01, 0.05, 0.2, 0.5})
+    for (double reach : {0.0, 0.2, static_cast<double>(NAN)}) {
+      const Polygon a = rectangle(-1, -3, 3, depth);
+      ConvexOverlap o;
+      ASSERT_TRUE(convex_overlap(a.data(), 4, b.data(), 4, &o, 0, 0, false, reach));
+      EXPECT_NEAR(o.area, 2 * std::min(depth, 0.1), 1e-15) << depth << " " << reach;
+    }
+}
+
 TEST(Clip, Disjoint) {
   expect_touching(rectangle(0, 0, 1, 1), rectangle(2, 0, 3, 1));
   // Bounding boxes overlap but a diagonal separates them: the triangle lies below x + y = 1,
