@@ -44,27 +44,18 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
   int n = 0;
 
   auto successor = [nb](int k) { return (k + 1) & -static_cast<int>(k + 1 < nb); };  // (k + 1) mod nb, branch-free
-  double side[kBufferSize];
-  // Clips the current polygon by edge k's line; returns the largest side value before clipping
-  // (cross(edge, p - start): |edge| times the depth past the line into B).
-  auto clip_by_edge = [&](int k) {
-    const Vec2 e0 = b[k];
-    const Vec2 d = b[successor(k)] - e0;
-    double min_side = INFINITY, max_side = -INFINITY;
-    for (int i = 0; i < n; ++i) {
-      side[i] = cross(d, current[i].p - e0);
-      min_side = std::min(min_side, side[i]);
-      max_side = std::max(max_side, side[i]);
-    }
-    if (min_side >= 0) return max_side;  // this edge cuts nothing off
-    // Branch-free: each candidate is written and kept by advancing m (whether an edge is crossed
-    // is data-dependent and mispredicts often; a rejected candidate is overwritten).
+  double side[kBufferSize], side_last[kBufferSize];
+  // Cuts the current polygon at edge k's line, given each vertex's side value there
+  // (cross(edge, p - start): |edge| times the depth past the line into B; >= 0 is kept).
+  // Branch-free: each candidate is written and kept by advancing m (whether an edge is crossed
+  // is data-dependent and mispredicts often; a rejected candidate is overwritten).
+  auto cut = [&](int k, const double* s) {
     int m = 0;
     int previous = n - 1;
     for (int i = 0; i < n; previous = i++) {
       const TaggedVertex& v = current[previous];
       const TaggedVertex& w = current[i];
-      const double s_v = side[previous], s_w = side[i];
+      const double s_v = s[previous], s_w = s[i];
       const bool v_in = s_v >= 0, w_in = s_w >= 0;
       const double denominator = s_v - s_w;
       const double t = s_v / (denominator != 0 ? denominator : 1.0);
@@ -77,7 +68,17 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
     }
     std::swap(current, next);
     n = m;
-    return max_side;
+  };
+  // Clips the current polygon by edge k's line (nothing to do when every vertex is inside).
+  auto clip_by_edge = [&](int k) {
+    const Vec2 e0 = b[k];
+    const Vec2 d = b[successor(k)] - e0;
+    double min_side = INFINITY;
+    for (int i = 0; i < n; ++i) {
+      side[i] = cross(d, current[i].p - e0);
+      min_side = std::min(min_side, side[i]);
+    }
+    if (min_side < 0) cut(k, side);
   };
 
   const int k0 = first_edge, k1 = successor(k0), k_last = k0 == 0 ? nb - 1 : k0 - 1;
@@ -129,8 +130,25 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
     thin = reach > 0 && 2 * deepest <= reach;
   }
   if (thin) {
-    if (n >= 3) clip_by_edge(k1);
-    if (n >= 3) clip_by_edge(k_last);
+    // Edges k1 and k_last in one loop over the polygon; when k1 cuts nothing, k_last's side values
+    // are those of the same polygon (after a cut by k1 they are taken again).
+    if (n >= 3) {
+      const Vec2 e1 = b[k1], d1 = b[successor(k1)] - e1;
+      const Vec2 e_last = b[k_last], d_last = b[k0] - e_last;  // k_last's successor is k0
+      double min_1 = INFINITY, min_last = INFINITY;
+      for (int i = 0; i < n; ++i) {
+        side[i] = cross(d1, current[i].p - e1);
+        side_last[i] = cross(d_last, current[i].p - e_last);
+        min_1 = std::min(min_1, side[i]);
+        min_last = std::min(min_last, side_last[i]);
+      }
+      if (min_1 < 0) {
+        cut(k1, side);
+        if (n >= 3) clip_by_edge(k_last);
+      } else if (min_last < 0) {
+        cut(k_last, side_last);
+      }
+    }
   } else {
     for (int step = 1, k = k1; step < nb && n >= 3; ++step, k = successor(k)) clip_by_edge(k);
   }

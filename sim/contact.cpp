@@ -97,7 +97,9 @@ bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec
     chord_length = 2.0 * std::sqrt(overlap.area);  // no contact line: a length of the overlap
     out->kind = ContactKind::kContained;
   }
-  double norm = normal.norm();
+  // With crossings the normal is perp of a chord (or chord sum) whose length is chord_length:
+  // the same value bit for bit (x^2 + y^2 = y^2 + x^2), not taken twice.
+  double norm = out->kind == ContactKind::kContained ? normal.norm() : chord_length;
   if (!(norm > 1e-12 * (ra + rb))) {
     // Degenerate chord (or coincident centres): fall back to the centre line, then to x.
     normal = centre_line;
