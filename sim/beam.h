@@ -53,9 +53,11 @@ inline BeamEvaluation evaluate_beam(const BeamConstants& k, double l0, const Vec
                                     double phi_i, double phi_j, double cos_i, double sin_i) {
   BeamEvaluation b;
   const double l = d.norm();
-  const Vec2 e = d / l;
+  const double inverse_l = 1.0 / l;  // one division for e and the shear force
+  const Vec2 e = d * inverse_l;
   const Vec2 u_i = rotate(u0, cos_i, sin_i);
-  b.theta_i = -small_angle_atan2(cross(u_i, e), u_i.dot(e));
+  // The angle from u_i to d (scale-free: it need not wait for l).
+  b.theta_i = -small_angle_atan2(cross(u_i, d), u_i.dot(d));
   b.theta_j = wrap_angle(phi_j - phi_i + b.theta_i);
   b.strain = (l - l0) / l0;
   const double sum = b.theta_i + b.theta_j, diff = b.theta_j - b.theta_i;
@@ -63,7 +65,7 @@ inline BeamEvaluation evaluate_beam(const BeamConstants& k, double l0, const Vec
   const double flex = l0 * l0 / k.c;             // l0^2 / c, dyn cm
   const double stretch = l - l0;
   b.energy = 0.5 * k.alpha * stretch * stretch + 0.5 * shear * sum * sum + 0.5 * flex * diff * diff;
-  b.force_j = -k.alpha * stretch * e + (2.0 * shear * sum / l) * perp(e);
+  b.force_j = -k.alpha * stretch * e + (2.0 * shear * sum * inverse_l) * perp(e);
   b.torque_i = -shear * sum + flex * diff;
   b.torque_j = -shear * sum - flex * diff;
   return b;
