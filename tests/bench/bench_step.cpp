@@ -73,19 +73,41 @@ Result run_world(const char* name, World& world, long steps, int blocks) {
 // A "shaken" disc for the scaling cases: every polygon gets a random velocity of ~1 m/s, so the
 // work per polygon (contacts, beam strains ~0.4 %) is the same at every size. (The explosion
 // itself is no fair scaling case: in a larger disc most polygons are still at rest.)
-Result disc_case(const char* name, double polygons, long steps, int threads) {
+// Every size is timed over the same simulated window, the first `window` steps from that start:
+// the shaken disc's contacts per polygon change as it evolves (at 1e3 polygons 1.5 after 10 steps,
+// 1.2 after 1000, 1.9 after 1600; this project's machine, 2026-12-14), so windows of different
+// lengths would compare different states. Smaller discs run the window `repeats` times, each from
+// the same start (reset, the same velocities, initialize; untimed), and the rate is that of the
+// median repeat.
+Result disc_case(const char* name, double polygons, int window, int repeats, int threads) {
   SceneDef def;
   def.lattice.diameter = disc_diameter_for(polygons);
   const auto t0 = Clock::now();
   Scene scene = build_scene(def, threads);
   const double build = seconds(t0);
   World& world = *scene.world;
-  Random rng(7);
-  for (int k = 0; k < world.model().polygon_count; ++k)
-    world.set_velocity(k, Vec2(200 * (rng.uniform() - 0.5), 200 * (rng.uniform() - 0.5)), 0);
-  world.initialize();
-  Result r = run_world(name, world, steps, 5);
+  Result r;
+  std::snprintf(r.name, sizeof r.name, "%s", name);
+  r.polygons = world.model().polygon_count;
+  r.threads = world.thread_count();
   r.build_s = build;
+  std::vector<double> times;
+  for (int repeat = 0; repeat < repeats; ++repeat) {
+    world.reset();
+    Random rng(7);
+    for (int k = 0; k < world.model().polygon_count; ++k)
+      world.set_velocity(k, Vec2(200 * (rng.uniform() - 0.5), 200 * (rng.uniform() - 0.5)), 0);
+    world.initialize();
+    const auto s0 = Clock::now();
+    for (int s = 0; s < window; ++s) world.step();
+    times.push_back(seconds(s0));
+  }
+  std::sort(times.begin(), times.end());
+  r.steps = static_cast<long>(window) * repeats;
+  r.rate = r.polygons * static_cast<double>(window) / times[times.size() / 2];
+  const StepProfile& p = world.profile();  // of the last repeat (initialize clears it)
+  const double parts[7] = {p.predict, p.geometry, p.broad_phase, p.contacts, p.beams, p.accumulate, p.correct};
+  for (int k = 0; k < 7; ++k) r.phase[k] = 100 * parts[k] / p.total();
   return r;
 }
 
@@ -254,7 +276,6 @@ int main(int argc, char** argv) {
     }
   }
   if (quick) max_polygons = std::min(max_polygons, 1e5);
-  const long small_steps = quick ? 300 : 2000;
   struct Case {
     const char* name;
     const char* target;
@@ -266,12 +287,15 @@ int main(int argc, char** argv) {
     if (wanted(name)) cases.push_back({name, target, std::move(run)});
   };
   add_case("paper explosion, to stop rule", ">= 2.0e6 polygon-steps/s on one core", [] { return explosion_to_stop(1); });
-  add_case("disc 1e3", "baseline of the scaling", [=] { return disc_case("disc 1e3", 1e3, small_steps, 1); });
-  add_case("disc 1e4", "", [=] { return disc_case("disc 1e4", 1e4, small_steps / 10, 1); });
-  add_case("disc 1e5", ">= 1.5e6 per core", [=] { return disc_case("disc 1e5", 1e5, quick ? 10 : 50, 1); });
-  add_case("disc 1e5, 2 threads", ">= 1.7x one thread", [=] { return disc_case("disc 1e5, 2 threads", 1e5, quick ? 10 : 50, 2); });
+  // The scaling cases: one window of steps for every size, repeated up to ~3e6 polygon-steps.
+  const int window = quick ? 10 : 30;
+  const int repeats_1e3 = quick ? 20 : 100, repeats_1e4 = quick ? 2 : 10;
+  add_case("disc 1e3", "baseline of the scaling", [=] { return disc_case("disc 1e3", 1e3, window, repeats_1e3, 1); });
+  add_case("disc 1e4", "", [=] { return disc_case("disc 1e4", 1e4, window, repeats_1e4, 1); });
+  add_case("disc 1e5", ">= 1.5e6 per core", [=] { return disc_case("disc 1e5", 1e5, window, 1, 1); });
+  add_case("disc 1e5, 2 threads", ">= 1.7x one thread", [=] { return disc_case("disc 1e5, 2 threads", 1e5, window, 1, 2); });
   if (max_polygons >= 1e6)
-    add_case("disc 1e6", "cost/step <= 1.3x of 1e3; <= 2 KB/polygon", [] { return disc_case("disc 1e6", 1e6, 10, 1); });
+    add_case("disc 1e6", "cost/step <= 1.3x of 1e3; <= 2 KB/polygon", [=] { return disc_case("disc 1e6", 1e6, window, 1, 1); });
   add_case("contacts only, fragsim", ">= 2x Box2D", [=] { return contacts_only(false, 1e4, quick ? 50 : 200); });
   add_case("contacts only, Box2D 2.4.1", "baseline", [=] { return contacts_only(true, 1e4, quick ? 50 : 200); });
 
