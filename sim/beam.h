@@ -53,7 +53,7 @@ inline BeamEvaluation evaluate_beam(const BeamConstants& k, double l0, const Vec
                                     double phi_i, double phi_j, double cos_i, double sin_i) {
   BeamEvaluation b;
   const double l = d.norm();
-  const double inverse_l = 1.0 / l;  // one division for e and the shear force
+  const double inverse_l = 1.0 / l;  // one division for e and the shear force (l = 0: the force is NaN)
   const Vec2 e = d * inverse_l;
   const Vec2 u_i = rotate(u0, cos_i, sin_i);
   // The angle from u_i to d (scale-free: it need not wait for l).

@@ -29,11 +29,15 @@ struct TaggedVertex {
 // first version lacked it, and the clip fuzzer found such a B with three repeated vertices
 // (tests/fuzz/corpus_clip/regression_thin_skip_repeated_vertex). For a convex B the minimum over
 // every other vertex is that of the two next to edge k (depth rises, then falls, around B); it
-// is taken over all of them anyway, so that a B made slightly non-convex by round-off is judged
-// by its real vertices. A caller that keeps reach (the simulator, from each bonded neighbour's
-// body frame: it does not change as B moves rigidly) passes it as first_edge_reach; the factor 2
-// covers the round-off between that value and the world frame's by many orders of magnitude. Tests: test_clip_cgal.cpp (pressed neighbours) and
-// test_clip.cpp (a press into a thin rectangle, deeper than the skip allows; repeated vertices).
+// is taken over all of them anyway (edge_reach), so that a B made slightly non-convex by
+// round-off is judged by its real vertices. A caller that keeps reach (the simulator, from each
+// bonded neighbour's body frame: it does not change as B moves rigidly) passes it instead; then
+// B is judged by its body-frame vertices. The factor 2 covers the round-off between the two
+// frames unless reach itself is of that order (a nearly collinear vertex next to edge k), and
+// then anything the shortcut misses is thinner than delta, itself round-off there. Where the
+// decision flips, the two ways agree up to round-off, not bit for bit. Tests: test_clip_cgal.cpp
+// (pressed neighbours) and test_clip.cpp (a press into a thin rectangle, deeper than the skip
+// allows; repeated vertices; a reach from the body frame).
 
 int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* result, int first_edge = 0,
                 double first_edge_reach = NAN) {
@@ -118,15 +122,7 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
   const double duplicate_tolerance_sq = (1e-13 * scale) * (1e-13 * scale);
   bool thin = false;
   if (nb > 3 && n >= 3) {
-    double reach = first_edge_reach;
-    if (std::isnan(reach)) {  // not given: from b's vertices other than the edge's two
-      const Vec2 d = b[k1] - b[k0];
-      reach = INFINITY;
-      for (int j = 0; j < nb; ++j) {
-        const double depth = cross(d, b[j] - b[k0]);
-        reach = std::min(reach, j == k0 || j == k1 ? INFINITY : depth);
-      }
-    }
+    const double reach = std::isnan(first_edge_reach) ? edge_reach(b, nb, k0) : first_edge_reach;
     thin = reach > 0 && 2 * deepest <= reach;
   }
   if (thin) {
@@ -166,6 +162,14 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
 }
 
 }  // namespace
+
+double edge_reach(const Vec2* b, int nb, int k) {
+  const int k1 = k + 1 == nb ? 0 : k + 1;
+  const Vec2 d = b[k1] - b[k];
+  double reach = INFINITY;
+  for (int j = 0; j < nb; ++j) reach = std::min(reach, j == k || j == k1 ? INFINITY : cross(d, b[j] - b[k]));
+  return reach;
+}
 
 bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap* out,
                     double area_tolerance, int first_edge, bool area_gradient, double first_edge_reach) {

@@ -37,14 +37,17 @@ struct ConvexOverlap {
 // first_edge: the edge of b to clip by first (the one facing a makes the rest cheaper); any
 // choice gives the same overlap up to round-off.
 // area_gradient: also fill b_normal_sum and b_moment (the potential contact law needs them).
-// first_edge_reach: the least depth past first_edge's line, cross(b[k+1] - b[k], v - b[k]), of
-// b's vertices other than that edge's two, when the caller keeps it (it does not change as b
-// moves rigidly, so it can come from b's body frame); NaN: computed here. It decides whether
-// the thin-overlap shortcut holds (clip.cpp), whose factor-2 margin covers the round-off
-// between body-frame and world-frame values.
+// first_edge_reach: edge_reach(b, nb, first_edge) below, when the caller keeps it (it does not
+// change as b moves rigidly, so it can come from b's body frame); NaN: computed here. It must be
+// that value up to round-off: it is trusted, and a larger one can skip an edge that cuts, giving
+// a wrong overlap. It decides whether the thin-overlap shortcut holds (clip.cpp).
 bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap* out,
                     double area_tolerance = 0, int first_edge = 0, bool area_gradient = false,
                     double first_edge_reach = NAN);
+
+// The least depth past edge k's line, cross(b[k+1] - b[k], v - b[k]), of b's vertices other than
+// that edge's two (INFINITY when there is none).
+double edge_reach(const Vec2* b, int nb, int k);
 
 // Area of the intersection only (same algorithm), for tests and tools.
 double convex_overlap_area(const Vec2* a, int na, const Vec2* b, int nb);

@@ -98,7 +98,7 @@ bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec
     out->kind = ContactKind::kContained;
   }
   // With crossings the normal is perp of a chord (or chord sum) whose length is chord_length:
-  // the same value bit for bit (x^2 + y^2 = y^2 + x^2), not taken twice.
+  // the same value (bit for bit without floating-point contraction: x^2 + y^2 = y^2 + x^2).
   double norm = out->kind == ContactKind::kContained ? normal.norm() : chord_length;
   if (!(norm > 1e-12 * (ra + rb))) {
     // Degenerate chord (or coincident centres): fall back to the centre line, then to x.

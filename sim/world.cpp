@@ -47,14 +47,8 @@ World::World(Model model, const PhysicsDef& def, int threads)
   // (accumulate_contacts clips i by j starting there), from j's body frame.
   beam_reach_j_.assign(m, NAN);
   for (int b = 0; b < m; ++b) {
-    const int j = model_.beam_j[b], k = model_.beam_edge_j[b], nj = model_.vertex_count(j);
-    if (k < 0) continue;
-    const Vec2* v = &model_.local_vertices[model_.vertex_begin[j]];
-    const int k1 = k + 1 == nj ? 0 : k + 1;
-    double reach = INFINITY;
-    for (int q = 0; q < nj; ++q)
-      if (q != k && q != k1) reach = std::min(reach, cross(v[k1] - v[k], v[q] - v[k]));
-    beam_reach_j_[b] = reach;
+    const int j = model_.beam_j[b], k = model_.beam_edge_j[b];
+    if (k >= 0) beam_reach_j_[b] = edge_reach(&model_.local_vertices[model_.vertex_begin[j]], model_.vertex_count(j), k);
   }
   force_x_.assign(n, 0);
   force_y_.assign(n, 0);

@@ -230,24 +230,29 @@ TEST(Clip, PressIntoAThinRectangleIsCutByItsFarSideWhenDeep) {
 // The caller may give the clip its first edge's reach (the least depth of B's other vertices
 // past that edge's line) from B's body frame, as the simulator does for bonded neighbours. In the
 // world frame B is rotated and moved, so the value differs from the one the clip would compute by
-// round-off; the overlap must be the same. Pressed neighbours as in SharedSidesOfRandomNeighboursTouch,
-// A pushed into B by a random depth of up to 20 % of B's size, both placed up to 1e3 cm away.
+// round-off; the overlap must be the same. Neighbours as in SharedSidesOfRandomNeighboursTouch,
+// A pushed into B by depth s |d| (s up to 1.5) across their common side of length |d|; B's far
+// vertices lie 0.3 |d| - 1.3 |d| deep, so some presses are thin (the shortcut), some are not, and
+// some reach B's far side, which must then cut the overlap; one press in ten lies at the thin
+// test's threshold, 2 s = reach / |d|^2, to within 1e-12. Both placed up to 1e3 cm away.
 TEST(Clip, FirstEdgeReachFromTheBodyFrameGivesTheSameOverlap) {
   std::mt19937_64 engine(777);
   auto uniform = [&engine]() { return static_cast<double>(engine() >> 11) * 0x1.0p-53; };
-  int compared = 0, thin = 0;
+  int compared = 0, thin = 0, far_side_cuts = 0, wrong_hint_differs = 0;
   for (int trial = 0; trial < 20000; ++trial) {
     const Vec2 p(uniform() - 0.5, uniform() - 0.5);
     const double angle = uniform() * 2 * M_PI;
     const Vec2 d = (0.3 + uniform()) * Vec2(std::cos(angle), std::sin(angle));
     const Vec2 q = p + d, n = perp(d);
-    // B (body frame): q, p, then two points on the right; its edge 0 runs q -> p.
-    const Polygon b_body = {q, p, p - (0.3 + uniform()) * n - 0.2 * d, q - (0.3 + uniform()) * n + 0.2 * d};
-    const Vec2 press = -(0.2 * uniform()) * n;
+    // B (body frame): q, p, then two points on the right; its edge 0 runs q -> p, and its far
+    // vertices lie c2 |d|^2 and c3 |d|^2 past that edge's line.
+    const double c2 = 0.3 + uniform(), c3 = 0.3 + uniform();
+    const Polygon b_body = {q, p, p - c2 * n - 0.2 * d, q - c3 * n + 0.2 * d};
+    const double reach = edge_reach(b_body.data(), 4, 0);
+    const double press_depth = trial % 10 == 0 ? 0.5 * std::min(c2, c3) * (1 + 1e-12 * (2 * uniform() - 1)) : 1.5 * uniform();
+    const Vec2 press = -press_depth * n;
     const Polygon a_body = {p + press, q + press, q + (0.3 + uniform()) * n + 0.2 * d + press,
                             p + (0.3 + uniform()) * n - 0.2 * d + press};
-    double reach = INFINITY;
-    for (int k = 2; k < 4; ++k) reach = std::min(reach, cross(b_body[1] - b_body[0], b_body[k] - b_body[0]));
     const double turn = uniform() * 2 * M_PI, c = std::cos(turn), s = std::sin(turn);
     const Vec2 shift(2e3 * (uniform() - 0.5), 2e3 * (uniform() - 0.5));
     Polygon a, b;
@@ -259,24 +264,37 @@ TEST(Clip, FirstEdgeReachFromTheBodyFrameGivesTheSameOverlap) {
     ASSERT_EQ(hit_given, hit_computed) << trial;
     if (!hit_given) continue;
     ++compared;
-    thin += 2 * std::abs(cross(d, press)) <= reach;
+    thin += 2 * press_depth * d.squaredNorm() <= reach;
     // The same overlap up to round-off of coordinates ~1e3 cm (ulp ~1e-13 cm) on sides ~1 cm.
     EXPECT_NEAR(given.area, computed.area, 1e-11) << trial;
     expect_vec_near(given.centroid, computed.centroid, 1e-9, "centroid");
     EXPECT_EQ(given.crossing_count, computed.crossing_count) << trial;
+    if (press_depth > std::max(c2, c3) + 0.05) {
+      // Past B's far side: it cuts the overlap. A hint that lets the clip skip it (a reach far
+      // too large) gives a larger, wrong area: the hint is trusted.
+      ++far_side_cuts;
+      ConvexOverlap wrong;
+      convex_overlap(a.data(), 4, b.data(), 4, &wrong, 0, 0, false, 100.0);
+      wrong_hint_differs += wrong.area > computed.area * (1 + 1e-6);
+    }
   }
   EXPECT_GT(compared, 19000);
-  EXPECT_GT(thin, 5000);  // the shortcut was taken on a good share of them (the rest are deeper)
-  // A reach of 0 (or NaN) never takes the shortcut: a deep press into the thin rectangle is cut
-  // by its far side (the true reach, 0.2, lets only presses of depth <= 0.1 skip it).
+  EXPECT_GT(thin, 4000);              // the shortcut was taken (measured: 4,739 of 19,649)
+  EXPECT_GT(compared - thin, 10000);  // and not (14,910)
+  EXPECT_GT(far_side_cuts, 4000);     // presses past B's far side (5,553)
+  EXPECT_EQ(wrong_hint_differs, far_side_cuts);
+  // Fixed cases: a press into the thin rectangle B (its far side 0.1 deep; true reach 0.2). A
+  // reach of 0 never takes the shortcut, NaN computes the true one, which takes it only for
+  // presses up to 0.1 deep: the overlap is 2 x min(depth, 0.1) in each case.
   const Polygon b = rectangle(0, 0, 2, 0.1);
   for (double depth : {0.01, 0.05, 0.2, 0.5})
-    for (double reach : {0.0, 0.2, static_cast<double>(NAN)}) {
+    for (double hint : {0.0, 0.2, static_cast<double>(NAN)}) {
       const Polygon a = rectangle(-1, -3, 3, depth);
       ConvexOverlap o;
-      ASSERT_TRUE(convex_overlap(a.data(), 4, b.data(), 4, &o, 0, 0, false, reach));
-      EXPECT_NEAR(o.area, 2 * std::min(depth, 0.1), 1e-15) << depth << " " << reach;
+      ASSERT_TRUE(convex_overlap(a.data(), 4, b.data(), 4, &o, 0, 0, false, hint));
+      EXPECT_NEAR(o.area, 2 * std::min(depth, 0.1), 1e-15) << depth << " " << hint;
     }
+  EXPECT_DOUBLE_EQ(edge_reach(b.data(), 4, 0), 0.2);  // cross((2, 0), (x, 0.1)) over the far vertices
 }
 
 TEST(Clip, Disjoint) {

@@ -42,7 +42,7 @@ struct Result {
   int threads = 1;
   long steps = 0;
   double build_s = 0;
-  double rate = 0;             // polygon-steps (or body-steps) per second, median of blocks
+  double rate = 0;             // polygon-steps (or body-steps) per second: median block or repeat
   double peak_kb_per_polygon = 0;
   double phase[7] = {};        // share of the step: predict geometry broad contacts beams accumulate correct
 };
@@ -404,7 +404,7 @@ int main(int argc, char** argv) {
       for (const Result& r : by_case[c])
         if (ok(r)) sorted.push_back(r);
       if (sorted.empty()) {
-        out << '"' << cases[c].name << " (every round failed)\"" << std::string(16, ',') << '\n';
+        out << '"' << cases[c].name << " (every round failed)\"" << std::string(17, ',') << '\n';  // 18 columns
         continue;
       }
       std::sort(sorted.begin(), sorted.end(), [](const Result& l, const Result& r) { return l.rate < r.rate; });
