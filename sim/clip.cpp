@@ -49,29 +49,33 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
 
   auto successor = [nb](int k) { return (k + 1) & -static_cast<int>(k + 1 < nb); };  // (k + 1) mod nb, branch-free
   double side[kBufferSize], side_last[kBufferSize];
-  // Cuts the current polygon at edge k's line, given each vertex's side value there
-  // (cross(edge, p - start): |edge| times the depth past the line into B; >= 0 is kept).
+  // Cuts a polygon of `count` vertices, vertex(i) each, at edge k's line into `out`, given each
+  // vertex's side value there (cross(edge, p - start): |edge| times the depth past the line into
+  // B; >= 0 is kept); returns the vertex count. When nothing is cut, out is a copy.
   // Branch-free: each candidate is written and kept by advancing m (whether an edge is crossed
   // is data-dependent and mispredicts often; a rejected candidate is overwritten).
-  auto cut = [&](int k, const double* s) {
+  auto cut_into = [](int count, auto vertex, int k, const double* s, TaggedVertex* out) {
     int m = 0;
-    int previous = n - 1;
-    for (int i = 0; i < n; previous = i++) {
-      const TaggedVertex& v = current[previous];
-      const TaggedVertex& w = current[i];
+    int previous = count - 1;
+    for (int i = 0; i < count; previous = i++) {
+      const auto& v = vertex(previous);  // a reference into a buffer, or a vertex of A made here
+      const auto& w = vertex(i);
       const double s_v = s[previous], s_w = s[i];
       const bool v_in = s_v >= 0, w_in = s_w >= 0;
       const double denominator = s_v - s_w;
       const double t = s_v / (denominator != 0 ? denominator : 1.0);
       // Leaving B's half-plane: the boundary continues along B's edge k.
       const int keep_mask = -static_cast<int>(v_in);  // all ones when v is inside: the tag becomes ~k
-      next[m] = {v.p + t * (w.p - v.p), v.tag ^ ((v.tag ^ ~k) & keep_mask)};
+      out[m] = {v.p + t * (w.p - v.p), v.tag ^ ((v.tag ^ ~k) & keep_mask)};
       m += v_in != w_in;
-      next[m] = w;
+      out[m] = w;
       m += w_in;
     }
+    return m;
+  };
+  auto cut = [&](int k, const double* s) {
+    n = cut_into(n, [&](int i) -> const TaggedVertex& { return current[i]; }, k, s, next);
     std::swap(current, next);
-    n = m;
   };
   // Clips the current polygon by edge k's line (nothing to do when every vertex is inside).
   auto clip_by_edge = [&](int k) {
@@ -86,9 +90,9 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
   };
 
   const int k0 = first_edge, k1 = successor(k0), k_last = k0 == 0 ? nb - 1 : k0 - 1;
-  // The first edge clips A itself, read in place (vertex k of A starts A's edge k: tag k): the
-  // loops of clip_by_edge, which also take the scale of the duplicate test on the way (A's
-  // extent around its first vertex).
+  // The first edge clips A itself, read in place (vertex k of A starts A's edge k: tag k), into
+  // the current polygon; the side loop also takes the scale of the duplicate test on the way
+  // (A's extent around its first vertex).
   double deepest = -INFINITY, scale = 0;
   {
     const Vec2 e0 = b[k0];
@@ -100,23 +104,12 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
       deepest = std::max(deepest, side[i]);
       scale = std::max(scale, std::max(std::abs(a[i].x() - a[0].x()), std::abs(a[i].y() - a[0].y())));
     }
-    if (min_side >= 0) {
-      for (int i = 0; i < na; ++i) current[i] = {a[i], i};
+    auto vertex_of_a = [a](int i) { return TaggedVertex{a[i], i}; };
+    if (min_side >= 0) {  // nothing cut (a NaN side counts as inside here, as in clip_by_edge)
+      for (int i = 0; i < na; ++i) current[i] = vertex_of_a(i);
       n = na;
     } else {
-      int m = 0;
-      for (int i = 0, previous = na - 1; i < na; previous = i++) {
-        const double s_v = side[previous], s_w = side[i];
-        const bool v_in = s_v >= 0, w_in = s_w >= 0;
-        const double denominator = s_v - s_w;
-        const double t = s_v / (denominator != 0 ? denominator : 1.0);
-        const int keep_mask = -static_cast<int>(v_in);
-        current[m] = {a[previous] + t * (a[i] - a[previous]), previous ^ ((previous ^ ~k0) & keep_mask)};
-        m += v_in != w_in;
-        current[m] = {a[i], i};
-        m += w_in;
-      }
-      n = m;
+      n = cut_into(na, vertex_of_a, k0, side, current);
     }
   }
   const double duplicate_tolerance_sq = (1e-13 * scale) * (1e-13 * scale);

@@ -49,6 +49,12 @@ struct Result {
 
 double disc_diameter_for(double polygons) { return 2 * std::sqrt(polygons * 1.07 * 1.07 / M_PI); }
 
+// Each phase's share of the step, percent.
+void set_phases(Result* r, const StepProfile& p) {
+  const double parts[7] = {p.predict, p.geometry, p.broad_phase, p.contacts, p.beams, p.accumulate, p.correct};
+  for (int k = 0; k < 7; ++k) r->phase[k] = 100 * parts[k] / p.total();
+}
+
 // Steps a scene in blocks; rate = polygons * steps / median block time.
 Result run_world(const char* name, World& world, long steps, int blocks) {
   Result r;
@@ -64,9 +70,7 @@ Result run_world(const char* name, World& world, long steps, int blocks) {
   std::sort(per_step.begin(), per_step.end());
   r.steps = steps;
   r.rate = r.polygons / per_step[per_step.size() / 2];
-  const StepProfile& p = world.profile();
-  const double parts[7] = {p.predict, p.geometry, p.broad_phase, p.contacts, p.beams, p.accumulate, p.correct};
-  for (int k = 0; k < 7; ++k) r.phase[k] = 100 * parts[k] / p.total();
+  set_phases(&r, world.profile());
   return r;
 }
 
@@ -105,9 +109,7 @@ Result disc_case(const char* name, double polygons, int window, int repeats, int
   std::sort(times.begin(), times.end());
   r.steps = static_cast<long>(window) * repeats;
   r.rate = r.polygons * static_cast<double>(window) / times[times.size() / 2];
-  const StepProfile& p = world.profile();  // of the last repeat (initialize clears it)
-  const double parts[7] = {p.predict, p.geometry, p.broad_phase, p.contacts, p.beams, p.accumulate, p.correct};
-  for (int k = 0; k < 7; ++k) r.phase[k] = 100 * parts[k] / p.total();
+  set_phases(&r, world.profile());  // of the last repeat (initialize clears the profile)
   return r;
 }
 
@@ -132,9 +134,7 @@ Result explosion_to_stop(int threads) {
   }
   r.steps = w.state().step;
   r.rate = r.polygons * static_cast<double>(r.steps) / seconds(s0);
-  const StepProfile& p = w.profile();
-  const double parts[7] = {p.predict, p.geometry, p.broad_phase, p.contacts, p.beams, p.accumulate, p.correct};
-  for (int k = 0; k < 7; ++k) r.phase[k] = 100 * parts[k] / p.total();
+  set_phases(&r, w.profile());
   return r;
 }
 
