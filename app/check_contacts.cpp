@@ -167,7 +167,7 @@ PairComparison compare_pair(const Polygon& a, const Polygon& b, const b2PolygonS
   c.b = b;
   const int na = static_cast<int>(a.size()), nb = static_cast<int>(b.size());
 
-  // Ours, as the world calls it (sim/world.cpp accumulate_contacts).
+  // Ours, as the world calls it (sim/world.cpp clip_candidates).
   const PolygonProperties pa = polygon_properties(a, 1, 1), pb = polygon_properties(b, 1, 1);
   const double min_area = std::min(pa.area, pb.area);
   c.ours_overlap = compute_contact(a.data(), na, pa.centroid, pa.equal_area_diameter, b.data(), nb, pb.centroid,

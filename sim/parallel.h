@@ -7,7 +7,7 @@
 // - A body may only write to elements of its own range (per-polygon or per-pair slots) and
 //   read what earlier phases wrote. Nothing is accumulated across ranges inside a body, so the
 //   result does not depend on the number of threads: reductions happen afterwards in a fixed
-//   order (World::accumulate_forces), and no atomics on doubles are used.
+//   order (World::sum_polygon), and no atomics on doubles are used.
 #pragma once
 
 #include <condition_variable>

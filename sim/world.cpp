@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <stdexcept>
+#include <string>
+#include <utility>
 #include <cmath>
 
 #include "sim/contact.h"
@@ -33,7 +36,7 @@ World::World(Model model, const PhysicsDef& def, int threads)
   for (auto* box : {&box_min_x_, &box_min_y_, &box_max_x_, &box_max_y_}) box->assign(n, 0);
   cos_phi_.assign(n, 1);
   sin_phi_.assign(n, 0);
-  // The bonded pairs' touching test (accumulate_contacts): cross(edge, p - start) <= |edge| *
+  // The bonded pairs' touching test (contact_block): cross(edge, p - start) <= |edge| *
   // depth, depth = kTouchingDepthFraction * sqrt(smaller area), |edge| from the rigid body frame.
   beam_touch_limit_.assign(m, 0);
   for (int b = 0; b < m; ++b) {
@@ -44,12 +47,17 @@ World::World(Model model, const PhysicsDef& def, int threads)
     beam_touch_limit_[b] = kTouchingDepthFraction * std::sqrt(std::min(model_.area[i], model_.area[j])) * edge.norm();
   }
   // The clipper's first_edge_reach of each bonded pair's first edge, j's edge on the common side
-  // (accumulate_contacts clips i by j starting there), from j's body frame.
+  // (contact_block clips i by j starting there), from j's body frame.
   beam_reach_j_.assign(m, NAN);
   for (int b = 0; b < m; ++b) {
     const int j = model_.beam_j[b], k = model_.beam_edge_j[b];
     if (k >= 0) beam_reach_j_[b] = edge_reach(&model_.local_vertices[model_.vertex_begin[j]], model_.vertex_count(j), k);
   }
+  // The force pass (force_pass) walks pairs and beams in (i, j) order with i < j.
+  for (int b = 0; b < m; ++b)
+    if (!(model_.beam_i[b] < model_.beam_j[b]) ||
+        (b > 0 && std::make_pair(model_.beam_i[b - 1], model_.beam_j[b - 1]) >= std::make_pair(model_.beam_i[b], model_.beam_j[b])))
+      throw std::invalid_argument("model: beam " + std::to_string(b) + " breaks the (i, j) order with i < j");
   force_x_.assign(n, 0);
   force_y_.assign(n, 0);
   torque_.assign(n, 0);
@@ -72,6 +80,8 @@ World::World(Model model, const PhysicsDef& def, int threads)
     beam_incidence_[cursor[model_.beam_i[b]]++] = {b, 1};
     beam_incidence_[cursor[model_.beam_j[b]]++] = {b, 0};
   }
+  first_partner_.assign(n, 0);
+  update_first_partners();  // from the beams alone until the first pair list
   // Verlet margin: a tenth of the mean polygon radius.
   double mean_radius = 0;
   for (double r : model_.bounding_radius) mean_radius += r / std::max(1, n);
@@ -304,23 +314,16 @@ void World::evaluate_forces() {
     t0 = Clock::now();
     update_pairs();
     profile_.broad_phase += seconds_since(t0);
-    t0 = Clock::now();
-    accumulate_contacts();
-    profile_.contacts += seconds_since(t0);
-  }
-  auto t0 = Clock::now();
-  if (def_.beams_enabled && !def_.contacts_enabled) {
+  } else if (def_.beams_enabled) {
     // The beams need each polygon's cos and sin of phi, otherwise kept by update_geometry.
+    const auto t0 = Clock::now();
     parallel(model_.polygon_count, [this](int k) {
       cos_phi_[k] = std::cos(state_.phi[0][k]);
       sin_phi_[k] = std::sin(state_.phi[0][k]);
     });
+    profile_.beams += seconds_since(t0);
   }
-  if (def_.beams_enabled) accumulate_beams();
-  profile_.beams += seconds_since(t0);
-  t0 = Clock::now();
-  accumulate_forces();
-  profile_.accumulate += seconds_since(t0);
+  force_pass();
 }
 
 // Reads predicted x, y, phi; writes world-frame vertices and bounding boxes.
@@ -405,58 +408,74 @@ void World::update_pairs() {
     }
   }
   contact_candidates_.resize(m);
+  update_first_partners();
 }
 
-// Reads vertices, boxes and pairs; writes each pair's force, activity and power.
+// ---------------------------------------------------------------- the force pass
 //
-// Each chunk of pairs is first sifted without branches (whether two boxes overlap or a bonded
-// neighbour reaches past the common side is data-dependent and mispredicts often) into a list
-// of the pairs that may overlap, which are then clipped. Bonded neighbours (the pairs with a
-// common side, hinted_pairs_) and the others (plain_pairs_) are sifted in separate passes, so
-// the kind of test is not a branch either. Every pair's slot is written by one task: the results
-// do not depend on the thread count.
-void World::accumulate_contacts() {
+// Contacts, beams and the per-polygon sums run as one pass over blocks of polygons in id order
+// (World::set_force_block, 256 by default): the contacts of the pairs whose first polygon i lies in the block,
+// then its beams (i in the block), then the sums of the polygons whose every pair and beam has
+// been evaluated. Pairs and beams are sorted by (i, j) with i < j, so polygon k is complete once
+// the block holding k is done, provided the pairs and beams with i < k that touch it were
+// evaluated by the same thread: every pair and beam of k has i >= min_i(k) (its first
+// incidence's i). The few polygons near the start of a thread's range whose min_i lies in an
+// earlier range (the solid's first rows) are summed after the pass. Each slot is written by one
+// task and each polygon is summed in the same fixed order wherever it is summed, so the forces
+// do not depend on the thread count or the block size; what the blocks change is that a block's
+// vertices, slots and polygon data are still in the cache when the next stage reads them (the
+// separate whole-solid loops this replaced streamed them from memory three times).
+
+// Clips the sifted pairs candidates[0, count) and writes their results; returns how many overlap.
+int World::clip_candidates(const int* candidates, int count) {
   const bool damping = def_.damping_enabled && def_.contact_damping_ratio > 0;
   const double inv_dt = 1.0 / state_.dt;
-  std::atomic<int> active_count{0};
+  int active = 0;
+  for (int c = 0; c < count; ++c) {
+    const int p = candidates[c];
+    const int i = pairs_[p].i, j = pairs_[p].j;
+    const int vi = model_.vertex_begin[i], vj = model_.vertex_begin[j];
+    const int ni = model_.vertex_count(i), nj = model_.vertex_count(j);
+    const int beam = pair_beam_[p];
+    const Vec2 ci = position(i), cj = position(j);
+    Contact contact;
+    if (!compute_contact(&vertices_[vi], ni, ci, model_.equal_area_diameter[i], &vertices_[vj], nj, cj,
+                         model_.equal_area_diameter[j], std::min(model_.area[i], model_.area[j]), model_.Y,
+                         &contact, pair_hint_j_[p], def_.contact_law, beam >= 0 ? model_.beam_section[beam] : 0.0,
+                         pair_hint_j_[p] >= 0 ? beam_reach_j_[beam] : NAN))
+      continue;
+    ++active;
+    const Vec2 arm_i = contact.point - ci, arm_j = contact.point - cj;
+    // Relative normal velocity of the contact point (j relative to i), predicted velocities.
+    const Vec2 v_i = Vec2(state_.x[1][i], state_.y[1][i]) * inv_dt + state_.phi[1][i] * inv_dt * perp(arm_i);
+    const Vec2 v_j = Vec2(state_.x[1][j], state_.y[1][j]) * inv_dt + state_.phi[1][j] * inv_dt * perp(arm_j);
+    const double approach = (v_j - v_i).dot(contact.normal);  // > 0 when separating
+    double f = contact.force;
+    if (damping) {
+      const double reduced_mass = model_.mass[i] * model_.mass[j] / (model_.mass[i] + model_.mass[j]);
+      f -= 2.0 * def_.contact_damping_ratio * std::sqrt(contact.stiffness * reduced_mass) * approach;
+      f = std::max(f, 0.0);  // damping never makes the contact attractive
+    }
+    const Vec2 force_j = f * contact.normal;
+    contact_force_[p] = {force_j.x(), force_j.y(), {cross(arm_j, force_j), -cross(arm_i, force_j)}};
+    contact_active_[p] = 1;
+    contact_power_pair_[p] = f * approach;
+  }
+  return active;
+}
+
+// Reads vertices, boxes and pairs; writes the force, activity and power of the bonded
+// neighbours hinted_pairs_[h0, h1) and the other pairs plain_pairs_[q0, q1); returns how many
+// overlap.
+//
+// The pairs are first sifted without branches (whether two boxes overlap or a bonded neighbour
+// reaches past the common side is data-dependent and mispredicts often) into a list of the
+// pairs that may overlap, which are then clipped. Bonded neighbours (the pairs with a common
+// side) and the others are sifted in separate loops, so the kind of test is not a branch either.
+int World::contact_block(size_t h0, size_t h1, size_t q0, size_t q1) {
   auto boxes_overlap = [this](int i, int j) {
     return !((box_min_x_[i] > box_max_x_[j]) | (box_min_x_[j] > box_max_x_[i]) | (box_min_y_[i] > box_max_y_[j]) |
              (box_min_y_[j] > box_max_y_[i]));
-  };
-  // Clips the sifted pairs candidates[0, count) and writes their results.
-  auto clip_candidates = [&](const int* candidates, int count) {
-    int active = 0;
-    for (int c = 0; c < count; ++c) {
-      const int p = candidates[c];
-      const int i = pairs_[p].i, j = pairs_[p].j;
-      const int vi = model_.vertex_begin[i], vj = model_.vertex_begin[j];
-      const int ni = model_.vertex_count(i), nj = model_.vertex_count(j);
-      const int beam = pair_beam_[p];
-      const Vec2 ci = position(i), cj = position(j);
-      Contact contact;
-      if (!compute_contact(&vertices_[vi], ni, ci, model_.equal_area_diameter[i], &vertices_[vj], nj, cj,
-                           model_.equal_area_diameter[j], std::min(model_.area[i], model_.area[j]), model_.Y,
-                           &contact, pair_hint_j_[p], def_.contact_law, beam >= 0 ? model_.beam_section[beam] : 0.0,
-                           pair_hint_j_[p] >= 0 ? beam_reach_j_[beam] : NAN))
-        continue;
-      ++active;
-      const Vec2 arm_i = contact.point - ci, arm_j = contact.point - cj;
-      // Relative normal velocity of the contact point (j relative to i), predicted velocities.
-      const Vec2 v_i = Vec2(state_.x[1][i], state_.y[1][i]) * inv_dt + state_.phi[1][i] * inv_dt * perp(arm_i);
-      const Vec2 v_j = Vec2(state_.x[1][j], state_.y[1][j]) * inv_dt + state_.phi[1][j] * inv_dt * perp(arm_j);
-      const double approach = (v_j - v_i).dot(contact.normal);  // > 0 when separating
-      double f = contact.force;
-      if (damping) {
-        const double reduced_mass = model_.mass[i] * model_.mass[j] / (model_.mass[i] + model_.mass[j]);
-        f -= 2.0 * def_.contact_damping_ratio * std::sqrt(contact.stiffness * reduced_mass) * approach;
-        f = std::max(f, 0.0);  // damping never makes the contact attractive
-      }
-      const Vec2 force_j = f * contact.normal;
-      contact_force_[p] = {force_j.x(), force_j.y(), {cross(arm_j, force_j), -cross(arm_i, force_j)}};
-      contact_active_[p] = 1;
-      contact_power_pair_[p] = f * approach;
-    }
-    active_count += active;
   };
   auto clear = [this](int p) {
     contact_active_[p] = 0;
@@ -465,90 +484,194 @@ void World::accumulate_contacts() {
   };
   // Bonded neighbours: no overlap when all of j's vertices lie outside i's edge on their common
   // side, up to the clipper's touching tolerance (see compute_contact).
-  pool_->parallel_for(static_cast<int64_t>(hinted_pairs_.size()), grain_, [&](int64_t begin, int64_t end) {
-    int* candidates = &contact_candidates_[begin];
-    int count = 0;
-    for (int64_t h = begin; h < end; ++h) {
-      const int p = hinted_pairs_[h];
-      clear(p);
-      const int i = pairs_[p].i, j = pairs_[p].j;
-      const int vi = model_.vertex_begin[i], vj = model_.vertex_begin[j], ni = model_.vertex_count(i);
-      const int k = pair_hint_i_[p];
-      const Vec2 e0 = vertices_[vi + k];
-      const Vec2 d = vertices_[vi + (k + 1 == ni ? 0 : k + 1)] - e0;
-      double deepest = -INFINITY;
-      for (int v = vj; v < model_.vertex_begin[j + 1]; ++v) deepest = std::max(deepest, cross(d, vertices_[v] - e0));
-      candidates[count] = p;
-      count += boxes_overlap(i, j) & (deepest > beam_touch_limit_[pair_beam_[p]]);
-    }
-    clip_candidates(candidates, count);
-  });
-  pool_->parallel_for(static_cast<int64_t>(plain_pairs_.size()), grain_, [&](int64_t begin, int64_t end) {
-    int* candidates = &contact_candidates_[hinted_pairs_.size() + begin];
-    int count = 0;
-    for (int64_t q = begin; q < end; ++q) {
-      const int p = plain_pairs_[q];
-      clear(p);
-      candidates[count] = p;
-      count += boxes_overlap(pairs_[p].i, pairs_[p].j);
-    }
-    clip_candidates(candidates, count);
-  });
-  contact_count_ = active_count;
-  // Power summed in pair order: the same for any thread count.
-  double power = 0;
-  for (size_t p = 0; p < pairs_.size(); ++p) power += contact_power_pair_[p];
-  contact_power_ = power;
+  int* candidates = &contact_candidates_[h0];
+  int count = 0;
+  for (size_t h = h0; h < h1; ++h) {
+    const int p = hinted_pairs_[h];
+    clear(p);
+    const int i = pairs_[p].i, j = pairs_[p].j;
+    const int vi = model_.vertex_begin[i], vj = model_.vertex_begin[j], ni = model_.vertex_count(i);
+    const int k = pair_hint_i_[p];
+    const Vec2 e0 = vertices_[vi + k];
+    const Vec2 d = vertices_[vi + (k + 1 == ni ? 0 : k + 1)] - e0;
+    double deepest = -INFINITY;
+    for (int v = vj; v < model_.vertex_begin[j + 1]; ++v) deepest = std::max(deepest, cross(d, vertices_[v] - e0));
+    candidates[count] = p;
+    count += boxes_overlap(i, j) & (deepest > beam_touch_limit_[pair_beam_[p]]);
+  }
+  int active = clip_candidates(candidates, count);
+  candidates = &contact_candidates_[hinted_pairs_.size() + q0];
+  count = 0;
+  for (size_t q = q0; q < q1; ++q) {
+    const int p = plain_pairs_[q];
+    clear(p);
+    candidates[count] = p;
+    count += boxes_overlap(pairs_[p].i, pairs_[p].j);
+  }
+  return active + clip_candidates(candidates, count);
 }
 
-// Reads predicted x, y, phi and beam_intact; writes each beam's force, strain, angles and
-// breaking ratio, and breaks beams (the events are collected in beam order afterwards).
-void World::accumulate_beams() {
+// Reads predicted x, y, phi and beam_intact; writes the force, strain, angles and breaking ratio
+// of beams [b0, b1), and breaks beams (the events are collected in beam order by
+// collect_breaks). Counts the intact and the broken beams into *intact and *broke.
+void World::beam_block(int b0, int b1, int* intact, int* broke) {
   const bool damping = def_.damping_enabled && def_.beam_damping_ratio > 0;
   const double inv_dt = 1.0 / state_.dt;
-  std::atomic<int> intact_count{0}, break_count{0};
-  pool_->parallel_for(model_.beam_count, grain_, [&](int64_t begin, int64_t end) {
-    int intact = 0, broke = 0;
-    for (int64_t b = begin; b < end; ++b) {
-      beam_broke_[b] = 0;
-      if (!state_.beam_intact[b]) {
-        beam_force_[b] = PairForce{};
-        continue;
-      }
-      const int i = model_.beam_i[b], j = model_.beam_j[b];
-      const Vec2 d(state_.x[0][j] - state_.x[0][i], state_.y[0][j] - state_.y[0][i]);
-      const BeamEvaluation e = evaluate_beam(model_.beam[b], model_.beam_length[b], beam_direction0_[b], d,
-                                             state_.phi[0][i], state_.phi[0][j], cos_phi_[i], sin_phi_[i]);
-      const double ratio = breaking_ratio(e.strain, e.theta_i, e.theta_j, def_.t_eps, def_.t_theta);
-      beam_strain_[b] = e.strain;
-      beam_theta_i_[b] = e.theta_i;
-      beam_theta_j_[b] = e.theta_j;
-      beam_ratio_[b] = ratio;
-      beam_energy_[b] = e.energy;
-      if (def_.breaking_enabled && breaks(ratio, e.strain, def_.break_mode)) {
-        // Removed for good; its elastic energy counts as dissipated (MODEL.md section 2).
-        state_.beam_intact[b] = 0;
-        beam_broke_[b] = 1;
-        beam_force_[b] = PairForce{};
-        ++broke;
-        continue;
-      }
-      ++intact;
-      Vec2 force_j = e.force_j;
-      if (damping) {
-        const Vec2 unit = d.normalized();
-        const Vec2 dv(state_.x[1][j] - state_.x[1][i], state_.y[1][j] - state_.y[1][i]);
-        const double rate = dv.dot(unit) * inv_dt;  // dl/dt, cm/s
-        const double reduced_mass = model_.mass[i] * model_.mass[j] / (model_.mass[i] + model_.mass[j]);
-        force_j -= 2.0 * def_.beam_damping_ratio * std::sqrt(model_.beam[b].alpha * reduced_mass) * rate * unit;
-      }
-      beam_force_[b] = {force_j.x(), force_j.y(), {e.torque_j, e.torque_i}};
+  for (int b = b0; b < b1; ++b) {
+    beam_broke_[b] = 0;
+    if (!state_.beam_intact[b]) {
+      beam_force_[b] = PairForce{};
+      continue;
     }
+    const int i = model_.beam_i[b], j = model_.beam_j[b];
+    const Vec2 d(state_.x[0][j] - state_.x[0][i], state_.y[0][j] - state_.y[0][i]);
+    const BeamEvaluation e = evaluate_beam(model_.beam[b], model_.beam_length[b], beam_direction0_[b], d,
+                                           state_.phi[0][i], state_.phi[0][j], cos_phi_[i], sin_phi_[i]);
+    const double ratio = breaking_ratio(e.strain, e.theta_i, e.theta_j, def_.t_eps, def_.t_theta);
+    beam_strain_[b] = e.strain;
+    beam_theta_i_[b] = e.theta_i;
+    beam_theta_j_[b] = e.theta_j;
+    beam_ratio_[b] = ratio;
+    beam_energy_[b] = e.energy;
+    if (def_.breaking_enabled && breaks(ratio, e.strain, def_.break_mode)) {
+      // Removed for good; its elastic energy counts as dissipated (MODEL.md section 2).
+      state_.beam_intact[b] = 0;
+      beam_broke_[b] = 1;
+      beam_force_[b] = PairForce{};
+      ++*broke;
+      continue;
+    }
+    ++*intact;
+    Vec2 force_j = e.force_j;
+    if (damping) {
+      const Vec2 unit = d.normalized();
+      const Vec2 dv(state_.x[1][j] - state_.x[1][i], state_.y[1][j] - state_.y[1][i]);
+      const double rate = dv.dot(unit) * inv_dt;  // dl/dt, cm/s
+      const double reduced_mass = model_.mass[i] * model_.mass[j] / (model_.mass[i] + model_.mass[j]);
+      force_j -= 2.0 * def_.beam_damping_ratio * std::sqrt(model_.beam[b].alpha * reduced_mass) * rate * unit;
+    }
+    beam_force_[b] = {force_j.x(), force_j.y(), {e.torque_j, e.torque_i}};
+  }
+}
+
+// Polygon k's force and torque: its contacts (in pair order), then its beams (in beam order).
+// A fixed order, so the sums are bit-identical for any number of threads.
+void World::sum_polygon(int k) {
+  double fx = 0, fy = 0, torque = 0;
+  // Without branches (which end is k, and whether the contact is active, mispredict often):
+  // inactive contacts and broken beams hold zero forces, and x - f == x + (-1 * f) exactly.
+  auto add = [&](const PairForce& f, int is_i) {
+    const double sign = is_i ? -1.0 : 1.0;
+    fx += sign * f.fx;
+    fy += sign * f.fy;
+    torque += f.torque[is_i];
+  };
+  if (def_.contacts_enabled)
+    for (int e = contact_start_[k]; e < contact_start_[k + 1]; ++e)
+      add(contact_force_[contact_incidence_[e].slot], contact_incidence_[e].is_i);
+  if (def_.beams_enabled)
+    for (int e = beam_start_[k]; e < beam_start_[k + 1]; ++e)
+      add(beam_force_[beam_incidence_[e].slot], beam_incidence_[e].is_i);
+  force_x_[k] = fx;
+  force_y_[k] = fy;
+  torque_[k] = torque;
+}
+
+// Each polygon's smallest first polygon (i) over its pairs and beams (itself if it has none):
+// its first incidence's, as both lists are in ascending (i, j) order. Broken beams keep their
+// incidences, so this changes only when the pair list is rebuilt.
+void World::update_first_partners() {
+  const bool contacts = def_.contacts_enabled && contact_start_.size() == first_partner_.size() + 1;
+  parallel(model_.polygon_count, [&](int k) {
+    int first = k;
+    if (contacts && contact_start_[k] < contact_start_[k + 1])
+      first = std::min(first, pairs_[contact_incidence_[contact_start_[k]].slot].i);
+    if (beam_start_[k] < beam_start_[k + 1]) first = std::min(first, model_.beam_i[beam_incidence_[beam_start_[k]].slot]);
+    first_partner_[k] = first;
+  });
+}
+
+void World::force_pass() {
+  const bool contacts = def_.contacts_enabled, beams = def_.beams_enabled;
+  const int n = model_.polygon_count;
+  std::atomic<int> active_count{0}, intact_count{0}, break_count{0};
+  double stage[3] = {0, 0, 0};  // the calling thread's seconds in contacts, beams, sums
+  const auto pass_start = Clock::now();
+  pool_->parallel_for(n, grain_, [&](int64_t begin, int64_t end) {
+    const bool timed = begin == 0;  // the calling thread runs the first range
+    // The range's first pair (of each list) and beam: the first whose i is >= begin.
+    auto first_i_at_least = [&](const std::vector<int>& list) {
+      return static_cast<size_t>(
+          std::partition_point(list.begin(), list.end(), [&](int p) { return pairs_[p].i < begin; }) - list.begin());
+    };
+    size_t h = contacts ? first_i_at_least(hinted_pairs_) : 0, q = contacts ? first_i_at_least(plain_pairs_) : 0;
+    int b = static_cast<int>(std::lower_bound(model_.beam_i.begin(), model_.beam_i.end(), static_cast<int>(begin)) -
+                             model_.beam_i.begin());
+    int active = 0, intact = 0, broke = 0;
+    std::vector<int> late;  // this range's polygons with pairs in an earlier range
+    for (int64_t a = begin; a < end; a += force_block_) {
+      const int z = static_cast<int>(std::min(end, a + force_block_));
+      Clock::time_point t0, t1, t2;
+      if (timed) t0 = Clock::now();
+      if (contacts) {
+        size_t h1 = h, q1 = q;
+        while (h1 < hinted_pairs_.size() && pairs_[hinted_pairs_[h1]].i < z) ++h1;
+        while (q1 < plain_pairs_.size() && pairs_[plain_pairs_[q1]].i < z) ++q1;
+        active += contact_block(h, h1, q, q1);
+        h = h1, q = q1;
+      }
+      if (timed) t1 = Clock::now();
+      if (beams) {
+        int b1 = b;
+        while (b1 < model_.beam_count && model_.beam_i[b1] < z) ++b1;
+        beam_block(b, b1, &intact, &broke);
+        b = b1;
+      }
+      if (timed) t2 = Clock::now();
+      for (int k = static_cast<int>(a); k < z; ++k) {
+        if (first_partner_[k] >= begin) sum_polygon(k);
+        else late.push_back(k);
+      }
+      if (timed) {
+        const auto t3 = Clock::now();
+        stage[0] += std::chrono::duration<double>(t1 - t0).count();
+        stage[1] += std::chrono::duration<double>(t2 - t1).count();
+        stage[2] += std::chrono::duration<double>(t3 - t2).count();
+      }
+    }
+    active_count += active;
     intact_count += intact;
     break_count += broke;
+    if (!late.empty()) {
+      const std::lock_guard<std::mutex> lock(late_mutex_);
+      late_polygons_.insert(late_polygons_.end(), late.begin(), late.end());
+    }
   });
-  intact_beams_ = intact_count;
-  if (break_count == 0) return;
+  // The polygons whose pairs began in an earlier range (none on one thread). Their order in the
+  // list depends on the threads' timing, but each is summed alone, in its fixed order.
+  const auto late_start = Clock::now();
+  for (int k : late_polygons_) sum_polygon(k);
+  late_polygons_.clear();
+  const double late = seconds_since(late_start);
+  // The pass's wall time, shared out as the calling thread spent it.
+  const double pass = seconds_since(pass_start) - late, measured = stage[0] + stage[1] + stage[2];
+  const double scale = measured > 0 ? pass / measured : 0;
+  profile_.contacts += stage[0] * scale;
+  profile_.beams += stage[1] * scale;
+  profile_.accumulate += stage[2] * scale + late;
+  contact_count_ = active_count;
+  if (beams) intact_beams_ = intact_count;
+  if (contacts) {
+    // Power summed in pair order: the same for any thread count.
+    double power = 0;
+    for (size_t p = 0; p < pairs_.size(); ++p) power += contact_power_pair_[p];
+    contact_power_ = power;
+  }
+  if (break_count > 0) collect_breaks();
+}
+
+// The breaks of this evaluation, in beam order.
+void World::collect_breaks() {
   for (int b = 0; b < model_.beam_count; ++b) {
     if (!beam_broke_[b]) continue;
     broken_energy_ += beam_energy_[b];
@@ -559,32 +682,6 @@ void World::accumulate_beams() {
                             std::max(std::abs(beam_theta_i_[b]), std::abs(beam_theta_j_[b])) / def_.t_theta,
                             0.5 * (position(i) + position(j))});
   }
-}
-
-// Sums each polygon's contacts (in pair order) and then its beams (in beam order): a fixed
-// order, so the forces are bit-identical for any number of threads.
-void World::accumulate_forces() {
-  const bool contacts = def_.contacts_enabled, beams = def_.beams_enabled;
-  parallel(model_.polygon_count, [&](int k) {
-    double fx = 0, fy = 0, torque = 0;
-    // Without branches (which end is k, and whether the contact is active, mispredict often):
-    // inactive contacts and broken beams hold zero forces, and x - f == x + (-1 * f) exactly.
-    auto add = [&](const PairForce& f, int is_i) {
-      const double sign = is_i ? -1.0 : 1.0;
-      fx += sign * f.fx;
-      fy += sign * f.fy;
-      torque += f.torque[is_i];
-    };
-    if (contacts)
-      for (int e = contact_start_[k]; e < contact_start_[k + 1]; ++e)
-        add(contact_force_[contact_incidence_[e].slot], contact_incidence_[e].is_i);
-    if (beams)
-      for (int e = beam_start_[k]; e < beam_start_[k + 1]; ++e)
-        add(beam_force_[beam_incidence_[e].slot], beam_incidence_[e].is_i);
-    force_x_[k] = fx;
-    force_y_[k] = fy;
-    torque_[k] = torque;
-  });
 }
 
 void World::correct() {

@@ -4,16 +4,22 @@
 //   predict     reads/writes the Gear derivatives (Pascal-triangle predictor)
 //   geometry    reads predicted x, y, phi; writes world-frame vertices of every polygon
 //   broad phase reads centroids and bounding radii; writes candidate pairs
-//   contacts    reads vertices and candidate pairs; adds overlap forces/torques; counts contacts
-//   beams       reads predicted x, y, phi and beam_intact; adds beam forces/torques; writes the
-//               per-beam strain, angles and breaking ratio; breaks beams (if enabled)
+//   contacts    reads vertices and candidate pairs; writes each pair's overlap force/torques;
+//               counts contacts
+//   beams       reads predicted x, y, phi and beam_intact; writes each beam's force/torques,
+//               strain, angles and breaking ratio; breaks beams (if enabled)
+//   accumulate  sums each polygon's pair and beam forces in a fixed order
 //   correct     reads forces; writes the Gear derivatives (corrector)
-// Each phase is timed into `profile()`.
+// Contacts, beams and accumulate run as one pass, interleaved block by block of polygons (see
+// force_pass in world.cpp), so that a block's data is still in the cache for the next of them.
+// Each phase is timed into `profile()`; the interleaved three share out the pass's wall time as
+// the calling thread spent it (exact on one thread).
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -137,6 +143,10 @@ class World {
   // Loops with fewer items than this per thread run on one thread (tests lower it to exercise
   // the threads on small solids).
   void set_parallel_grain(int items) { grain_ = items > 0 ? items : 1; }
+  // Polygons per block of the force pass (world.cpp, force_pass). The results do not depend on
+  // it (tests vary it); the default keeps a block's data within a core's L2 cache: 256 ran 1.03x
+  // faster than 64 at 10^5 polygons and as fast at 10^4 (in-process, 5 pairs, 2026-12-17).
+  void set_force_block(int polygons) { force_block_ = polygons > 0 ? polygons : 1; }
   // Breaks of the last step.
   const std::vector<BreakEvent>& last_breaks() const { return last_breaks_; }
 
@@ -166,7 +176,7 @@ class World {
  private:
   // Per-pair (contact) and per-beam results of a force evaluation: the force on j (on i it is
   // the negative) and the torques, indexed by Incidence::is_i: torque[1] on i, torque[0] on j.
-  // Written by the parallel phases, summed per polygon in a fixed order by accumulate_forces().
+  // Written by the parallel phases, summed per polygon in a fixed order by sum_polygon().
   // Zero for an inactive contact or a broken beam, so that the sum adds every incidence
   // without a branch.
   struct PairForce {
@@ -181,9 +191,13 @@ class World {
 
   void update_geometry();
   void update_pairs();
-  void accumulate_contacts();
-  void accumulate_beams();
-  void accumulate_forces();
+  void force_pass();  // contacts, beams and the per-polygon sums, block by block (world.cpp)
+  int contact_block(size_t h0, size_t h1, size_t q0, size_t q1);
+  int clip_candidates(const int* candidates, int count);
+  void beam_block(int b0, int b1, int* intact, int* broke);
+  void sum_polygon(int k);
+  void update_first_partners();
+  void collect_breaks();
   void predict();
   void correct();
   void evaluate_forces();
@@ -198,6 +212,7 @@ class World {
   BroadPhase broad_phase_;
   std::unique_ptr<class ThreadPool> pool_;
   int64_t grain_ = 2048;
+  int64_t force_block_ = 256;
 
   // Scratch of the step, reused.
   std::vector<Vec2> vertices_;              // world-frame vertices, laid out as model_.local_vertices
@@ -226,6 +241,9 @@ class World {
   std::vector<uint8_t> beam_broke_;         // [beams] broke at this evaluation
   std::vector<double> beam_energy_;         // [beams] erg, at this evaluation
   std::vector<double> force_x_, force_y_, torque_;  // [polygon_count] dyn, dyn, dyn cm
+  std::vector<int> first_partner_;          // [polygon_count] smallest i over its pairs and beams
+  std::vector<int> late_polygons_;          // force_pass scratch: summed after the pass
+  std::mutex late_mutex_;
   std::vector<double> beam_strain_, beam_theta_i_, beam_theta_j_, beam_ratio_;
   std::vector<Vec2> beam_direction0_;       // unit vector of psi0
   std::vector<BreakEvent> last_breaks_;

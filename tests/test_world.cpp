@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "sim/lattice.h"
 #include "sim/random.h"
@@ -295,25 +298,44 @@ TEST(World, BitIdenticalAcrossThreadCounts) {
   const Model model = build_model(build_lattice(lattice), 5.0, 5e9, 1e10, lattice.cell);
   for (ContactLaw law : {ContactLaw::kPaper, ContactLaw::kPotential}) {
     std::vector<uint64_t> hashes;
-    for (int threads : {1, 2, 3}) {
-      PhysicsDef def;
-      def.contact_law = law;
-      World world(model, def, threads);
-      world.set_parallel_grain(8);
-      ASSERT_EQ(world.thread_count(), threads);
-      // A violent kick so that beams break and polygons collide within the test.
-      Random rng(5);
-      for (int k = 0; k < model.polygon_count; ++k)
-        world.set_velocity(k, Vec2(4e3 * (rng.uniform() - 0.5), 4e3 * (rng.uniform() - 0.5)), 0);
-      world.initialize();
-      for (int s = 0; s < 400; ++s) world.step();
-      EXPECT_LT(world.intact_beam_count(), model.beam_count);  // something broke
-      EXPECT_GT(world.contact_count(), 0);
-      hashes.push_back(state_hash(world.state()));
-    }
-    EXPECT_EQ(hashes[0], hashes[1]);
-    EXPECT_EQ(hashes[0], hashes[2]);
+    // The force pass's blocks (1 polygon: every pair's own block; 5; the default 256, more
+    // than a thread's range here) must not change the results either.
+    for (int threads : {1, 2, 3})
+      for (int block : {1, 5, 256}) {
+        PhysicsDef def;
+        def.contact_law = law;
+        World world(model, def, threads);
+        world.set_parallel_grain(8);
+        world.set_force_block(block);
+        ASSERT_EQ(world.thread_count(), threads);
+        // A violent kick so that beams break and polygons collide within the test.
+        Random rng(5);
+        for (int k = 0; k < model.polygon_count; ++k)
+          world.set_velocity(k, Vec2(4e3 * (rng.uniform() - 0.5), 4e3 * (rng.uniform() - 0.5)), 0);
+        world.initialize();
+        for (int s = 0; s < 400; ++s) world.step();
+        EXPECT_LT(world.intact_beam_count(), model.beam_count);  // something broke
+        EXPECT_GT(world.contact_count(), 0);
+        hashes.push_back(state_hash(world.state()));
+      }
+    for (size_t k = 1; k < hashes.size(); ++k) EXPECT_EQ(hashes[0], hashes[k]) << "run " << k;
   }
+}
+
+// The force pass walks beams in (i, j) order with i < j (the lattice's order); a model that
+// breaks it is refused, not silently mis-summed.
+TEST(World, RefusesBeamsOutOfOrder) {
+  LatticeDef lattice;
+  lattice.diameter = 8;
+  Model model = build_model(build_lattice(lattice), 5.0, 5e9, 1e10, lattice.cell);
+  ASSERT_GE(model.beam_count, 2);
+  EXPECT_NO_THROW(World(model, PhysicsDef{}, 1));
+  Model swapped = model;
+  std::swap(swapped.beam_i[0], swapped.beam_j[0]);
+  EXPECT_THROW(World(swapped, PhysicsDef{}, 1), std::invalid_argument);
+  Model reversed = model;
+  for (auto* v : {&reversed.beam_i, &reversed.beam_j}) std::swap((*v)[0], (*v)[1]);
+  EXPECT_THROW(World(reversed, PhysicsDef{}, 1), std::invalid_argument);
 }
 
 }  // namespace
