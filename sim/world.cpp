@@ -465,14 +465,14 @@ int World::clip_candidates(const int* candidates, int count) {
 }
 
 // Reads vertices, boxes and pairs; writes the force, activity and power of the bonded
-// neighbours hinted_pairs_[h0, h1) and the other pairs plain_pairs_[q0, q1); returns how many
-// overlap.
+// neighbours from hinted_pairs_[*h] and the other pairs from plain_pairs_[*q] whose first
+// polygon i is below z, and moves *h and *q past them; returns how many overlap.
 //
 // The pairs are first sifted without branches (whether two boxes overlap or a bonded neighbour
 // reaches past the common side is data-dependent and mispredicts often) into a list of the
 // pairs that may overlap, which are then clipped. Bonded neighbours (the pairs with a common
 // side) and the others are sifted in separate loops, so the kind of test is not a branch either.
-int World::contact_block(size_t h0, size_t h1, size_t q0, size_t q1) {
+int World::contact_block(size_t* h, size_t* q, int z) {
   auto boxes_overlap = [this](int i, int j) {
     return !((box_min_x_[i] > box_max_x_[j]) | (box_min_x_[j] > box_max_x_[i]) | (box_min_y_[i] > box_max_y_[j]) |
              (box_min_y_[j] > box_max_y_[i]));
@@ -484,12 +484,14 @@ int World::contact_block(size_t h0, size_t h1, size_t q0, size_t q1) {
   };
   // Bonded neighbours: no overlap when all of j's vertices lie outside i's edge on their common
   // side, up to the clipper's touching tolerance (see compute_contact).
-  int* candidates = &contact_candidates_[h0];
+  // (The block's end is found in the same loops: pairs_[p].i is read there anyway.)
+  int* candidates = &contact_candidates_[*h];
   int count = 0;
-  for (size_t h = h0; h < h1; ++h) {
-    const int p = hinted_pairs_[h];
-    clear(p);
+  for (; *h < hinted_pairs_.size(); ++*h) {
+    const int p = hinted_pairs_[*h];
     const int i = pairs_[p].i, j = pairs_[p].j;
+    if (i >= z) break;
+    clear(p);
     const int vi = model_.vertex_begin[i], vj = model_.vertex_begin[j], ni = model_.vertex_count(i);
     const int k = pair_hint_i_[p];
     const Vec2 e0 = vertices_[vi + k];
@@ -500,24 +502,28 @@ int World::contact_block(size_t h0, size_t h1, size_t q0, size_t q1) {
     count += boxes_overlap(i, j) & (deepest > beam_touch_limit_[pair_beam_[p]]);
   }
   int active = clip_candidates(candidates, count);
-  candidates = &contact_candidates_[hinted_pairs_.size() + q0];
+  candidates = &contact_candidates_[hinted_pairs_.size() + *q];
   count = 0;
-  for (size_t q = q0; q < q1; ++q) {
-    const int p = plain_pairs_[q];
+  for (; *q < plain_pairs_.size(); ++*q) {
+    const int p = plain_pairs_[*q];
+    const int i = pairs_[p].i;
+    if (i >= z) break;
     clear(p);
     candidates[count] = p;
-    count += boxes_overlap(pairs_[p].i, pairs_[p].j);
+    count += boxes_overlap(i, pairs_[p].j);
   }
   return active + clip_candidates(candidates, count);
 }
 
 // Reads predicted x, y, phi and beam_intact; writes the force, strain, angles and breaking ratio
-// of beams [b0, b1), and breaks beams (the events are collected in beam order by
-// collect_breaks). Counts the intact and the broken beams into *intact and *broke.
-void World::beam_block(int b0, int b1, int* intact, int* broke) {
+// of the beams from *next whose first polygon i is below z, moving *next past them, and breaks
+// beams (the events are collected in beam order by collect_breaks). Counts the intact and the
+// broken beams into *intact and *broke.
+void World::beam_block(int* next, int z, int* intact, int* broke) {
   const bool damping = def_.damping_enabled && def_.beam_damping_ratio > 0;
   const double inv_dt = 1.0 / state_.dt;
-  for (int b = b0; b < b1; ++b) {
+  for (; *next < model_.beam_count && model_.beam_i[*next] < z; ++*next) {
+    const int b = *next;
     beam_broke_[b] = 0;
     if (!state_.beam_intact[b]) {
       beam_force_[b] = PairForce{};
@@ -613,20 +619,9 @@ void World::force_pass() {
       const int z = static_cast<int>(std::min(end, a + force_block_));
       Clock::time_point t0, t1, t2;
       if (timed) t0 = Clock::now();
-      if (contacts) {
-        size_t h1 = h, q1 = q;
-        while (h1 < hinted_pairs_.size() && pairs_[hinted_pairs_[h1]].i < z) ++h1;
-        while (q1 < plain_pairs_.size() && pairs_[plain_pairs_[q1]].i < z) ++q1;
-        active += contact_block(h, h1, q, q1);
-        h = h1, q = q1;
-      }
+      if (contacts) active += contact_block(&h, &q, z);
       if (timed) t1 = Clock::now();
-      if (beams) {
-        int b1 = b;
-        while (b1 < model_.beam_count && model_.beam_i[b1] < z) ++b1;
-        beam_block(b, b1, &intact, &broke);
-        b = b1;
-      }
+      if (beams) beam_block(&b, z, &intact, &broke);
       if (timed) t2 = Clock::now();
       for (int k = static_cast<int>(a); k < z; ++k) {
         if (first_partner_[k] >= begin) sum_polygon(k);

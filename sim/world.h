@@ -192,9 +192,9 @@ class World {
   void update_geometry();
   void update_pairs();
   void force_pass();  // contacts, beams and the per-polygon sums, block by block (world.cpp)
-  int contact_block(size_t h0, size_t h1, size_t q0, size_t q1);
+  int contact_block(size_t* h, size_t* q, int z);
   int clip_candidates(const int* candidates, int count);
-  void beam_block(int b0, int b1, int* intact, int* broke);
+  void beam_block(int* next, int z, int* intact, int* broke);
   void sum_polygon(int k);
   void update_first_partners();
   void collect_breaks();
