@@ -83,18 +83,15 @@ Result run_world(const char* name, World& world, long steps, int blocks) {
 // lengths would compare different states. Smaller discs run the window `repeats` times, each from
 // the same start (reset, the same velocities, initialize; untimed), and the rate is that of the
 // median repeat.
-Result disc_case(const char* name, double polygons, int window, int repeats, int threads) {
-  SceneDef def;
-  def.lattice.diameter = disc_diameter_for(polygons);
-  const auto t0 = Clock::now();
-  Scene scene = build_scene(def, threads);
-  const double build = seconds(t0);
-  World& world = *scene.world;
-  Result r;
-  std::snprintf(r.name, sizeof r.name, "%s", name);
-  r.polygons = world.model().polygon_count;
-  r.threads = world.thread_count();
-  r.build_s = build;
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;  // prints as nan: no figure, never a pass
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Seconds of the median of `repeats` runs of the first `window` steps from the shaken start.
+double time_window(World& world, int window, int repeats) {
   std::vector<double> times;
   for (int repeat = 0; repeat < repeats; ++repeat) {
     world.reset();
@@ -107,9 +104,52 @@ Result disc_case(const char* name, double polygons, int window, int repeats, int
     times.push_back(seconds(s0));
   }
   std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
+}
+
+Scene shaken_disc(double polygons, int threads, double* build_s) {
+  SceneDef def;
+  def.lattice.diameter = disc_diameter_for(polygons);
+  const auto t0 = Clock::now();
+  Scene scene = build_scene(def, threads);
+  *build_s = seconds(t0);
+  return scene;
+}
+
+Result disc_case(const char* name, double polygons, int window, int repeats, int threads) {
+  Result r;
+  Scene scene = shaken_disc(polygons, threads, &r.build_s);
+  World& world = *scene.world;
+  std::snprintf(r.name, sizeof r.name, "%s", name);
+  r.polygons = world.model().polygon_count;
+  r.threads = world.thread_count();
   r.steps = static_cast<long>(window) * repeats;
-  r.rate = r.polygons * static_cast<double>(window) / times[times.size() / 2];
+  r.rate = r.polygons * static_cast<double>(window) / time_window(world, window, repeats);
   set_phases(&r, world.profile());  // of the last repeat (initialize clears the profile)
+  return r;
+}
+
+// The scaling ratio with both discs in one process, their windows alternating (`pairs` times,
+// the median ratio): on this project's machine a process's speed can differ from the next one's
+// by 1.4x (the same binary and case; the cause is outside the program), so the ratio of two
+// separate processes (the disc cases) is as noisy as that. Its `rate` is the ratio, the cost per
+// polygon-step at 1e6 over that at 1e3; the phases are the 1e6 disc's.
+Result scaling_case(int window, int repeats_1e3, int pairs) {
+  Result r;
+  std::snprintf(r.name, sizeof r.name, "1e6 / 1e3, one process");
+  double build_small = 0;
+  Scene small = shaken_disc(1e3, 1, &build_small);
+  Scene large = shaken_disc(1e6, 1, &r.build_s);
+  r.polygons = large.world->model().polygon_count;
+  r.steps = static_cast<long>(window) * pairs;
+  std::vector<double> ratio;
+  for (int k = 0; k < pairs; ++k) {
+    const double small_rate = small.world->model().polygon_count * window / time_window(*small.world, window, repeats_1e3);
+    const double large_rate = r.polygons * static_cast<double>(window) / time_window(*large.world, window, 1);
+    ratio.push_back(small_rate / large_rate);
+  }
+  r.rate = median(ratio);
+  set_phases(&r, large.world->profile());
   return r;
 }
 
@@ -240,13 +280,6 @@ void print(const Result& r, const char* target) {
   std::fflush(stdout);
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;  // prints as nan: no figure, never a pass
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -296,6 +329,9 @@ int main(int argc, char** argv) {
   add_case("disc 1e5, 2 threads", ">= 1.7x one thread", [=] { return disc_case("disc 1e5, 2 threads", 1e5, window, 1, 2); });
   if (max_polygons >= 1e6)
     add_case("disc 1e6", "cost/step <= 1.3x of 1e3; <= 2 KB/polygon", [=] { return disc_case("disc 1e6", 1e6, window, 1, 1); });
+  if (max_polygons >= 1e6)
+    add_case("1e6 / 1e3, one process", "the rate column is the ratio: <= 1.3",
+             [=] { return scaling_case(window, repeats_1e3, quick ? 1 : 3); });
   add_case("contacts only, fragsim", ">= 2x Box2D", [=] { return contacts_only(false, 1e4, quick ? 50 : 200); });
   add_case("contacts only, Box2D 2.4.1", "baseline", [=] { return contacts_only(true, 1e4, quick ? 50 : 200); });
 
@@ -365,6 +401,9 @@ int main(int argc, char** argv) {
       if (ok(r)) peak.push_back(r.peak_kb_per_polygon);
     std::printf("  peak %.2f KB/polygon at 1e6 (target <= 2)%s\n", median(peak), spread(peak, "  [%.2f - %.2f]").c_str());
   }
+  if (const int one = index_of("1e6 / 1e3, one process"); one >= 0)
+    std::printf("  cost per polygon-step 1e6 / 1e3, both discs in one process (3 alternations a round): %.2f (target <= 1.3)%s\n",
+                median(rates(one)), spread(rates(one), "  [%.2f - %.2f]").c_str());
   if (ours >= 0 && box >= 0)
     std::printf("  contacts only, fragsim / Box2D body-steps per second: %.2fx (target >= 2x)%s\n", median(ratios(ours, box)),
                 spread(ratios(ours, box), "  [%.2f - %.2f]").c_str());
