@@ -334,7 +334,8 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
                           {"gear_limit", kGearStableOmegaDt}};
   const StepProfile& p = world.profile();
   summary["profile_s"] = {{"predict", p.predict},   {"geometry", p.geometry}, {"broad_phase", p.broad_phase},
-                          {"contacts", p.contacts}, {"beams", p.beams},       {"correct", p.correct}};
+                          {"contacts", p.contacts}, {"beams", p.beams},       {"accumulate", p.accumulate},
+                          {"correct", p.correct}};
   if (measure_wave) {
     result.wave = wave.analyse();
     result.wave_measured = true;

@@ -5,9 +5,12 @@
 //   body(begin, end) once per range; the calling thread runs the first range. It returns when
 //   every range is done (a full barrier), so phases never overlap.
 // - A body may only write to elements of its own range (per-polygon or per-pair slots) and
-//   read what earlier phases wrote. Nothing is accumulated across ranges inside a body, so the
-//   result does not depend on the number of threads: reductions happen afterwards in a fixed
-//   order (World::sum_polygon), and no atomics on doubles are used.
+//   read what earlier phases, or the same body earlier, wrote; never what another range's body
+//   writes in the same call. (World::force_pass is the one body that reads its own writes:
+//   its pairs' slots, summed per polygon; the polygons it cannot sum so go to a list under a
+//   mutex, summed after the call.) Nothing is accumulated across ranges inside a body, so the
+//   result does not depend on the number of threads: reductions happen in a fixed order
+//   (World::sum_polygon), and no atomics on doubles are used.
 #pragma once
 
 #include <condition_variable>

@@ -420,7 +420,7 @@ void World::update_pairs() {
 // the block holding k is done, provided the pairs and beams with i < k that touch it were
 // evaluated by the same thread: every pair and beam of k has i >= min_i(k) (its first
 // incidence's i). The few polygons near the start of a thread's range whose min_i lies in an
-// earlier range (the solid's first rows) are summed after the pass. Each slot is written by one
+// earlier range (the first rows of each range but the first) are summed after the pass. Each slot is written by one
 // task and each polygon is summed in the same fixed order wherever it is summed, so the forces
 // do not depend on the thread count or the block size; what the blocks change is that a block's
 // vertices, slots and polygon data are still in the cache when the next stage reads them (the
@@ -485,7 +485,7 @@ int World::contact_block(size_t* h, size_t* q, int z) {
   // Bonded neighbours: no overlap when all of j's vertices lie outside i's edge on their common
   // side, up to the clipper's touching tolerance (see compute_contact).
   // (The block's end is found in the same loops: pairs_[p].i is read there anyway.)
-  int* candidates = &contact_candidates_[*h];
+  int* candidates = contact_candidates_.data() + *h;  // (*h may be size(): no element taken)
   int count = 0;
   for (; *h < hinted_pairs_.size(); ++*h) {
     const int p = hinted_pairs_[*h];
@@ -502,7 +502,7 @@ int World::contact_block(size_t* h, size_t* q, int z) {
     count += boxes_overlap(i, j) & (deepest > beam_touch_limit_[pair_beam_[p]]);
   }
   int active = clip_candidates(candidates, count);
-  candidates = &contact_candidates_[hinted_pairs_.size() + *q];
+  candidates = contact_candidates_.data() + hinted_pairs_.size() + *q;
   count = 0;
   for (; *q < plain_pairs_.size(); ++*q) {
     const int p = plain_pairs_[*q];
@@ -649,20 +649,27 @@ void World::force_pass() {
   late_polygons_.clear();
   const double late = seconds_since(late_start);
   // The pass's wall time, shared out as the calling thread spent it.
-  const double pass = seconds_since(pass_start) - late, measured = stage[0] + stage[1] + stage[2];
+  const double pass = std::chrono::duration<double>(late_start - pass_start).count();
+  const double measured = (contacts ? stage[0] : 0) + stage[1] + stage[2];
   const double scale = measured > 0 ? pass / measured : 0;
-  profile_.contacts += stage[0] * scale;
+  if (contacts) profile_.contacts += stage[0] * scale;
   profile_.beams += stage[1] * scale;
   profile_.accumulate += stage[2] * scale + late;
   contact_count_ = active_count;
   if (beams) intact_beams_ = intact_count;
   if (contacts) {
     // Power summed in pair order: the same for any thread count.
+    const auto t0 = Clock::now();
     double power = 0;
     for (size_t p = 0; p < pairs_.size(); ++p) power += contact_power_pair_[p];
     contact_power_ = power;
+    profile_.contacts += seconds_since(t0);
   }
-  if (break_count > 0) collect_breaks();
+  if (break_count > 0) {
+    const auto t0 = Clock::now();
+    collect_breaks();
+    profile_.beams += seconds_since(t0);
+  }
 }
 
 // The breaks of this evaluation, in beam order.

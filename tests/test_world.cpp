@@ -322,6 +322,35 @@ TEST(World, BitIdenticalAcrossThreadCounts) {
   }
 }
 
+// The same with the contacts off (beams alone) and with them switched on halfway through (the
+// force pass's first partners then come from the beams, then from the first pair list).
+TEST(World, BitIdenticalAcrossThreadCountsWithContactsSwitched) {
+  LatticeDef lattice;
+  lattice.diameter = 16;
+  const Model model = build_model(build_lattice(lattice), 5.0, 5e9, 1e10, lattice.cell);
+  std::vector<uint64_t> hashes;
+  for (int threads : {1, 2, 3})
+    for (int block : {1, 256}) {
+      PhysicsDef def;
+      def.contacts_enabled = false;
+      World world(model, def, threads);
+      world.set_parallel_grain(8);
+      world.set_force_block(block);
+      Random rng(9);
+      for (int k = 0; k < model.polygon_count; ++k)
+        world.set_velocity(k, Vec2(4e3 * (rng.uniform() - 0.5), 4e3 * (rng.uniform() - 0.5)), 0);
+      world.initialize();
+      for (int s = 0; s < 150; ++s) world.step();
+      EXPECT_LT(world.intact_beam_count(), model.beam_count);  // something broke
+      def.contacts_enabled = true;
+      world.set_physics(def);
+      for (int s = 0; s < 150; ++s) world.step();
+      EXPECT_GT(world.contact_count(), 0);
+      hashes.push_back(state_hash(world.state()));
+    }
+  for (size_t k = 1; k < hashes.size(); ++k) EXPECT_EQ(hashes[0], hashes[k]) << "run " << k;
+}
+
 // The force pass walks beams in (i, j) order with i < j (the lattice's order); a model that
 // breaks it is refused, not silently mis-summed.
 TEST(World, RefusesBeamsOutOfOrder) {

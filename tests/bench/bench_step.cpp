@@ -132,8 +132,12 @@ Result disc_case(const char* name, double polygons, int window, int repeats, int
 // The scaling ratio with both discs in one process, their windows alternating (`pairs` times,
 // the median ratio): on this project's machine a process's speed can differ from the next one's
 // by 1.4x (the same binary and case; the cause is outside the program), so the ratio of two
-// separate processes (the disc cases) is as noisy as that. Its `rate` is the ratio, the cost per
-// polygon-step at 1e6 over that at 1e3; the phases are the 1e6 disc's.
+// separate processes (the disc cases) can be off by that. In one process both discs share the
+// process's state; that state still reaches the memory-bound 1e6 disc more than the cached 1e3
+// one (three runs of this case: 1.58, 1.39, 1.33; 2026-12-17), so this is a second estimate,
+// not a noise-free one. Its `rate` (and the CSV's rate columns) is the ratio, the cost per
+// polygon-step at 1e6 over that at 1e3; `steps` counts the 1e6 disc's; the phases are the 1e6
+// disc's; the peak memory is the process's (both discs) per 1e6 polygon.
 Result scaling_case(int window, int repeats_1e3, int pairs) {
   Result r;
   std::snprintf(r.name, sizeof r.name, "1e6 / 1e3, one process");
@@ -331,7 +335,7 @@ int main(int argc, char** argv) {
     add_case("disc 1e6", "cost/step <= 1.3x of 1e3; <= 2 KB/polygon", [=] { return disc_case("disc 1e6", 1e6, window, 1, 1); });
   if (max_polygons >= 1e6)
     add_case("1e6 / 1e3, one process", "the rate column is the ratio: <= 1.3",
-             [=] { return scaling_case(window, repeats_1e3, quick ? 1 : 3); });
+             [=] { return scaling_case(window, repeats_1e3, 3); });
   add_case("contacts only, fragsim", ">= 2x Box2D", [=] { return contacts_only(false, 1e4, quick ? 50 : 200); });
   add_case("contacts only, Box2D 2.4.1", "baseline", [=] { return contacts_only(true, 1e4, quick ? 50 : 200); });
 
