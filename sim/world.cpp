@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
-#include <cmath>
 
 #include "sim/contact.h"
 #include "sim/gear.h"
@@ -414,17 +414,18 @@ void World::update_pairs() {
 // ---------------------------------------------------------------- the force pass
 //
 // Contacts, beams and the per-polygon sums run as one pass over blocks of polygons in id order
-// (World::set_force_block, 256 by default): the contacts of the pairs whose first polygon i lies in the block,
-// then its beams (i in the block), then the sums of the polygons whose every pair and beam has
-// been evaluated. Pairs and beams are sorted by (i, j) with i < j, so polygon k is complete once
-// the block holding k is done, provided the pairs and beams with i < k that touch it were
-// evaluated by the same thread: every pair and beam of k has i >= min_i(k) (its first
-// incidence's i). The few polygons near the start of a thread's range whose min_i lies in an
-// earlier range (the first rows of each range but the first) are summed after the pass. Each slot is written by one
-// task and each polygon is summed in the same fixed order wherever it is summed, so the forces
-// do not depend on the thread count or the block size; what the blocks change is that a block's
-// vertices, slots and polygon data are still in the cache when the next stage reads them (the
-// separate whole-solid loops this replaced streamed them from memory three times).
+// (World::set_force_block, 256 by default): the contacts of the pairs whose first polygon i lies
+// in the block, then its beams (i in the block), then the sums of the polygons whose every pair
+// and beam has been evaluated. Pairs and beams are sorted by (i, j) with i < j, so polygon k is
+// complete once the block holding k is done, provided the pairs and beams with i < k that touch
+// it were evaluated by the same thread: every pair and beam of k has i >= first_partner_[k]
+// (its first incidence's i). The few polygons near the start of a thread's range whose first
+// partner lies in an earlier range (the first rows of every range but the first) are summed
+// after the pass. Each slot is written by one task and each polygon is summed in the same fixed
+// order wherever it is summed, so the forces do not depend on the thread count or the block
+// size; what the blocks change is that a block's vertices, slots and polygon data are still in
+// the cache when the next stage reads them (the separate whole-solid loops this replaced
+// streamed them from memory three times).
 
 // Clips the sifted pairs candidates[0, count) and writes their results; returns how many overlap.
 int World::clip_candidates(const int* candidates, int count) {

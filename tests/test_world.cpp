@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -289,6 +291,20 @@ TEST(World, BreakRecordsEventAndEnergy) {
 namespace fragsim {
 namespace {
 
+// A world for the determinism tests: the parallel grain lowered so that every phase really runs
+// split over the threads, the force pass's block set, and a violent kick (4e3 cm/s, seeded) so
+// that beams break and polygons collide within a few hundred steps.
+std::unique_ptr<World> kicked_world(const Model& model, const PhysicsDef& def, int threads, int block, uint64_t seed) {
+  auto world = std::make_unique<World>(model, def, threads);
+  world->set_parallel_grain(8);
+  world->set_force_block(block);
+  Random rng(seed);
+  for (int k = 0; k < model.polygon_count; ++k)
+    world->set_velocity(k, Vec2(4e3 * (rng.uniform() - 0.5), 4e3 * (rng.uniform() - 0.5)), 0);
+  world->initialize();
+  return world;
+}
+
 // Performance issue acceptance: the state after N steps is bit-identical with 1 and 2 threads
 // (and 3: uneven ranges), on a breaking explosion with contacts, with the parallel grain lowered
 // so that every phase really runs split over the threads.
@@ -304,15 +320,9 @@ TEST(World, BitIdenticalAcrossThreadCounts) {
       for (int block : {1, 5, 256}) {
         PhysicsDef def;
         def.contact_law = law;
-        World world(model, def, threads);
-        world.set_parallel_grain(8);
-        world.set_force_block(block);
+        const auto kicked = kicked_world(model, def, threads, block, 5);
+        World& world = *kicked;
         ASSERT_EQ(world.thread_count(), threads);
-        // A violent kick so that beams break and polygons collide within the test.
-        Random rng(5);
-        for (int k = 0; k < model.polygon_count; ++k)
-          world.set_velocity(k, Vec2(4e3 * (rng.uniform() - 0.5), 4e3 * (rng.uniform() - 0.5)), 0);
-        world.initialize();
         for (int s = 0; s < 400; ++s) world.step();
         EXPECT_LT(world.intact_beam_count(), model.beam_count);  // something broke
         EXPECT_GT(world.contact_count(), 0);
@@ -333,13 +343,9 @@ TEST(World, BitIdenticalAcrossThreadCountsWithContactsSwitched) {
     for (int block : {1, 256}) {
       PhysicsDef def;
       def.contacts_enabled = false;
-      World world(model, def, threads);
-      world.set_parallel_grain(8);
-      world.set_force_block(block);
-      Random rng(9);
-      for (int k = 0; k < model.polygon_count; ++k)
-        world.set_velocity(k, Vec2(4e3 * (rng.uniform() - 0.5), 4e3 * (rng.uniform() - 0.5)), 0);
-      world.initialize();
+      const auto kicked = kicked_world(model, def, threads, block, 9);
+      World& world = *kicked;
+      ASSERT_EQ(world.thread_count(), threads);
       for (int s = 0; s < 150; ++s) world.step();
       EXPECT_LT(world.intact_beam_count(), model.beam_count);  // something broke
       def.contacts_enabled = true;
