@@ -6,6 +6,8 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -20,6 +22,15 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// f with its sign bit flipped where flip is 1 << 63 (f or -f, exactly), without a branch.
+inline double flip_sign(double f, uint64_t flip) {
+  uint64_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  bits ^= flip;
+  std::memcpy(&f, &bits, sizeof f);
+  return f;
 }
 
 }  // namespace
@@ -65,23 +76,14 @@ World::World(Model model, const PhysicsDef& def, int threads)
   beam_theta_i_.assign(m, 0);
   beam_theta_j_.assign(m, 0);
   beam_ratio_.assign(m, 0);
-  beam_force_.assign(m, PairForce{});
   beam_broke_.assign(m, 0);
   beam_energy_.assign(m, 0);
   beam_direction0_.resize(m);
   for (int b = 0; b < m; ++b) beam_direction0_[b] = Vec2(std::cos(model_.beam_angle[b]), std::sin(model_.beam_angle[b]));
-  // Beam CSR: each polygon's beams in ascending beam order.
-  beam_start_.assign(n + 1, 0);
-  for (int b = 0; b < m; ++b) ++beam_start_[model_.beam_i[b] + 1], ++beam_start_[model_.beam_j[b] + 1];
-  for (int k = 0; k < n; ++k) beam_start_[k + 1] += beam_start_[k];
-  beam_incidence_.resize(2 * static_cast<size_t>(m));
-  std::vector<int> cursor(beam_start_.begin(), beam_start_.end() - 1);
-  for (int b = 0; b < m; ++b) {
-    beam_incidence_[cursor[model_.beam_i[b]]++] = {b, 1};
-    beam_incidence_[cursor[model_.beam_j[b]]++] = {b, 0};
-  }
+  forces_.assign(m, PairForce{});
+  build_incidences();  // of the beams alone until the first pair list
   first_partner_.assign(n, 0);
-  update_first_partners();  // from the beams alone until the first pair list
+  update_first_partners();
   // Verlet margin: a tenth of the mean polygon radius.
   double mean_radius = 0;
   for (double r : model_.bounding_radius) mean_radius += r / std::max(1, n);
@@ -191,6 +193,11 @@ void World::set_physics(const PhysicsDef& def) {
     }
     state_.dt = def.dt;
   }
+  // The sums add every slot: a switched-off force's slots must hold zeros (x + 0 == x, and a sum
+  // that starts at +0 never reaches -0).
+  if (def_.contacts_enabled && !def.contacts_enabled)
+    std::fill(forces_.begin(), forces_.begin() + beam_slot0_, PairForce{});
+  if (def_.beams_enabled && !def.beams_enabled) std::fill(forces_.begin() + beam_slot0_, forces_.end(), PairForce{});
   def_ = def;
 }
 
@@ -308,14 +315,11 @@ void World::evaluate_forces() {
   contact_count_ = 0;
   contact_power_ = 0;
   if (def_.contacts_enabled) {
-    auto t0 = Clock::now();
-    update_geometry();
-    profile_.geometry += seconds_since(t0);
-    t0 = Clock::now();
-    update_pairs();
+    const auto t0 = Clock::now();
+    update_pairs();  // from the predicted positions; the geometry is made in the force pass
     profile_.broad_phase += seconds_since(t0);
   } else if (def_.beams_enabled) {
-    // The beams need each polygon's cos and sin of phi, otherwise kept by update_geometry.
+    // The beams need each polygon's cos and sin of phi, otherwise kept by geometry_range.
     const auto t0 = Clock::now();
     parallel(model_.polygon_count, [this](int k) {
       cos_phi_[k] = std::cos(state_.phi[0][k]);
@@ -326,9 +330,10 @@ void World::evaluate_forces() {
   force_pass();
 }
 
-// Reads predicted x, y, phi; writes world-frame vertices and bounding boxes.
-void World::update_geometry() {
-  parallel(model_.polygon_count, [this](int k) {
+// Polygons [begin, end): reads predicted x, y, phi; writes cos and sin of phi, the world-frame
+// vertices and the bounding boxes.
+void World::geometry_range(int64_t begin, int64_t end) {
+  for (int k = static_cast<int>(begin); k < end; ++k) {
     const double c = std::cos(state_.phi[0][k]), s = std::sin(state_.phi[0][k]);
     cos_phi_[k] = c;
     sin_phi_[k] = s;
@@ -342,7 +347,7 @@ void World::update_geometry() {
       y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
     }
     box_min_x_[k] = x0, box_max_x_[k] = x1, box_min_y_[k] = y0, box_max_y_[k] = y1;
-  });
+  }
 }
 
 // Reads centroids; rebuilds the Verlet pair list, its beam lookup and its CSR when needed.
@@ -377,17 +382,10 @@ void World::update_pairs() {
     else if (pairs_[p].i < bi || (pairs_[p].i == bi && pairs_[p].j < bj)) ++p;
     else ++b;
   }
-  // CSR: each polygon's pairs in ascending pair order.
-  contact_start_.assign(n + 1, 0);
-  for (const CandidatePair& pair : pairs_) ++contact_start_[pair.i + 1], ++contact_start_[pair.j + 1];
-  for (int k = 0; k < n; ++k) contact_start_[k + 1] += contact_start_[k];
-  contact_incidence_.resize(2 * m);
-  std::vector<int> cursor(contact_start_.begin(), contact_start_.end() - 1);
-  for (size_t p = 0; p < m; ++p) {
-    contact_incidence_[cursor[pairs_[p].i]++] = {static_cast<int>(p), 1};
-    contact_incidence_[cursor[pairs_[p].j]++] = {static_cast<int>(p), 0};
-  }
-  contact_force_.resize(m);
+  // Every slot zero until evaluated (the beams' too: with the beams off they stay zero).
+  forces_.assign(m + static_cast<size_t>(model_.beam_count), PairForce{});
+  beam_slot0_ = static_cast<int>(m);
+  build_incidences();
   contact_active_.resize(m);
   contact_power_pair_.resize(m);
   // The bonded neighbours with their common side's edges (the touching test and the clipper's
@@ -408,15 +406,22 @@ void World::update_pairs() {
     }
   }
   contact_candidates_.resize(m);
+  pair_reach_ = 0;
+  for (const CandidatePair& pair : pairs_) pair_reach_ = std::max(pair_reach_, pair.j - pair.i);
   update_first_partners();
 }
 
 // ---------------------------------------------------------------- the force pass
 //
-// Contacts, beams and the per-polygon sums run as one pass over blocks of polygons in id order
-// (World::set_force_block, 256 by default): the contacts of the pairs whose first polygon i lies
-// in the block, then its beams (i in the block), then the sums of the polygons whose every pair
-// and beam has been evaluated. Pairs and beams are sorted by (i, j) with i < j, so polygon k is
+// Geometry, contacts, beams and the per-polygon sums run as one pass over blocks of polygons in
+// id order (World::set_force_block, 256 by default): the geometry (vertices, boxes, cos and sin)
+// of the polygons the block's pairs reach (up to pair_reach_ ids past the block, made once, just
+// ahead of use), the contacts of the pairs whose first polygon i lies in the block, then its
+// beams (i in the block), then the sums of the polygons whose every pair and beam has been
+// evaluated. A range's pairs also reach the first pair_reach_ polygons of the next range, whose
+// geometry is therefore made before the pass (each range's first pair_reach_ polygons, by that
+// range), and a range makes its own geometry from there on: no range reads geometry that another
+// range makes during the pass. Pairs and beams are sorted by (i, j) with i < j, so polygon k is
 // complete once the block holding k is done, provided the pairs and beams with i < k that touch
 // it were evaluated by the same thread: every pair and beam of k has i >= first_partner_[k]
 // (its first incidence's i). The few polygons near the start of a thread's range whose first
@@ -425,7 +430,7 @@ void World::update_pairs() {
 // order wherever it is summed, so the forces do not depend on the thread count or the block
 // size; what the blocks change is that a block's vertices, slots and polygon data are still in
 // the cache when the next stage reads them (the separate whole-solid loops this replaced
-// streamed them from memory three times).
+// streamed them from memory four times).
 
 // Clips the sifted pairs candidates[0, count) and writes their results; returns how many overlap.
 int World::clip_candidates(const int* candidates, int count) {
@@ -458,7 +463,7 @@ int World::clip_candidates(const int* candidates, int count) {
       f = std::max(f, 0.0);  // damping never makes the contact attractive
     }
     const Vec2 force_j = f * contact.normal;
-    contact_force_[p] = {force_j.x(), force_j.y(), {cross(arm_j, force_j), -cross(arm_i, force_j)}};
+    forces_[p] = {force_j.x(), force_j.y(), {cross(arm_j, force_j), -cross(arm_i, force_j)}};
     contact_active_[p] = 1;
     contact_power_pair_[p] = f * approach;
   }
@@ -481,7 +486,7 @@ int World::contact_block(size_t* h, size_t* q, int z) {
   auto clear = [this](int p) {
     contact_active_[p] = 0;
     contact_power_pair_[p] = 0;
-    contact_force_[p] = PairForce{};
+    forces_[p] = PairForce{};
   };
   // Bonded neighbours: no overlap when all of j's vertices lie outside i's edge on their common
   // side, up to the clipper's touching tolerance (see compute_contact).
@@ -523,11 +528,12 @@ int World::contact_block(size_t* h, size_t* q, int z) {
 void World::beam_block(int* next, int z, int* intact, int* broke) {
   const bool damping = def_.damping_enabled && def_.beam_damping_ratio > 0;
   const double inv_dt = 1.0 / state_.dt;
+  PairForce* beam_force = forces_.data() + beam_slot0_;
   for (; *next < model_.beam_count && model_.beam_i[*next] < z; ++*next) {
     const int b = *next;
     beam_broke_[b] = 0;
     if (!state_.beam_intact[b]) {
-      beam_force_[b] = PairForce{};
+      beam_force[b] = PairForce{};
       continue;
     }
     const int i = model_.beam_i[b], j = model_.beam_j[b];
@@ -544,7 +550,7 @@ void World::beam_block(int* next, int z, int* intact, int* broke) {
       // Removed for good; its elastic energy counts as dissipated (MODEL.md section 2).
       state_.beam_intact[b] = 0;
       beam_broke_[b] = 1;
-      beam_force_[b] = PairForce{};
+      beam_force[b] = PairForce{};
       ++*broke;
       continue;
     }
@@ -557,7 +563,7 @@ void World::beam_block(int* next, int z, int* intact, int* broke) {
       const double reduced_mass = model_.mass[i] * model_.mass[j] / (model_.mass[i] + model_.mass[j]);
       force_j -= 2.0 * def_.beam_damping_ratio * std::sqrt(model_.beam[b].alpha * reduced_mass) * rate * unit;
     }
-    beam_force_[b] = {force_j.x(), force_j.y(), {e.torque_j, e.torque_i}};
+    beam_force[b] = {force_j.x(), force_j.y(), {e.torque_j, e.torque_i}};
   }
 }
 
@@ -565,35 +571,52 @@ void World::beam_block(int* next, int z, int* intact, int* broke) {
 // A fixed order, so the sums are bit-identical for any number of threads.
 void World::sum_polygon(int k) {
   double fx = 0, fy = 0, torque = 0;
-  // Without branches (which end is k, and whether the contact is active, mispredict often):
-  // inactive contacts and broken beams hold zero forces, and x - f == x + (-1 * f) exactly.
-  auto add = [&](const PairForce& f, int is_i) {
-    const double sign = is_i ? -1.0 : 1.0;
-    fx += sign * f.fx;
-    fy += sign * f.fy;
-    torque += f.torque[is_i];
-  };
-  if (def_.contacts_enabled)
-    for (int e = contact_start_[k]; e < contact_start_[k + 1]; ++e)
-      add(contact_force_[contact_incidence_[e].slot], contact_incidence_[e].is_i);
-  if (def_.beams_enabled)
-    for (int e = beam_start_[k]; e < beam_start_[k + 1]; ++e)
-      add(beam_force_[beam_incidence_[e].slot], beam_incidence_[e].is_i);
+  // One loop over both (one data-dependent loop exit, not two) and without branches: which end
+  // is k is data-dependent and mispredicts often, so the force's sign is flipped by its sign bit
+  // (x + (-f) == x - f exactly); inactive contacts and broken beams hold zero forces.
+  for (int e = incidence_start_[k]; e < incidence_start_[k + 1]; ++e) {
+    const Incidence in = incidence_[e];
+    const PairForce& f = forces_[in.slot];
+    const uint64_t flip = static_cast<uint64_t>(in.is_i) << 63;
+    fx += flip_sign(f.fx, flip);
+    fy += flip_sign(f.fy, flip);
+    torque += f.torque[in.is_i];
+  }
   force_x_[k] = fx;
   force_y_[k] = fy;
   torque_[k] = torque;
 }
 
-// Each polygon's smallest first polygon (i) over its pairs and beams (itself if it has none):
-// its first incidence's, as both lists are in ascending (i, j) order. Broken beams keep their
-// incidences, so this changes only when the pair list is rebuilt.
+// The incidence CSR over the current pairs (slots [0, beam_slot0_)) and every beam (slot
+// beam_slot0_ + b): all contacts are entered before any beam, each list in ascending order.
+void World::build_incidences() {
+  const int n = model_.polygon_count, beams = model_.beam_count;
+  const size_t m = static_cast<size_t>(beam_slot0_);
+  incidence_start_.assign(n + 1, 0);
+  for (size_t p = 0; p < m; ++p) ++incidence_start_[pairs_[p].i + 1], ++incidence_start_[pairs_[p].j + 1];
+  for (int b = 0; b < beams; ++b) ++incidence_start_[model_.beam_i[b] + 1], ++incidence_start_[model_.beam_j[b] + 1];
+  for (int k = 0; k < n; ++k) incidence_start_[k + 1] += incidence_start_[k];
+  incidence_.resize(incidence_start_[n]);
+  std::vector<int> cursor(incidence_start_.begin(), incidence_start_.end() - 1);
+  for (size_t p = 0; p < m; ++p) {
+    incidence_[cursor[pairs_[p].i]++] = {static_cast<int>(p), 1};
+    incidence_[cursor[pairs_[p].j]++] = {static_cast<int>(p), 0};
+  }
+  for (int b = 0; b < beams; ++b) {
+    incidence_[cursor[model_.beam_i[b]]++] = {beam_slot0_ + b, 1};
+    incidence_[cursor[model_.beam_j[b]]++] = {beam_slot0_ + b, 0};
+  }
+}
+
+// Each polygon's smallest first polygon (i) over its pairs and beams (itself if it has none).
+// Broken beams keep their incidences, so this changes only when the pair list is rebuilt.
 void World::update_first_partners() {
-  const bool contacts = def_.contacts_enabled && contact_start_.size() == first_partner_.size() + 1;
   parallel(model_.polygon_count, [&](int k) {
     int first = k;
-    if (contacts && contact_start_[k] < contact_start_[k + 1])
-      first = std::min(first, pairs_[contact_incidence_[contact_start_[k]].slot].i);
-    if (beam_start_[k] < beam_start_[k + 1]) first = std::min(first, model_.beam_i[beam_incidence_[beam_start_[k]].slot]);
+    for (int e = incidence_start_[k]; e < incidence_start_[k + 1]; ++e) {
+      const int slot = incidence_[e].slot;
+      first = std::min(first, slot < beam_slot0_ ? pairs_[slot].i : model_.beam_i[slot - beam_slot0_]);
+    }
     first_partner_[k] = first;
   });
 }
@@ -602,10 +625,20 @@ void World::force_pass() {
   const bool contacts = def_.contacts_enabled, beams = def_.beams_enabled;
   const int n = model_.polygon_count;
   std::atomic<int> active_count{0}, intact_count{0}, break_count{0};
-  double stage[3] = {0, 0, 0};  // the calling thread's seconds in contacts, beams, sums
+  double stage[4] = {0, 0, 0, 0};  // the calling thread's seconds in contacts, beams, sums, geometry
+  const int64_t reach = pair_reach_;
+  if (contacts) {
+    // Each range's first `reach` polygons: the earlier range's last pairs reach them.
+    const auto t0 = Clock::now();
+    pool_->parallel_for(n, grain_, [&](int64_t begin, int64_t end) {
+      if (begin > 0) geometry_range(begin, std::min(end, begin + reach));
+    });
+    profile_.geometry += seconds_since(t0);
+  }
   const auto pass_start = Clock::now();
   pool_->parallel_for(n, grain_, [&](int64_t begin, int64_t end) {
     const bool timed = begin == 0;  // the calling thread runs the first range
+    int64_t frontier = begin > 0 ? std::min(end, begin + reach) : begin;  // geometry done below
     // The range's first pair (of each list) and beam: the first whose i is >= begin.
     auto first_i_at_least = [&](const std::vector<int>& list) {
       return static_cast<size_t>(
@@ -618,7 +651,12 @@ void World::force_pass() {
     std::vector<int> late;  // this range's polygons with pairs in an earlier range
     for (int64_t a = begin; a < end; a += force_block_) {
       const int z = static_cast<int>(std::min(end, a + force_block_));
-      Clock::time_point t0, t1, t2;
+      Clock::time_point tg, t0, t1, t2;
+      if (timed) tg = Clock::now();
+      if (contacts && frontier < std::min(end, z + reach)) {
+        geometry_range(frontier, std::min(end, z + reach));
+        frontier = std::min(end, z + reach);
+      }
       if (timed) t0 = Clock::now();
       if (contacts) active += contact_block(&h, &q, z);
       if (timed) t1 = Clock::now();
@@ -633,6 +671,7 @@ void World::force_pass() {
         stage[0] += std::chrono::duration<double>(t1 - t0).count();
         stage[1] += std::chrono::duration<double>(t2 - t1).count();
         stage[2] += std::chrono::duration<double>(t3 - t2).count();
+        stage[3] += std::chrono::duration<double>(t0 - tg).count();
       }
     }
     active_count += active;
@@ -651,11 +690,12 @@ void World::force_pass() {
   const double late = seconds_since(late_start);
   // The pass's wall time, shared out as the calling thread spent it.
   const double pass = std::chrono::duration<double>(late_start - pass_start).count();
-  const double measured = (contacts ? stage[0] : 0) + stage[1] + stage[2];
+  const double measured = (contacts ? stage[0] : 0) + stage[1] + stage[2] + stage[3];
   const double scale = measured > 0 ? pass / measured : 0;
   if (contacts) profile_.contacts += stage[0] * scale;
   profile_.beams += stage[1] * scale;
   profile_.accumulate += stage[2] * scale + late;
+  profile_.geometry += stage[3] * scale;
   contact_count_ = active_count;
   if (beams) intact_beams_ = intact_count;
   if (contacts) {

@@ -183,19 +183,20 @@ class World {
     double fx = 0, fy = 0;
     double torque[2] = {0, 0};
   };
-  // Polygon k's share of a pair or beam: which slot, and whether k is its i (1) or j (0) end.
+  // Polygon k's share of a pair or beam: its slot in forces_, and whether k is its i (1) or j (0) end.
   struct Incidence {
     int slot;
     int is_i;
   };
 
-  void update_geometry();
+  void geometry_range(int64_t begin, int64_t end);
   void update_pairs();
-  void force_pass();  // contacts, beams and the per-polygon sums, block by block (world.cpp)
+  void force_pass();  // geometry, contacts, beams and the per-polygon sums, block by block (world.cpp)
   int contact_block(size_t* h, size_t* q, int z);
   int clip_candidates(const int* candidates, int count);
   void beam_block(int* next, int z, int* intact, int* broke);
   void sum_polygon(int k);
+  void build_incidences();
   void update_first_partners();
   void collect_breaks();
   void predict();
@@ -217,7 +218,7 @@ class World {
   // Scratch of the step, reused.
   std::vector<Vec2> vertices_;              // world-frame vertices, laid out as model_.local_vertices
   std::vector<double> box_min_x_, box_min_y_, box_max_x_, box_max_y_;  // [polygon_count] cm
-  std::vector<double> cos_phi_, sin_phi_;  // [polygon_count] of the predicted angle (update_geometry)
+  std::vector<double> cos_phi_, sin_phi_;  // [polygon_count] of the predicted angle (geometry_range)
   std::vector<double> beam_touch_limit_;  // [beams] cm^2, touching tolerance of the bonded pair's test
   std::vector<double> beam_reach_j_;      // [beams] cm^2, the clipper's first_edge_reach of j's common-side edge
   // Verlet pair list: pairs whose bounding circles come within 2 * pair_margin_, rebuilt when
@@ -226,18 +227,19 @@ class World {
   std::vector<int> pair_beam_;              // [pairs] beam between the pair, -1 if none
   std::vector<int8_t> pair_hint_i_, pair_hint_j_;  // [pairs] edges of i and j on their common side, or -1
   std::vector<int> hinted_pairs_, plain_pairs_;  // pairs with / without a common side's edges
+  int pair_reach_ = 0;                      // largest j - i over the pairs (force_pass)
   std::vector<int> contact_candidates_;     // [pairs] scratch: the pairs that may overlap, per chunk
-  std::vector<int> contact_start_;          // [polygon_count + 1] CSR into contact_incidence_
-  std::vector<Incidence> contact_incidence_;
   std::vector<double> pair_reference_x_, pair_reference_y_;  // positions at the last build
   double pair_margin_ = 0;                  // cm
   bool pairs_valid_ = false;
-  std::vector<PairForce> contact_force_;    // [pairs]
+  // The pairs' and beams' results: the contacts' slots [0, beam_slot0_), then the beams'.
+  std::vector<PairForce> forces_;           // [pairs + beams]
+  int beam_slot0_ = 0;                      // the pairs of the last build (0 before the first)
+  // Each polygon's incidences: its contacts in pair order, then its beams in beam order.
+  std::vector<int> incidence_start_;        // [polygon_count + 1] CSR into incidence_
+  std::vector<Incidence> incidence_;
   std::vector<uint8_t> contact_active_;     // [pairs]
   std::vector<double> contact_power_pair_;  // [pairs] erg/s
-  std::vector<int> beam_start_;             // [polygon_count + 1] CSR into beam_incidence_
-  std::vector<Incidence> beam_incidence_;
-  std::vector<PairForce> beam_force_;       // [beams]
   std::vector<uint8_t> beam_broke_;         // [beams] broke at this evaluation
   std::vector<double> beam_energy_;         // [beams] erg, at this evaluation
   std::vector<double> force_x_, force_y_, torque_;  // [polygon_count] dyn, dyn, dyn cm
