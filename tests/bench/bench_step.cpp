@@ -4,6 +4,7 @@
 // targets beside the figures and writes a CSV. Never a test: machines are shared and noisy.
 //
 //   fragsim_bench [--quick] [--rounds N] [--table2 [SEEDS]] [--csv FILE] [--max-polygons N] [--only NAME]
+//   fragsim_bench --scaling-diagnosis [--rounds N]   (where the 1e6 / 1e3 cost ratio comes from)
 //   fragsim_bench --callgrind        (200 steps of the paper explosion, for valgrind)
 //
 // Each case runs in a child process (fork), so its peak resident memory (getrusage) is its own.
@@ -91,14 +92,18 @@ double median(std::vector<double> v) {
 }
 
 // Seconds of the median of `repeats` runs of the first `window` steps from the shaken start.
+void shake(World& world) {
+  world.reset();
+  Random rng(7);
+  for (int k = 0; k < world.model().polygon_count; ++k)
+    world.set_velocity(k, Vec2(200 * (rng.uniform() - 0.5), 200 * (rng.uniform() - 0.5)), 0);
+  world.initialize();
+}
+
 double time_window(World& world, int window, int repeats) {
   std::vector<double> times;
   for (int repeat = 0; repeat < repeats; ++repeat) {
-    world.reset();
-    Random rng(7);
-    for (int k = 0; k < world.model().polygon_count; ++k)
-      world.set_velocity(k, Vec2(200 * (rng.uniform() - 0.5), 200 * (rng.uniform() - 0.5)), 0);
-    world.initialize();
+    shake(world);
     const auto s0 = Clock::now();
     for (int s = 0; s < window; ++s) world.step();
     times.push_back(seconds(s0));
@@ -155,6 +160,78 @@ Result scaling_case(int window, int repeats_1e3, int pairs) {
   r.rate = median(ratio);
   set_phases(&r, large.world->profile());
   return r;
+}
+
+// --scaling-diagnosis: where the cost per polygon-step at 1e6 over that at 1e3 comes from. Per
+// phase, ns per polygon-step of the first `window` steps from the shaken start, for
+//   1e3          the baseline disc, one world, run 10 times (as the disc 1e3 case);
+//   1e3 x32 same 32 copies of that disc, stepped in turn: 32x the data (beyond the caches), the
+//                same branches (every copy takes the same ones);
+//   1e3 x32 diff 32 discs of the same size, lattice seeds 101-132, stepped in turn: the data of
+//                x32 same, but branches that differ from copy to copy;
+//   1e6          one disc;
+// and the work per polygon of each (beams, overlapping contacts: a small disc has more surface).
+// If x32 same costs about what 1e3 does and x32 diff more, the difference is the branch predictor
+// learning the branches of one small solid stepped again and again, not memory.
+void scaling_diagnosis(int rounds, int window) {
+  const int copies = 32;
+  std::vector<Scene> same, diff;
+  for (int k = 0; k < copies; ++k) {
+    double build_s = 0;
+    same.push_back(shaken_disc(1e3, 1, &build_s));
+    SceneDef def;
+    def.lattice.diameter = disc_diameter_for(1e3);
+    def.lattice.seed = 101 + k;
+    diff.push_back(build_scene(def, 1));
+  }
+  double build_s = 0;
+  Scene large = shaken_disc(1e6, 1, &build_s);
+  struct Sum {
+    StepProfile p;
+    double polygon_steps = 0, beams = 0, contacts = 0, polygons = 0;
+    void add(const World& w, int steps) {
+      const StepProfile& q = w.profile();
+      p.predict += q.predict, p.geometry += q.geometry, p.broad_phase += q.broad_phase, p.contacts += q.contacts;
+      p.beams += q.beams, p.accumulate += q.accumulate, p.correct += q.correct;
+      polygon_steps += static_cast<double>(w.model().polygon_count) * steps;
+      beams += w.intact_beam_count(), contacts += w.contact_count(), polygons += w.model().polygon_count;
+    }
+  };
+  auto print_row = [](const char* name, const Sum& s) {
+    const double f = 1e9 / s.polygon_steps;
+    std::printf("%-14s %7.1f | %5.1f %5.1f %5.1f %6.1f %5.1f %5.1f %5.1f | %6.3f %6.3f\n", name, s.p.total() * f,
+                s.p.predict * f, s.p.geometry * f, s.p.broad_phase * f, s.p.contacts * f, s.p.beams * f,
+                s.p.accumulate * f, s.p.correct * f, s.beams / s.polygons, s.contacts / s.polygons);
+  };
+  auto step_in_turn = [window](std::vector<Scene>& set) {
+    Sum s;
+    for (Scene& scene : set) shake(*scene.world);
+    for (int t = 0; t < window; ++t)
+      for (Scene& scene : set) scene.world->step();
+    for (Scene& scene : set) s.add(*scene.world, window);
+    return s;
+  };
+  std::printf("fragsim_bench --scaling-diagnosis: ns per polygon-step over the first %d steps of the shaken disc;\n"
+              "work per polygon at the window's end (intact beams, overlapping contacts)\n", window);
+  std::printf("%-14s %7s | %5s %5s %5s %6s %5s %5s %5s | %6s %6s\n", "case", "total", "pred", "geom", "broad", "cont",
+              "beams", "accu", "corr", "beams", "contacts");
+  for (int round = 0; round < rounds; ++round) {
+    std::printf("round %d\n", round + 1);
+    Sum single;
+    for (int r = 0; r < 10; ++r) {
+      shake(*same[0].world);
+      for (int t = 0; t < window; ++t) same[0].world->step();
+      single.add(*same[0].world, window);
+    }
+    print_row("1e3", single);
+    print_row("1e3 x32 same", step_in_turn(same));
+    print_row("1e3 x32 diff", step_in_turn(diff));
+    Sum big;
+    shake(*large.world);
+    for (int t = 0; t < window; ++t) large.world->step();
+    big.add(*large.world, window);
+    print_row("1e6", big);
+  }
 }
 
 // The paper's explosion from the start to the stop rule, one thread: the headline figure.
@@ -293,6 +370,7 @@ int main(int argc, char** argv) {
   double max_polygons = 1e6;
   int rounds = 1;
   int table2_seeds = 0;  // > 0: also time the Table 2 sweep with this many seeds per point
+  bool diagnosis = false;
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--quick")) quick = true;
     else if (!std::strcmp(argv[k], "--csv") && k + 1 < argc) csv = argv[++k];
@@ -300,6 +378,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[k], "--only") && k + 1 < argc) only = argv[++k];
     else if (!std::strcmp(argv[k], "--rounds") && k + 1 < argc && std::atoi(argv[k + 1]) >= 1) rounds = std::atoi(argv[++k]);
     else if (!std::strcmp(argv[k], "--table2")) table2_seeds = k + 1 < argc && std::atoi(argv[k + 1]) >= 1 ? std::atoi(argv[++k]) : 32;
+    else if (!std::strcmp(argv[k], "--scaling-diagnosis")) diagnosis = true;
     else if (!std::strcmp(argv[k], "--callgrind")) {
       SceneDef def;
       Scene scene = build_scene(def);
@@ -308,9 +387,13 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: fragsim_bench [--quick] [--rounds N] [--table2 [SEEDS]] [--csv FILE] [--max-polygons N] [--only NAME]"
-                   " | --callgrind\n");
+                   " | --scaling-diagnosis [--rounds N] | --callgrind\n");
       return 2;
     }
+  }
+  if (diagnosis) {
+    scaling_diagnosis(rounds, 30);
+    return 0;
   }
   if (quick) max_polygons = std::min(max_polygons, 1e5);
   struct Case {
