@@ -2,18 +2,19 @@
 //
 // step() phases, what each reads and writes:
 //   predict     reads/writes the Gear derivatives (Pascal-triangle predictor)
-//   geometry    reads predicted x, y, phi; writes world-frame vertices of every polygon
 //   broad phase reads centroids and bounding radii; writes candidate pairs
+//   geometry    reads predicted x, y, phi; writes each polygon's cos and sin of phi,
+//               world-frame vertices and bounding box
 //   contacts    reads vertices and candidate pairs; writes each pair's overlap force/torques;
 //               counts contacts
 //   beams       reads predicted x, y, phi and beam_intact; writes each beam's force/torques,
 //               strain, angles and breaking ratio; breaks beams (if enabled)
 //   accumulate  sums each polygon's pair and beam forces in a fixed order
 //   correct     reads forces; writes the Gear derivatives (corrector)
-// Contacts, beams and accumulate run as one pass, interleaved block by block of polygons (see
-// force_pass in world.cpp), so that a block's data is still in the cache for the next of them.
-// Each phase is timed into `profile()`; the interleaved three share out the pass's wall time as
-// the calling thread spent it (exact on one thread).
+// Geometry (with contacts on), contacts, beams and accumulate run as one pass, interleaved block
+// by block of polygons (see force_pass in world.cpp), so that a block's data is still in the
+// cache for the next of them. Each phase is timed into `profile()`; the interleaved four share
+// out the pass's wall time as the calling thread spent it (exact on one thread).
 #pragma once
 
 #include <array>
