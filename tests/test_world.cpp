@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -351,6 +352,62 @@ TEST(World, BitIdenticalAcrossThreadCountsWithContactsSwitched) {
       def.contacts_enabled = true;
       world.set_physics(def);
       for (int s = 0; s < 150; ++s) world.step();
+      EXPECT_GT(world.contact_count(), 0);
+      hashes.push_back(state_hash(world.state()));
+    }
+  for (size_t k = 1; k < hashes.size(); ++k) EXPECT_EQ(hashes[0], hashes[k]) << "run " << k;
+}
+
+// Switching a force off leaves its slots in the sums (the pair list is kept): they must hold
+// zeros, so that the world steps exactly as a fresh world without that force, restored from the
+// same state. Then both switch it back on (the first world keeps its old pair list, the fresh one
+// builds one: any valid list gives the same forces). Fails if set_physics does not zero them.
+TEST(World, SwitchingAForceOffStepsAsAFreshWorldWithoutIt) {
+  LatticeDef lattice;
+  lattice.diameter = 16;
+  const Model model = build_model(build_lattice(lattice), 5.0, 5e9, 1e10, lattice.cell);
+  for (bool contacts_off : {true, false})
+    for (int threads : {1, 2}) {
+      PhysicsDef def;
+      const auto kicked = kicked_world(model, def, threads, 256, 11);
+      World& world = *kicked;
+      for (int s = 0; s < 100; ++s) world.step();
+      ASSERT_GT(world.contact_count(), 0);
+      PhysicsDef off = def;
+      (contacts_off ? off.contacts_enabled : off.beams_enabled) = false;
+      world.set_physics(off);
+      World fresh(model, off, threads);
+      fresh.set_parallel_grain(8);
+      fresh.restore(world.state(), world.counters());
+      for (int s = 0; s < 100; ++s) world.step(), fresh.step();
+      EXPECT_EQ(state_hash(world.state()), state_hash(fresh.state())) << "off, threads " << threads;
+      world.set_physics(def);
+      fresh.set_physics(def);
+      for (int s = 0; s < 100; ++s) world.step(), fresh.step();
+      EXPECT_EQ(state_hash(world.state()), state_hash(fresh.state())) << "on again, threads " << threads;
+      EXPECT_GT(world.contact_count(), 0);
+    }
+}
+
+// A solid so small that a pair reaches further than a thread's range (the force pass makes
+// each range's first pair_reach_ polygons before the pass: here they span the whole range and
+// reach into the range after the next): 6 threads, the same state as on one.
+TEST(World, BitIdenticalWhenPairsReachPastTheNextRange) {
+  LatticeDef lattice;
+  lattice.diameter = 6;
+  const Model model = build_model(build_lattice(lattice), 5.0, 5e9, 1e10, lattice.cell);
+  const int threads = 6;
+  int span = 0;  // every beam joins a candidate pair, so the pairs reach at least this far
+  for (int b = 0; b < model.beam_count; ++b) span = std::max(span, model.beam_j[b] - model.beam_i[b]);
+  ASSERT_GT(span, model.polygon_count / threads + 1) << "the case is not exercised";
+  std::vector<uint64_t> hashes;
+  for (int t : {1, threads})
+    for (int block : {1, 256}) {
+      const auto kicked = kicked_world(model, PhysicsDef{}, t, block, 13);
+      World& world = *kicked;
+      world.set_parallel_grain(1);
+      ASSERT_EQ(world.thread_count(), t);
+      for (int s = 0; s < 300; ++s) world.step();
       EXPECT_GT(world.contact_count(), 0);
       hashes.push_back(state_hash(world.state()));
     }

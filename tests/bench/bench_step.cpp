@@ -91,7 +91,7 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// Seconds of the median of `repeats` runs of the first `window` steps from the shaken start.
+// The shaken start: reset, a random velocity of ~1 m/s for every polygon, initialize.
 void shake(World& world) {
   world.reset();
   Random rng(7);
@@ -100,6 +100,7 @@ void shake(World& world) {
   world.initialize();
 }
 
+// Seconds of the median of `repeats` runs of the first `window` steps from the shaken start.
 double time_window(World& world, int window, int repeats) {
   std::vector<double> times;
   for (int repeat = 0; repeat < repeats; ++repeat) {
@@ -164,7 +165,8 @@ Result scaling_case(int window, int repeats_1e3, int pairs) {
 
 // --scaling-diagnosis: where the cost per polygon-step at 1e6 over that at 1e3 comes from. Per
 // phase, ns per polygon-step of the first `window` steps from the shaken start, for
-//   1e3          the baseline disc, one world, run 10 times (as the disc 1e3 case);
+//   1e3          the baseline disc, one world, its window run 10 times from the same start
+//                (the disc 1e3 case takes the median of 100; here the 10 are summed);
 //   1e3 x32 same 32 copies of that disc, stepped in turn: 32x the data (beyond the caches), the
 //                same branches (every copy takes the same ones);
 //   1e3 x32 diff 32 discs of the same size, lattice seeds 101-132, stepped in turn: the data of
