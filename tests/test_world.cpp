@@ -295,15 +295,28 @@ namespace {
 // A world for the determinism tests: the parallel grain lowered so that every phase really runs
 // split over the threads, the force pass's block set, and a violent kick (4e3 cm/s, seeded) so
 // that beams break and polygons collide within a few hundred steps.
-std::unique_ptr<World> kicked_world(const Model& model, const PhysicsDef& def, int threads, int block, uint64_t seed) {
+std::unique_ptr<World> kicked_world(const Model& model, const PhysicsDef& def, int threads, int block, uint64_t seed,
+                                    int grain = 8) {
   auto world = std::make_unique<World>(model, def, threads);
-  world->set_parallel_grain(8);
+  world->set_parallel_grain(grain);
   world->set_force_block(block);
   Random rng(seed);
   for (int k = 0; k < model.polygon_count; ++k)
     world->set_velocity(k, Vec2(4e3 * (rng.uniform() - 0.5), 4e3 * (rng.uniform() - 0.5)), 0);
   world->initialize();
   return world;
+}
+
+// A kicked world after `steps` steps: its state hash, and what it ran with and came to.
+struct KickedRun {
+  uint64_t hash;
+  int threads, contacts, intact_beams;
+};
+KickedRun run_kicked(const Model& model, const PhysicsDef& def, int threads, int block, uint64_t seed, int steps,
+                     int grain = 8) {
+  const auto world = kicked_world(model, def, threads, block, seed, grain);
+  for (int s = 0; s < steps; ++s) world->step();
+  return {state_hash(world->state()), world->thread_count(), world->contact_count(), world->intact_beam_count()};
 }
 
 // Performance issue acceptance: the state after N steps is bit-identical with 1 and 2 threads
@@ -321,13 +334,11 @@ TEST(World, BitIdenticalAcrossThreadCounts) {
       for (int block : {1, 5, 256}) {
         PhysicsDef def;
         def.contact_law = law;
-        const auto kicked = kicked_world(model, def, threads, block, 5);
-        World& world = *kicked;
-        ASSERT_EQ(world.thread_count(), threads);
-        for (int s = 0; s < 400; ++s) world.step();
-        EXPECT_LT(world.intact_beam_count(), model.beam_count);  // something broke
-        EXPECT_GT(world.contact_count(), 0);
-        hashes.push_back(state_hash(world.state()));
+        const KickedRun run = run_kicked(model, def, threads, block, 5, 400);
+        ASSERT_EQ(run.threads, threads);
+        EXPECT_LT(run.intact_beams, model.beam_count);  // something broke
+        EXPECT_GT(run.contacts, 0);
+        hashes.push_back(run.hash);
       }
     for (size_t k = 1; k < hashes.size(); ++k) EXPECT_EQ(hashes[0], hashes[k]) << "run " << k;
   }
@@ -403,13 +414,10 @@ TEST(World, BitIdenticalWhenPairsReachPastTheNextRange) {
   std::vector<uint64_t> hashes;
   for (int t : {1, threads})
     for (int block : {1, 256}) {
-      const auto kicked = kicked_world(model, PhysicsDef{}, t, block, 13);
-      World& world = *kicked;
-      world.set_parallel_grain(1);
-      ASSERT_EQ(world.thread_count(), t);
-      for (int s = 0; s < 300; ++s) world.step();
-      EXPECT_GT(world.contact_count(), 0);
-      hashes.push_back(state_hash(world.state()));
+      const KickedRun run = run_kicked(model, PhysicsDef{}, t, block, 13, 300, 1);
+      ASSERT_EQ(run.threads, t);
+      EXPECT_GT(run.contacts, 0);
+      hashes.push_back(run.hash);
     }
   for (size_t k = 1; k < hashes.size(); ++k) EXPECT_EQ(hashes[0], hashes[k]) << "run " << k;
 }
