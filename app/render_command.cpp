@@ -25,6 +25,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "app/build_info.h"
 #include "app/config.h"
 #include "app/output.h"
 #include "app/plots.h"
@@ -85,7 +86,7 @@ int run_program(const std::vector<std::string>& args) {
 }
 
 PngText frame_metadata(const Snapshot& s, const Config& config, const char* mode, const std::string& hash) {
-  return {{"Software", std::string("fragsim ") + FRAGSIM_VERSION},
+  return {{"Software", build_identity()},
           {"time_s", format_exact(s.time)},
           {"step", std::to_string(s.step)},
           {"config_hash", hash},
@@ -481,7 +482,7 @@ int figures_command(const FiguresArgs& args) {
       if (!args.quiet) std::printf("wrote %s/%s.png\n", options.out_dir.c_str(), name.c_str());
     }
     write_file_atomic(options.out_dir, figure.id + ".png",
-                      encode_png(side_by_side(panels), {{"Title", figure.caption}, {"Software", std::string("fragsim ") + FRAGSIM_VERSION}}, 6));
+                      encode_png(side_by_side(panels), {{"Title", figure.caption}, {"Software", build_identity()}}, 6));
     if (!args.quiet) std::printf("wrote %s/%s.png (panels side by side)\n", options.out_dir.c_str(), figure.id.c_str());
     if (gnuplot) {
       if (plot_energies(options.out_dir, figure.caption))

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/build_info.h"
 #include "app/checkpoint.h"
 #include "app/elastic.h"
 #include "app/output.h"
@@ -215,6 +216,8 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
     nlohmann::ordered_json failed;
     failed["complete"] = false;
     failed["error"] = m.str();
+    failed["fragsim_version"] = FRAGSIM_VERSION;
+    failed["fragsim_commit"] = build_commit();
     write_file_atomic(options.out_dir, "summary.json", failed.dump(2) + "\n");
     throw BlowUpError(m.str());
   };
@@ -307,6 +310,8 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
   summary["complete"] = result.complete;
   summary["scene"] = def.name;
   summary["config_hash"] = config_hash(def);
+  summary["fragsim_version"] = FRAGSIM_VERSION;
+  summary["fragsim_commit"] = build_commit();
   summary["seed"] = def.lattice.seed;
   summary["polygons"] = model.polygon_count;
   summary["beams"] = model.beam_count;

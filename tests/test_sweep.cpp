@@ -10,6 +10,7 @@
 #include <sstream>
 #include <vector>
 
+#include "app/build_info.h"
 #include "app/config.h"
 
 namespace fragsim {
@@ -49,6 +50,16 @@ TEST(Sweep, RunsResumesAndIsThreadCountIndependent) {
   const std::string report = read(one.out_dir + "/report.md");
   EXPECT_NE(report.find("| t_eps | 0.02 | 2 |"), std::string::npos) << report;
   EXPECT_NE(report.find("| t_eps | 0.04 | 2 |"), std::string::npos) << report;
+  // The report names the build that made its runs, as each run's summary.json records it.
+  const std::string build = std::string(FRAGSIM_VERSION) + ", commit " + build_commit();
+  EXPECT_NE(report.find("Made by: fragsim " + build + " (4 runs)."), std::string::npos) << report;
+  EXPECT_EQ(report.find("different builds"), std::string::npos) << report;
+  {
+    std::ifstream in(one.out_dir + "/runs/s0_v1_seed2/summary.json");
+    const auto summary = nlohmann::json::parse(in);
+    EXPECT_EQ(summary.value("fragsim_commit", std::string()), build_commit());
+    EXPECT_EQ(summary.value("fragsim_version", std::string()), FRAGSIM_VERSION);
+  }
   // runs_at_t_max counts the point's runs whose summary.json says they ended at run.t_max.
   {
     std::istringstream rows(results);
@@ -95,6 +106,24 @@ TEST(Sweep, RunsResumesAndIsThreadCountIndependent) {
   EXPECT_TRUE(fs::exists(one.out_dir + "/runs/s0_v1_seed2/summary.json"));
   EXPECT_EQ(fs::last_write_time(kept), kept_time);
   EXPECT_EQ(read(one.out_dir + "/results.csv"), results);
+
+  // A finished run from another build (here: one made before runs recorded their commit) is
+  // reused, and the report says that its runs come from two builds.
+  {
+    const std::string path = two.out_dir + "/runs/s0_v0_seed2/summary.json";
+    std::ifstream in(path);
+    auto summary = nlohmann::ordered_json::parse(in);
+    in.close();
+    summary.erase("fragsim_commit");
+    std::ofstream(path) << summary.dump(2) << "\n";
+  }
+  EXPECT_EQ(run_sweep(def, two), 0);
+  const std::string mixed = read(two.out_dir + "/report.md");
+  EXPECT_NE(mixed.find("fragsim " + build + " (3 runs)"), std::string::npos) << mixed;
+  EXPECT_NE(mixed.find(std::string("fragsim ") + FRAGSIM_VERSION + ", commit not recorded (1 run)"), std::string::npos)
+      << mixed;
+  EXPECT_NE(mixed.find("The runs come from different builds"), std::string::npos) << mixed;
+  EXPECT_EQ(read(two.out_dir + "/results.csv"), results);
   fs::remove_all(dir);
 }
 

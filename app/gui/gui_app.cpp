@@ -12,6 +12,7 @@
 
 #include "imgui.h"
 
+#include "app/build_info.h"
 #include "app/config.h"
 #include "app/gui/chunked_renderer.h"
 #include "app/gui/picking.h"
@@ -533,7 +534,7 @@ void GuiApp::draw_background(int width, int height) {
 // Output
 
 PngText GuiApp::png_text() const {
-  PngText text = {{"Software", std::string("fragsim-gui ") + FRAGSIM_VERSION}};
+  PngText text = {{"Software", std::string("fragsim-gui ") + FRAGSIM_VERSION + " (commit " + build_commit() + ")"}};
   if (shown_) {
     text.push_back({"time_s", format_exact(shown_->request.snapshot->time)});
     text.push_back({"step", std::to_string(shown_->request.snapshot->step)});
