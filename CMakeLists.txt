@@ -70,11 +70,13 @@ add_library(fragsim_app STATIC
 )
 target_include_directories(fragsim_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${TOMLPLUSPLUS_INCLUDE})
 # The git commit the build was made from (app/build_info.h), looked up at every build.
+find_package(Git QUIET)
 add_custom_target(fragsim_build_info
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DGIT_EXECUTABLE=${GIT_EXECUTABLE}
           -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/app/build_info.cmake
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp
-  COMMENT "fragsim build commit")
+  COMMENT "fragsim build commit"
+  VERBATIM)
 add_dependencies(fragsim_app fragsim_build_info)
 target_link_libraries(fragsim_app PUBLIC fragsim_sim nlohmann_json::nlohmann_json)
 target_compile_definitions(fragsim_app PUBLIC

@@ -109,7 +109,7 @@ void print_keys() {
 int main(int argc, char** argv) {
   const fragsim::MpiSession mpi(&argc, &argv);  // only under mpirun
   CLI::App app{"fragsim: fragmentation of brittle solids, the discrete element model of Kun & Herrmann (1996)"};
-  app.set_version_flag("--version", std::string("fragsim ") + FRAGSIM_VERSION + " (commit " + fragsim::build_commit() + ")");
+  app.set_version_flag("--version", fragsim::build_identity("fragsim"));
   app.require_subcommand(1);
 
   std::string config_name, out_dir;

@@ -204,10 +204,12 @@ Pooled pool(const std::vector<const PlannedRun*>& runs, int bootstrap) {
     for (double x : b[1]) broken.push_back(x != 0);
     std::ifstream in(r->dir + "/summary.json");
     const auto j = nlohmann::json::parse(in);
+    const std::string version = j.value("fragsim_version", std::string());
     const std::string commit = j.value("fragsim_commit", std::string());
     p.run_info.push_back({r->dir, j.value("wall_s", 0.0),
-                          j.value("fragsim_version", std::string("?")) + (commit.empty() ? std::string(", commit not recorded")
-                                                                                          : ", commit " + commit)});
+                          version.empty() && commit.empty() ? std::string("build not recorded")
+                          : "fragsim " + (version.empty() ? std::string("(version not recorded)") : version) +
+                                (commit.empty() ? std::string(", commit not recorded") : ", commit " + commit)});
     p.stop_reasons.push_back(j.value("stop_reason", std::string("?")));
     ++p.runs;
   }
@@ -583,19 +585,21 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
          << (mpi ? std::to_string(mpi_size() - 1) + " MPI workers"
                  : std::to_string(threads) + (threads == 1 ? " thread" : " threads"))
          << "); this command took "
-         << fixed(wall, 1) << " s; the own wall times of the " << pooled_runs.size() << " distinct runs pooled add up to "
+         << fixed(wall, 1) << " s; the " << pooled_runs.size() << " distinct pooled runs' own wall times add up to "
          << fixed(run_seconds, 1) << " s.\n\n";
   report << "Made by: ";
   {
     bool first = true;
     for (const auto& [build, count] : builds) {
-      report << (first ? "" : "; ") << "fragsim " << build << " (" << count << (count == 1 ? " run" : " runs") << ")";
+      report << (first ? "" : "; ") << build << " (" << count << (count == 1 ? " run" : " runs") << ")";
       first = false;
     }
   }
-  report << (builds.size() > 1 ? ". The runs come from different builds: delete the run folders to make them again "
-                                 "with one.\n"
-                               : ".\n");
+  if (builds.empty()) report << "no runs pooled.\n";
+  else if (builds.size() == 1) report << ".\n";
+  else
+    report << ". The pooled runs come from different builds (a finished run is reused whatever build made it); "
+              "delete the run folders to make them all with one.\n";
   write_file_atomic(options.out_dir, "results.csv", results.str());
   write_file_atomic(options.out_dir, "report.md", report.str());
   std::printf("sweep %s: %zu failed and %zu missing runs; report in %s/report.md\n", def.title.c_str(),
@@ -665,7 +669,7 @@ int run_reproduction(const ReproduceOptions& options) {
       << build_identity() << "), in " << fixed(wall, 0) << " s on " << std::thread::hardware_concurrency()
       << " cores of " << cpu << ". Do not edit by hand: rerun the command; finished runs in `" << options.out_dir
       << "` are reused, so this time covers only the runs made by this invocation and the pooling; each sweep's "
-         "\"Run time\" gives the sum of its runs' own wall times.\n\n"
+         "\"Run time\" gives the sum of its distinct pooled runs' own wall times and the builds that made them.\n\n"
       << "The paper's values are in the `paper beta` column; it pooled 32 seeds per entry. Ours are "
          "measured with the model of `../shared/MODEL.md` (see README, section Model), not tuned to the paper. "
          "Differences beyond two standard errors are listed under each table.\n\n"

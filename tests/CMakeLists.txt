@@ -38,7 +38,7 @@ gtest_discover_tests(fragsim_tests_cgal DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests of the command-line tool.
 add_test(NAME cli.version COMMAND fragsim --version)
-set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "fragsim [0-9]+\\.[0-9]+\\.[0-9]+ \\(commit ([0-9a-f]+(-dirty)?|unknown)\\)")
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^fragsim [0-9]+\\.[0-9]+\\.[0-9]+, commit ([0-9a-f]+(-dirty\\??)?|unknown)\n$")
 add_test(NAME cli.run_small COMMAND ${CMAKE_COMMAND}
   -DFRAGSIM=$<TARGET_FILE:fragsim> -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_run
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_run.cmake)

@@ -53,6 +53,7 @@ TEST(Sweep, RunsResumesAndIsThreadCountIndependent) {
   // The report names the build that made its runs, as each run's summary.json records it.
   const std::string build = std::string(FRAGSIM_VERSION) + ", commit " + build_commit();
   EXPECT_NE(report.find("Made by: fragsim " + build + " (4 runs)."), std::string::npos) << report;
+  EXPECT_NE(report.find("4 runs (4 distinct; 4 run by this command, on 1 thread)"), std::string::npos) << report;
   EXPECT_EQ(report.find("different builds"), std::string::npos) << report;
   {
     std::ifstream in(one.out_dir + "/runs/s0_v1_seed2/summary.json");
@@ -115,15 +116,47 @@ TEST(Sweep, RunsResumesAndIsThreadCountIndependent) {
     auto summary = nlohmann::ordered_json::parse(in);
     in.close();
     summary.erase("fragsim_commit");
+    summary.erase("fragsim_version");
     std::ofstream(path) << summary.dump(2) << "\n";
   }
   EXPECT_EQ(run_sweep(def, two), 0);
   const std::string mixed = read(two.out_dir + "/report.md");
   EXPECT_NE(mixed.find("fragsim " + build + " (3 runs)"), std::string::npos) << mixed;
-  EXPECT_NE(mixed.find(std::string("fragsim ") + FRAGSIM_VERSION + ", commit not recorded (1 run)"), std::string::npos)
-      << mixed;
-  EXPECT_NE(mixed.find("The runs come from different builds"), std::string::npos) << mixed;
+  EXPECT_NE(mixed.find("build not recorded (1 run)"), std::string::npos) << mixed;
+  EXPECT_NE(mixed.find("The pooled runs come from different builds"), std::string::npos) << mixed;
   EXPECT_EQ(read(two.out_dir + "/results.csv"), results);
+  fs::remove_all(dir);
+}
+
+// Table 2 shares its t_eps = 3 %, t_theta = 4 deg point between its two series; a shared point
+// is run once, and the report's run time counts each distinct run once.
+TEST(Sweep, APointSharedByTwoSeriesIsRunAndTimedOnce) {
+  const std::string dir = fs::temp_directory_path().string() + "/fragsim_test_sweep_shared";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = dir + "/shared.toml";
+  std::ofstream(path) << "[sweep]\ntitle = \"shared\"\nscene = \"explosion\"\nseeds = 2\nbootstrap = 20\n"
+                         "set = [\"solid.diameter=16\", \"run.t_max=0.002\"]\n\n"
+                         "[[series]]\nname = \"a\"\nvary = \"breaking.t_eps\"\nvalues = [0.02, 0.04]\n\n"
+                         "[[series]]\nname = \"b\"\nvary = \"breaking.t_eps\"\nvalues = [0.02]\n";
+  SweepOptions o;
+  o.out_dir = dir + "/out";
+  o.threads = 2;
+  EXPECT_EQ(run_sweep(load_sweep(path), o), 0);
+  const std::string report = read(o.out_dir + "/report.md");
+  EXPECT_NE(report.find("6 runs (4 distinct; 4 run by this command, on 2 threads)"), std::string::npos) << report;
+  EXPECT_NE(report.find(" (4 runs)."), std::string::npos) << report;
+  EXPECT_FALSE(fs::exists(o.out_dir + "/runs/s1_v0_seed1"));
+  double distinct_seconds = 0;
+  for (const char* run : {"s0_v0_seed1", "s0_v0_seed2", "s0_v1_seed1", "s0_v1_seed2"}) {
+    std::ifstream in(o.out_dir + "/runs/" + run + "/summary.json");
+    distinct_seconds += nlohmann::json::parse(in).value("wall_s", 0.0);
+  }
+  const std::string tag = "distinct pooled runs' own wall times add up to ";
+  const size_t at = report.find(tag);
+  ASSERT_NE(at, std::string::npos) << report;
+  // Printed to 0.1 s.
+  EXPECT_NEAR(std::stod(report.substr(at + tag.size())), distinct_seconds, 0.051) << report;
   fs::remove_all(dir);
 }
 

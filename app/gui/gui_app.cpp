@@ -534,7 +534,7 @@ void GuiApp::draw_background(int width, int height) {
 // Output
 
 PngText GuiApp::png_text() const {
-  PngText text = {{"Software", std::string("fragsim-gui ") + FRAGSIM_VERSION + " (commit " + build_commit() + ")"}};
+  PngText text = {{"Software", build_identity("fragsim-gui")}};
   if (shown_) {
     text.push_back({"time_s", format_exact(shown_->request.snapshot->time)});
     text.push_back({"step", std::to_string(shown_->request.snapshot->step)});

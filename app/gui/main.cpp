@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
   double max_fps = 60;
   CLI::App cli{"fragsim-gui: watch a brittle solid break (Kun & Herrmann 1996), stop it, inspect a beam, change "
                "a threshold and run again"};
-  cli.set_version_flag("--version", std::string("fragsim-gui ") + FRAGSIM_VERSION + " (commit " + fragsim::build_commit() + ")");
+  cli.set_version_flag("--version", fragsim::build_identity("fragsim-gui"));
   cli.add_option("config", options.config, "scene config file, or a scene name from assets/scenes")->capture_default_str();
   cli.add_option("--set", options.sets, "override a key of the config: section.key=value (repeatable)");
   cli.add_option("--threads", options.threads, "threads of the step (default 0: cores - 1, at least 1)");
