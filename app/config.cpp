@@ -34,6 +34,9 @@ const char* type_name(Type t) {
   return "?";
 }
 
+// "an integer", "a number": for messages.
+std::string a_type(Type t) { return std::string(t == Type::kInt ? "an " : "a ") + type_name(t); }
+
 std::string format_number(double v) {
   // The shortest of 15..17 significant digits that reads back as the same double.
   std::string text;
@@ -326,7 +329,7 @@ std::pair<const Key*, Value> parse_override(const std::string& text) {
     if (key->type == Type::kString) value = Value(raw);
   }
   if (!value && key->type == Type::kString) value = Value(raw);
-  if (!value) throw ConfigError(at + ": " + name + " needs a " + type_name(key->type) + ", got '" + one_line(raw) + "'");
+  if (!value) throw ConfigError(at + ": " + name + " needs " + a_type(key->type) + ", got '" + one_line(raw) + "'");
   return {key, *value};
 }
 
@@ -366,13 +369,16 @@ Config build(const toml::table& table, const std::string& source, const std::vec
       if (!key) throw ConfigError(at + ": unknown key '" + name + "' (`fragsim keys` lists them)");
       const auto value = to_value(node, key->type);
       if (!value)
-        throw ConfigError(at + ": " + name + " = " + node_text(node) + " must be a " + type_name(key->type));
+        throw ConfigError(at + ": " + name + " = " + node_text(node) + " must be " + a_type(key->type));
       apply(config.scene, *key, *value, at);
     }
   }
   for (size_t k = 0; k < parsed_overrides.size(); ++k)
     apply(config.scene, *parsed_overrides[k].first, parsed_overrides[k].second, "--set " + overrides[k]);
-  validate(config.scene, source);
+  // Checks across keys (and later ones: the time step's stability, a blow-up) name the file and
+  // the overrides, since a value at fault may have come from either.
+  for (const std::string& o : overrides) config.source += " --set " + o;
+  validate(config.scene, config.source);
   // The scene's name is the file's stem.
   std::string stem = source;
   if (const size_t slash = stem.find_last_of('/'); slash != std::string::npos) stem = stem.substr(slash + 1);

@@ -2,6 +2,7 @@
 #include <csignal>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -37,7 +38,7 @@ void install_signal_handlers() {
 
 void print_run(const std::string& name, const fragsim::RunResult& r, const std::string& out_dir) {
   std::printf("%s: %lld steps, t = %.6g s, %.2f s wall, stopped by %s\n", name.c_str(), static_cast<long long>(r.steps),
-              r.sim_time_s, r.wall_s, r.stop_reason.c_str());
+              r.sim_time_s, r.wall_s, fragsim::describe_stop(r.stop_reason).c_str());
   if (r.wave_measured) {
     if (r.wave.valid)
       std::printf("wave: compression front reaches the boundary (r = %.2f cm) at %.4g s, front speed %.1f m/s\n",
@@ -81,7 +82,14 @@ int resume_command(const std::string& dir, int threads, double checkpoint_every,
 int run_command(const std::string& config_name, const std::vector<std::string>& sets, std::string out_dir,
                 bool quiet, int threads, double checkpoint_every) {
   using namespace fragsim;
-  const Config config = load_config(resolve_scene_path(config_name), sets);
+  Config config;
+  try {
+    config = load_config(resolve_scene_path(config_name), sets);
+  } catch (...) {
+    // A refused config must not leave an earlier run's summary in --out looking like this run's.
+    if (!out_dir.empty() && std::filesystem::is_directory(out_dir)) remove_output(out_dir, "summary.json");
+    throw;
+  }
   if (out_dir.empty()) out_dir = "out/" + config.scene.name;
   return run_config(config, out_dir, quiet, threads, checkpoint_every, nullptr);
 }
@@ -117,7 +125,7 @@ int main(int argc, char** argv) {
   bool quiet = false;
   int threads = 0;
   CLI::App* run = app.add_subcommand("run", "run a scene headless and write its outputs");
-  run->add_option("config", config_name, "scene config file, or a scene name from assets/scenes (explosion, impact)")
+  run->add_option("config", config_name, "scene config file, or a scene name from assets/scenes (explosion, impact, uniaxial)")
       ->required();
   run->add_option("--set", sets, "override a key: section.key=value (repeatable)");
   run->add_option("--out", out_dir, "output folder (default: out/<scene name>)");
@@ -136,7 +144,7 @@ int main(int argc, char** argv) {
   std::string sweep_file;
   fragsim::SweepOptions sweep_options;
   CLI::App* sweep = app.add_subcommand("sweep", "run a parameter sweep over seeds in parallel, pool and fit the fragments");
-  sweep->add_option("sweep", sweep_file, "sweep file, or a name from assets/sweeps (table2, paper)")->required();
+  sweep->add_option("sweep", sweep_file, "sweep file, or a name from assets/sweeps (table2, paper, potential, tmax)")->required();
   sweep->add_option("--out", sweep_options.out_dir, "output folder (default: out/sweep-<title>)");
   sweep->add_option("--seeds", sweep_options.seeds, "seeds per point (overrides the file)");
   sweep->add_option("--threads", sweep_options.threads, "parallel runs (default: all cores)");
@@ -147,11 +155,14 @@ int main(int argc, char** argv) {
   sweep->add_flag("--quiet", sweep_quiet, "no per-run progress lines");
 
   fragsim::ReproduceOptions reproduce_options;
-  CLI::App* reproduce = app.add_subcommand("reproduce", "run the Table 2 and paper sweeps and write docs/reproduction.md");
+  CLI::App* reproduce =
+      app.add_subcommand("reproduce", "run the table2, paper, potential and tmax sweeps and write docs/reproduction.md");
   reproduce->add_option("--out", reproduce_options.out_dir, "sweep outputs")->capture_default_str();
   reproduce->add_option("--doc", reproduce_options.doc, "the report to write")->capture_default_str();
   reproduce->add_option("--seeds", reproduce_options.seeds, "seeds per point (default: the sweep files', 8)");
   reproduce->add_option("--threads", reproduce_options.threads, "parallel runs (default: all cores)");
+  reproduce->add_option("--set", reproduce_options.sets,
+                        "override a key in every run of every sweep: section.key=value (repeatable; not a key a sweep varies)");
 
   fragsim::ElasticArgs elastic_args;
   CLI::App* elastic = app.add_subcommand("elastic", "elastic moduli K and nu against E by uniaxial loading (paper Figs. 3-5)");

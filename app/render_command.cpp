@@ -285,7 +285,7 @@ int render_command(const RenderArgs& args) {
   std::printf("%s: %d frames %dx%d (%s) in %s/, one every %d steps; %lld steps, t = %.6g s, stopped by %s\n",
               config.scene.name.c_str(), r.frames, settings.width, settings.height, colour_mode_name(settings.draw.mode),
               settings.out_dir.c_str(), settings.every, static_cast<long long>(r.run.steps), r.run.sim_time_s,
-              r.run.stop_reason.c_str());
+              describe_stop(r.run.stop_reason).c_str());
   std::printf("timing: simulation %.2f s (waited %.2f s for the renderer), drawing %.1f ms/frame, PNG %.1f ms/frame, "
               "total %.2f s [%s]\n",
               r.run.wall_s, r.simulation_blocked_s, 1e3 * r.draw_s / frames, 1e3 * r.encode_s / frames, r.wall_s,
@@ -469,7 +469,7 @@ int figures_command(const FiguresArgs& args) {
         s = last;
         name += "_stopped_at_" + format_ms(s->time);
         std::printf("%s%c: the run stopped at t = %.4g ms (%s), before the paper's %.4g ms: drawing its last state\n",
-                    figure.id.c_str(), letter, s->time * 1e3, run.stop_reason.c_str(), figure.times[p] * 1e3);
+                    figure.id.c_str(), letter, s->time * 1e3, describe_stop(run.stop_reason).c_str(), figure.times[p] * 1e3);
       }
       draw.title = figure.caption;
       draw.title.insert(draw.title.find(':'), std::string("(") + letter + ")");

@@ -115,12 +115,25 @@ nlohmann::ordered_json fragment_json(const FragmentAnalysis& a) {
 
 void check_stability(const World& world, const std::string& source) { check_stability(world.stability(), source); }
 
+namespace {
+
+// The largest time step, rounded down to 3 significant digits, at which the upper bound of
+// omega*dt (which scales with dt) is within the Gear limit: no refusal and no warning.
+double suggested_dt(const Stability& s) {
+  const double dt = kGearStableOmegaDt * s.dt / s.upper_omega_dt();
+  const double unit = std::pow(10.0, std::floor(std::log10(dt)) - 2);
+  return std::floor(dt / unit) * unit;
+}
+
+}  // namespace
+
 void check_stability(const Stability& s, const std::string& source) {
   if (s.lower_omega_dt() > kGearStableOmegaDt) {
     std::ostringstream m;
     m << source << ": run.dt = " << s.dt << " s is unstable: the stiffest beam or contact has omega*dt = "
       << s.lower_omega_dt() << " (at least), and the Gear integrator diverges above " << kGearStableOmegaDt
-      << "; use run.dt <= " << 0.2 * s.dt / s.upper_omega_dt() << " s";
+      << "; use run.dt <= " << suggested_dt(s) << " s (where even the upper bound of omega*dt is "
+      << kGearStableOmegaDt << ")";
     throw StabilityError(m.str());
   }
 }

@@ -63,11 +63,12 @@ struct ReproduceOptions {
   std::string doc = "docs/reproduction.md";  // the report (plots copied beside it)
   int seeds = 0;                             // > 0: override the sweeps' seed counts
   int threads = 0;
+  std::vector<std::string> sets;             // extra overrides for every run of every sweep
   bool progress = false;
 };
 
-// Runs assets/sweeps/table2.toml and assets/sweeps/paper.toml and writes one report that puts the
-// paper's numbers beside ours. Returns the number of failed runs.
+// Runs assets/sweeps/table2.toml, paper.toml, potential.toml and tmax.toml and writes one report
+// that puts the paper's numbers beside ours. Returns the number of failed runs.
 int run_reproduction(const ReproduceOptions& options);
 
 }  // namespace fragsim

@@ -42,6 +42,11 @@ set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^fragsim [0
 add_test(NAME cli.run_small COMMAND ${CMAKE_COMMAND}
   -DFRAGSIM=$<TARGET_FILE:fragsim> -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_run
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_run.cmake)
+add_test(NAME cli.reproduce_small COMMAND ${CMAKE_COMMAND}
+  -DFRAGSIM=$<TARGET_FILE:fragsim> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_reproduce
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_reproduce.cmake)
+add_test(NAME cli.keys_match_readme COMMAND ${CMAKE_COMMAND}
+  -DFRAGSIM=$<TARGET_FILE:fragsim> -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_keys_readme.cmake)
 add_test(NAME cli.bad_config COMMAND ${CMAKE_COMMAND}
   -DFRAGSIM=$<TARGET_FILE:fragsim> -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_bad
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_config.cmake)

@@ -12,6 +12,7 @@
 
 #include "app/checkpoint.h"
 #include "app/output.h"
+#include "sim/scene.h"
 #include "app/config.h"
 
 namespace fragsim {
@@ -70,6 +71,18 @@ TEST(Run, UnstableStepIsRefused) {
     const std::string m = e.what();
     EXPECT_NE(m.find("run.dt = 1e-05"), std::string::npos) << m;
     EXPECT_NE(m.find("omega*dt"), std::string::npos) << m;
+    // The suggested step is the largest (to 3 digits) at which even the upper bound of omega*dt
+    // is within the Gear limit: accepted without a warning, and at least the paper's 1e-6 s
+    // (which this scene runs with by default).
+    const std::string tag = "use run.dt <= ";
+    ASSERT_NE(m.find(tag), std::string::npos) << m;
+    const double suggested = std::stod(m.substr(m.find(tag) + tag.size()));
+    EXPECT_GE(suggested, 1e-6) << m;
+    SceneDef def = c.scene;
+    def.physics.dt = suggested;
+    const double upper = build_scene(def).world->stability().upper_omega_dt();
+    EXPECT_LE(upper, kGearStableOmegaDt) << m;
+    EXPECT_GT(upper, 0.99 * kGearStableOmegaDt) << m;
   }
   EXPECT_FALSE(fs::exists(o.out_dir + "/summary.json"));
   fs::remove_all(o.out_dir);

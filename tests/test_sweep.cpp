@@ -160,6 +160,29 @@ TEST(Sweep, APointSharedByTwoSeriesIsRunAndTimedOnce) {
   fs::remove_all(dir);
 }
 
+// A point whose fragments allow no fit (breaking off: one fragment, the whole disc) leaves the fit
+// cells of results.csv empty rather than 0, and the report shows "-".
+TEST(Sweep, AnUndefinedFitLeavesItsCellsEmpty) {
+  const std::string dir = fs::temp_directory_path().string() + "/fragsim_test_sweep_nofit";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = dir + "/nofit.toml";
+  std::ofstream(path) << "[sweep]\ntitle = \"nofit\"\nscene = \"explosion\"\nseeds = 1\nbootstrap = 20\n"
+                         "set = [\"solid.diameter=8\", \"run.t_max=1e-4\", \"breaking.enabled=false\"]\n\n"
+                         "[[series]]\nname = \"a\"\nvary = \"breaking.t_eps\"\nvalues = [0.03]\n";
+  SweepOptions o;
+  o.out_dir = dir + "/out";
+  EXPECT_EQ(run_sweep(load_sweep(path), o), 0);
+  std::istringstream rows(read(o.out_dir + "/results.csv"));
+  std::string header, row;
+  std::getline(rows, header);
+  std::getline(rows, row);
+  // series,name,key,value,runs,fragments,singles, then the fit cells up to p0.
+  EXPECT_NE(row.find("0,\"a\",breaking.t_eps,0.03,1,1,0,,,,,,,,,,,,"), std::string::npos) << header << "\n" << row;
+  EXPECT_NE(read(o.out_dir + "/report.md").find("| a | 0.03 | 1 | 1 | 0 | - |"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(Sweep, BadFilesNameTheProblem) {
   const std::string dir = fs::temp_directory_path().string() + "/fragsim_test_sweep_bad";
   fs::create_directories(dir);
