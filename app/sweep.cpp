@@ -100,6 +100,20 @@ std::string scene_path(const SweepDef& def, const std::string& scene) {
 std::vector<PlannedRun> plan(const SweepDef& def, const SweepOptions& options) {
   std::vector<PlannedRun> runs;
   const int seeds = options.seeds > 0 ? options.seeds : def.seeds;
+  // The file's own [sweep] set, then the --set options, each on the base scene first: an error
+  // there is the file's or the command line's, not a series'.
+  try {
+    (void)load_config(scene_path(def, def.scene), def.sets);
+  } catch (const ConfigError& e) {
+    throw ConfigError(def.source + ": [sweep] set: " + e.what());
+  }
+  try {
+    std::vector<std::string> all = def.sets;
+    all.insert(all.end(), options.sets.begin(), options.sets.end());
+    (void)load_config(scene_path(def, def.scene), all);
+  } catch (const ConfigError& e) {
+    throw ConfigError(def.source + ": the command's --set: " + e.what());
+  }
   for (size_t s = 0; s < def.series.size(); ++s) {
     const SweepSeries& series = def.series[s];
     // A --set of the key a series varies would replace every value of it (and solid.seed every
@@ -315,9 +329,16 @@ SweepDef load_sweep(const std::string& path) {
 
 int run_sweep(const SweepDef& def, const SweepOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  std::vector<PlannedRun> runs;
+  try {
+    runs = plan(def, options);  // validates every config first, before any folder is made
+  } catch (...) {
+    // A refused sweep must not leave an earlier attempt's report looking like its own.
+    if (fs::is_directory(options.out_dir)) remove_output(options.out_dir, "report.md");
+    throw;
+  }
   prepare_output_dir(options.out_dir);
   remove_output(options.out_dir, "report.md");
-  const std::vector<PlannedRun> runs = plan(def, options);  // validates every config first
   std::vector<size_t> todo;
   for (size_t k = 0; k < runs.size(); ++k) {
     bool shared = false;  // a duplicate of an earlier run: its folder is run once

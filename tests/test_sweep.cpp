@@ -209,6 +209,31 @@ TEST(Sweep, BadFilesNameTheProblem) {
   o.out_dir = dir + "/out";
   EXPECT_THROW(run_sweep(load_sweep(path), o), ConfigError);
   EXPECT_FALSE(fs::exists(dir + "/out/report.md"));
+  // Each refusal names where the fault is: the file's [sweep] set, the command's --set, or a
+  // --set of the key a series varies; none of them makes the output folder.
+  auto refusal = [&](const std::string& text, const std::vector<std::string>& sets) {
+    const std::string file = dir + "/refused.toml";
+    std::ofstream(file) << text;
+    SweepOptions r;
+    r.out_dir = dir + "/refused_out";
+    r.sets = sets;
+    try {
+      run_sweep(load_sweep(file), r);
+    } catch (const ConfigError& e) {
+      EXPECT_FALSE(fs::exists(r.out_dir));
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string series = "[[series]]\nname = \"thresholds\"\nvary = \"breaking.t_eps\"\nvalues = [0.01]\n";
+  EXPECT_NE(refusal("[sweep]\nset = [\"run.tmax=1\"]\n" + series, {}).find("refused.toml: [sweep] set: --set run.tmax=1"),
+            std::string::npos);
+  EXPECT_NE(refusal(series, {"solid.colour=1"}).find("refused.toml: the command's --set: --set solid.colour=1"),
+            std::string::npos);
+  EXPECT_NE(refusal(series, {"breaking.t_eps=0.02"})
+                .find("--set breaking.t_eps=0.02: series 'thresholds' varies breaking.t_eps"),
+            std::string::npos);
+  EXPECT_NE(refusal(series, {"solid.seed=4"}).find("use --seeds"), std::string::npos);
   fs::remove_all(dir);
 }
 
