@@ -377,7 +377,7 @@ Config build(const toml::table& table, const std::string& source, const std::vec
     apply(config.scene, *parsed_overrides[k].first, parsed_overrides[k].second, "--set " + overrides[k]);
   // Checks across keys (and later ones: the time step's stability, a blow-up) name the file and
   // the overrides, since a value at fault may have come from either.
-  for (const std::string& o : overrides) config.source += " --set " + o;
+  for (const std::string& o : overrides) config.source += " --set " + one_line(o);
   validate(config.scene, config.source);
   // The scene's name is the file's stem.
   std::string stem = source;
@@ -437,6 +437,12 @@ void check_toml_input(const std::string& text, const std::string& source) {
       in_comment = true;
     }
   }
+}
+
+void check_override(const std::string& text) {
+  const auto [key, value] = parse_override(text);
+  SceneDef probe;
+  apply(probe, *key, value, "--set " + one_line(text));
 }
 
 std::string resolve_scene_path(const std::string& name) {

@@ -29,6 +29,9 @@ std::string resolve_scene_path(const std::string& name_or_path);
 
 // Parses a TOML config file, then applies the overrides ("section.key=value") in order.
 Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
+// Checks one override ("section.key=value") on its own: a known key, a value of its type and
+// within its range. Checks across keys need the whole config (load_config). Throws ConfigError.
+void check_override(const std::string& text);
 // Same from a string (tests); `source` names it in errors.
 Config parse_config(const std::string& text, const std::string& source,
                     const std::vector<std::string>& overrides = {});

@@ -82,15 +82,18 @@ int resume_command(const std::string& dir, int threads, double checkpoint_every,
 int run_command(const std::string& config_name, const std::vector<std::string>& sets, std::string out_dir,
                 bool quiet, int threads, double checkpoint_every) {
   using namespace fragsim;
+  const std::string path = resolve_scene_path(config_name);
+  // The default folder is out/<the file's stem>, the scene's name.
+  if (out_dir.empty()) out_dir = "out/" + std::filesystem::path(path).stem().string();
   Config config;
   try {
-    config = load_config(resolve_scene_path(config_name), sets);
+    config = load_config(path, sets);
   } catch (...) {
     // A refused config must not leave an earlier run's summary in --out looking like this run's.
-    if (!out_dir.empty() && std::filesystem::is_directory(out_dir)) remove_output(out_dir, "summary.json");
+    std::error_code ec;
+    if (std::filesystem::is_directory(out_dir, ec)) remove_output(out_dir, "summary.json");
     throw;
   }
-  if (out_dir.empty()) out_dir = "out/" + config.scene.name;
   return run_config(config, out_dir, quiet, threads, checkpoint_every, nullptr);
 }
 

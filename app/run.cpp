@@ -131,9 +131,11 @@ void check_stability(const Stability& s, const std::string& source) {
   if (s.lower_omega_dt() > kGearStableOmegaDt) {
     std::ostringstream m;
     m << source << ": run.dt = " << s.dt << " s is unstable: the stiffest beam or contact has omega*dt = "
-      << s.lower_omega_dt() << " (at least), and the Gear integrator diverges above " << kGearStableOmegaDt
-      << "; use run.dt <= " << suggested_dt(s) << " s (where even the upper bound of omega*dt is "
-      << kGearStableOmegaDt << ")";
+      << s.lower_omega_dt() << " (at least), and the Gear integrator diverges above " << kGearStableOmegaDt;
+    const double suggestion = suggested_dt(s);
+    if (std::isfinite(suggestion) && suggestion > 0)
+      m << "; use run.dt <= " << suggestion << " s (where even the upper bound of omega*dt is within "
+        << kGearStableOmegaDt << ")";
     throw StabilityError(m.str());
   }
 }

@@ -35,7 +35,7 @@ struct RunResult {
 // stop_reason in words, for the console: "the stop rule (run.quiet_steps steps without a break)",
 // "run.t_max", "an interrupt".
 inline std::string describe_stop(const std::string& reason) {
-  if (reason == "quiet_steps") return "the stop rule (run.quiet_steps steps without a break)";
+  if (reason == "quiet_steps") return "the stop rule: run.quiet_steps steps without a break";
   if (reason == "t_max") return "run.t_max";
   if (reason == "interrupted") return "an interrupt";
   return reason;

@@ -100,32 +100,44 @@ std::string scene_path(const SweepDef& def, const std::string& scene) {
 std::vector<PlannedRun> plan(const SweepDef& def, const SweepOptions& options) {
   std::vector<PlannedRun> runs;
   const int seeds = options.seeds > 0 ? options.seeds : def.seeds;
-  // The file's own [sweep] set, then the --set options, each on the base scene first: an error
-  // there is the file's or the command line's, not a series'.
-  try {
-    (void)load_config(scene_path(def, def.scene), def.sets);
-  } catch (const ConfigError& e) {
-    throw ConfigError(def.source + ": [sweep] set: " + e.what());
+  // The file's own [sweep] set and the --set options, each on its own first (key, type, range):
+  // an error there is the file's or the command line's, not a series'. Checks across keys need a
+  // series' own values, so they come with each run's config below.
+  for (const std::string& set : def.sets) {
+    try {
+      check_override(set);
+    } catch (const ConfigError& e) {
+      throw ConfigError(def.source + ": [sweep] set: " + e.what());
+    }
   }
-  try {
-    std::vector<std::string> all = def.sets;
-    all.insert(all.end(), options.sets.begin(), options.sets.end());
-    (void)load_config(scene_path(def, def.scene), all);
-  } catch (const ConfigError& e) {
-    throw ConfigError(def.source + ": the command's --set: " + e.what());
+  for (const std::string& set : options.sets) {
+    try {
+      check_override(set);
+    } catch (const ConfigError& e) {
+      throw ConfigError(def.source + ": the command's --set: " + e.what());
+    }
   }
   for (size_t s = 0; s < def.series.size(); ++s) {
     const SweepSeries& series = def.series[s];
-    // A --set of the key a series varies would replace every value of it (and solid.seed every
-    // seed): refused rather than silently making the points identical.
-    for (const std::string& set : options.sets) {
+    // A --set comes after a series' own settings, so one of the key it varies (or solid.seed)
+    // would replace every value (every seed), and one of a key it sets would make it the same as
+    // another series: refused rather than silently making points identical.
+    const auto key_of = [](const std::string& set) {
       std::string key = set.substr(0, set.find('='));
       key.erase(0, key.find_first_not_of(" \t"));
       key.erase(key.find_last_not_of(" \t") + 1);
+      return key;
+    };
+    for (const std::string& set : options.sets) {
+      const std::string key = key_of(set);
       if (key == series.vary || key == "solid.seed")
         throw ConfigError(def.source + ": --set " + set + ": series '" + series.name + "' varies " + key +
-                          (key == "solid.seed" ? std::string(" over the seeds (use --seeds)")
+                          (key == "solid.seed" ? std::string(" over the seeds (use --seeds, or first_seed in the file)")
                                                : std::string(" (change its values in the sweep file instead)")));
+      for (const std::string& own : series.sets)
+        if (key_of(own) == key)
+          throw ConfigError(def.source + ": --set " + set + ": series '" + series.name + "' sets " + own +
+                            " itself (change it in the sweep file instead)");
     }
     const std::string path = scene_path(def, series.scene.empty() ? def.scene : series.scene);
     for (size_t v = 0; v < series.values.size(); ++v) {
@@ -334,7 +346,8 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
     runs = plan(def, options);  // validates every config first, before any folder is made
   } catch (...) {
     // A refused sweep must not leave an earlier attempt's report looking like its own.
-    if (fs::is_directory(options.out_dir)) remove_output(options.out_dir, "report.md");
+    std::error_code ec;
+    if (fs::is_directory(options.out_dir, ec)) remove_output(options.out_dir, "report.md");
     throw;
   }
   prepare_output_dir(options.out_dir);

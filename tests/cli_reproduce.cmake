@@ -19,10 +19,12 @@ foreach(text "by `fragsim reproduce --seeds 1 --set solid.diameter=8` (fragsim "
   endif()
 endforeach()
 # (No brackets in the pattern: CMake does not split a list inside square brackets.)
+find_program(GNUPLOT gnuplot)
+if(GNUPLOT)  # the plots are optional (README); .ci/install-deps installs gnuplot
 string(REGEX MATCHALL "\\(reproduction/[A-Za-z0-9_]+\\.png\\)" links "${doc}")
 list(LENGTH links count)
 if(count LESS 8)
-  message(FATAL_ERROR "reproduction.md links ${count} plots (gnuplot missing?):\n${doc}")
+  message(FATAL_ERROR "reproduction.md links ${count} plots:\n${doc}")
 endif()
 foreach(link ${links})
   string(REGEX REPLACE "^\\((.*)\\)$" "\\1" file "${link}")
@@ -30,6 +32,7 @@ foreach(link ${links})
     message(FATAL_ERROR "reproduction.md links ${file}, which was not written")
   endif()
 endforeach()
+endif()
 
 execute_process(COMMAND ${FRAGSIM} reproduce --seeds 1 --set run.t_max=1e-3
     --out ${WORK}/refused --doc ${WORK}/refused_doc/reproduction.md

@@ -234,6 +234,26 @@ TEST(Sweep, BadFilesNameTheProblem) {
                 .find("--set breaking.t_eps=0.02: series 'thresholds' varies breaking.t_eps"),
             std::string::npos);
   EXPECT_NE(refusal(series, {"solid.seed=4"}).find("use --seeds"), std::string::npos);
+  // A --set of a key a series sets itself would make it the same as another series.
+  EXPECT_NE(refusal("[[series]]\nname = \"all\"\nset = [\"breaking.mode=all\"]\nvary = \"breaking.t_eps\"\n"
+                    "values = [0.01]\n",
+                    {"breaking.mode=stretch"})
+                .find("--set breaking.mode=stretch: series 'all' sets breaking.mode=all itself"),
+            std::string::npos);
+  // Checks across keys wait for each series' own values: the base scene's uniaxial.layer (1 cm)
+  // leaves nothing between the layers of a 2 cm block, but every series sets a thinner one.
+  {
+    const std::string file = dir + "/cross.toml";
+    std::ofstream(file) << "[sweep]\nscene = \"uniaxial\"\nseeds = 1\n"
+                           "[[series]]\nvary = \"uniaxial.layer\"\nvalues = [0.3, 0.4]\n";
+    SweepOptions merge;
+    merge.out_dir = dir + "/cross_out";
+    merge.sets = {"solid.height=2", "solid.cell=0.5"};
+    merge.merge = true;  // plan and report only: nothing runs
+    EXPECT_NO_THROW(run_sweep(load_sweep(file), merge));
+    merge.sets.push_back("uniaxial.layer=1.0");  // now varied and set: refused
+    EXPECT_THROW(run_sweep(load_sweep(file), merge), ConfigError);
+  }
   fs::remove_all(dir);
 }
 
