@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -143,6 +144,8 @@ void check_stability(const Stability& s, const std::string& source) {
 RunResult run_headless(const Config& config, const RunOptions& options, const RunHooks& hooks,
                        const Checkpoint* resume) {
   const SceneDef& def = config.scene;
+  std::error_code ec;
+  const bool folder_existed = std::filesystem::exists(options.out_dir, ec);
   prepare_output_dir(options.out_dir);
   remove_output(options.out_dir, "summary.json");
 
@@ -152,7 +155,15 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
   const double build_s = std::chrono::duration<double>(Clock::now() - build_start).count();
   // One 6x6 eigenproblem per beam: computed once (seconds at 10^6 polygons).
   const Stability stability = world.stability();
-  if (!options.allow_unstable_dt) check_stability(stability, config.source);
+  if (!options.allow_unstable_dt) {
+    try {
+      check_stability(stability, config.source);
+    } catch (const StabilityError&) {
+      // Refused before anything was written: a folder made for the run is removed again.
+      if (!folder_existed) std::filesystem::remove(options.out_dir, ec);  // only if empty
+      throw;
+    }
+  }
   if (stability.upper_omega_dt() > kGearStableOmegaDt)
     std::fprintf(stderr, "warning: omega*dt may reach %.3g (bound), above the Gear limit %.2g\n",
                  stability.upper_omega_dt(), kGearStableOmegaDt);

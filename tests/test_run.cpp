@@ -84,7 +84,7 @@ TEST(Run, UnstableStepIsRefused) {
     EXPECT_LE(upper, kGearStableOmegaDt) << m;
     EXPECT_GT(upper, 0.99 * kGearStableOmegaDt) << m;
   }
-  EXPECT_FALSE(fs::exists(o.out_dir + "/summary.json"));
+  EXPECT_FALSE(fs::exists(o.out_dir)) << "the refused run left the folder it made";
   fs::remove_all(o.out_dir);
 }
 
