@@ -4,6 +4,9 @@ file(MAKE_DIRECTORY ${WORK})
 file(WRITE ${WORK}/bad.toml "[material]\nE = -1\n")
 file(WRITE ${WORK}/syntax.toml "[material\nE = 1\n")
 file(WRITE ${WORK}/unknown.toml "[solid]\ncolour = 3\n")
+# A folder name too long for the file system: the config error must still be the one reported
+# (the clean-up's folder check once threw over it).
+string(REPEAT "a" 300 too_long)
 # case: arguments separated by commas | text the error must contain
 set(cases
   "run,${WORK}/bad.toml,--out,${WORK}/o1|material.E"
@@ -12,7 +15,8 @@ set(cases
   "run,${WORK}/missing.toml,--out,${WORK}/o4|missing.toml"
   "run,explosion,--set,run.dt=5e-5,--out,${WORK}/o5|unstable"
   "run,explosion,--set,material.E=abc,--out,${WORK}/o6|material.E=abc"
-  "run,explosion,--out,/proc/fragsim-cannot-write|/proc/fragsim-cannot-write")
+  "run,explosion,--out,/proc/fragsim-cannot-write|/proc/fragsim-cannot-write"
+  "run,explosion,--set,material.E=abc,--out,${WORK}/${too_long}|material.E=abc")
 set(i 0)
 foreach(c IN LISTS cases)
   string(REPLACE "|" ";" parts "${c}")

@@ -35,6 +35,17 @@ std::string write_sweep(const std::string& dir) {
   return path;
 }
 
+// A fresh folder DIR (under the temporary directory) holding DIR/NAME.toml with the given text;
+// returns the file's path.
+std::string fresh_sweep_file(const std::string& name, const std::string& text) {
+  const std::string dir = fs::temp_directory_path().string() + "/fragsim_test_sweep_" + name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = dir + "/" + name + ".toml";
+  std::ofstream(path) << text;
+  return path;
+}
+
 TEST(Sweep, RunsResumesAndIsThreadCountIndependent) {
   const std::string dir = fs::temp_directory_path().string() + "/fragsim_test_sweep";
   fs::remove_all(dir);
@@ -131,14 +142,12 @@ TEST(Sweep, RunsResumesAndIsThreadCountIndependent) {
 // Table 2 shares its t_eps = 3 %, t_theta = 4 deg point between its two series; a shared point
 // is run once, and the report's run time counts each distinct run once.
 TEST(Sweep, APointSharedByTwoSeriesIsRunAndTimedOnce) {
-  const std::string dir = fs::temp_directory_path().string() + "/fragsim_test_sweep_shared";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::string path = dir + "/shared.toml";
-  std::ofstream(path) << "[sweep]\ntitle = \"shared\"\nscene = \"explosion\"\nseeds = 2\nbootstrap = 20\n"
-                         "set = [\"solid.diameter=16\", \"run.t_max=0.002\"]\n\n"
-                         "[[series]]\nname = \"a\"\nvary = \"breaking.t_eps\"\nvalues = [0.02, 0.04]\n\n"
-                         "[[series]]\nname = \"b\"\nvary = \"breaking.t_eps\"\nvalues = [0.02]\n";
+  const std::string path =
+      fresh_sweep_file("shared", "[sweep]\ntitle = \"shared\"\nscene = \"explosion\"\nseeds = 2\nbootstrap = 20\n"
+                                 "set = [\"solid.diameter=16\", \"run.t_max=0.002\"]\n\n"
+                                 "[[series]]\nname = \"a\"\nvary = \"breaking.t_eps\"\nvalues = [0.02, 0.04]\n\n"
+                                 "[[series]]\nname = \"b\"\nvary = \"breaking.t_eps\"\nvalues = [0.02]\n");
+  const std::string dir = fs::path(path).parent_path().string();
   SweepOptions o;
   o.out_dir = dir + "/out";
   o.threads = 2;
@@ -163,13 +172,11 @@ TEST(Sweep, APointSharedByTwoSeriesIsRunAndTimedOnce) {
 // A point whose fragments allow no fit (breaking off: one fragment, the whole disc) leaves the fit
 // cells of results.csv empty rather than 0, and the report shows "-".
 TEST(Sweep, AnUndefinedFitLeavesItsCellsEmpty) {
-  const std::string dir = fs::temp_directory_path().string() + "/fragsim_test_sweep_nofit";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::string path = dir + "/nofit.toml";
-  std::ofstream(path) << "[sweep]\ntitle = \"nofit\"\nscene = \"explosion\"\nseeds = 1\nbootstrap = 20\n"
-                         "set = [\"solid.diameter=8\", \"run.t_max=1e-4\", \"breaking.enabled=false\"]\n\n"
-                         "[[series]]\nname = \"a\"\nvary = \"breaking.t_eps\"\nvalues = [0.03]\n";
+  const std::string path = fresh_sweep_file(
+      "nofit", "[sweep]\ntitle = \"nofit\"\nscene = \"explosion\"\nseeds = 1\nbootstrap = 20\n"
+               "set = [\"solid.diameter=8\", \"run.t_max=1e-4\", \"breaking.enabled=false\"]\n\n"
+               "[[series]]\nname = \"a\"\nvary = \"breaking.t_eps\"\nvalues = [0.03]\n");
+  const std::string dir = fs::path(path).parent_path().string();
   SweepOptions o;
   o.out_dir = dir + "/out";
   EXPECT_EQ(run_sweep(load_sweep(path), o), 0);
