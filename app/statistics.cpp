@@ -15,10 +15,17 @@ namespace fragsim {
 
 std::vector<double> log_bin_edges(double low, double high, int per_decade) {
   std::vector<double> edges;
-  if (!(low > 0) || !(high >= low) || per_decade < 1) return edges;
-  const int first = static_cast<int>(std::floor(std::log10(low) * per_decade + 1e-9));
-  const int last = static_cast<int>(std::ceil(std::log10(high) * per_decade - 1e-9));
-  for (int k = first; k <= std::max(last, first + 1); ++k) edges.push_back(std::pow(10.0, static_cast<double>(k) / per_decade));
+  if (!(low > 0) || !(high >= low) || !std::isfinite(high) || per_decade < 1) return edges;
+  // The edges are 10^(k / per_decade); the first is the largest at or below `low`, the last the
+  // smallest at or above `high`, judged on the edges as computed (log10 alone can be an ulp off).
+  const auto edge = [per_decade](int k) { return std::pow(10.0, static_cast<double>(k) / per_decade); };
+  int first = static_cast<int>(std::floor(std::log10(low) * per_decade));
+  while (edge(first) > low) --first;
+  while (edge(first + 1) <= low) ++first;
+  int last = static_cast<int>(std::ceil(std::log10(high) * per_decade));
+  while (edge(last) < high) ++last;
+  while (last - 1 > first && edge(last - 1) >= high) --last;
+  for (int k = first; k <= std::max(last, first + 1); ++k) edges.push_back(edge(k));
   return edges;
 }
 
@@ -88,12 +95,9 @@ TailFit best_tail(const std::vector<double>& x, int min_tail) {
   std::vector<size_t> candidates;
   for (size_t k = 0; k + min_tail <= n; ++k)
     if (k == 0 || x[k] != x[k - 1]) candidates.push_back(k);
-  // Large data sets: at most 400 candidates, evenly spaced in rank.
-  if (candidates.size() > 400) {
-    std::vector<size_t> thinned;
-    for (size_t q = 0; q < 400; ++q) thinned.push_back(candidates[q * candidates.size() / 400]);
-    candidates.swap(thinned);
-  }
+  // Every candidate is scanned (no thinning). A candidate's KS distance is a running maximum, so
+  // its scan stops as soon as it reaches the best distance so far: it can no longer win (ties go
+  // to the smaller x_min, as in a full scan), and the argmin is exactly that of a full scan.
   for (size_t start : candidates) {
     const double xmin = x[start];
     const double tail = static_cast<double>(n - start);
@@ -101,7 +105,7 @@ TailFit best_tail(const std::vector<double>& x, int min_tail) {
     if (!(log_sum > 0)) continue;
     const double alpha = 1 + tail / log_sum;
     double ks = 0;
-    for (size_t k = start; k < n; ++k) {
+    for (size_t k = start; k < n && ks < best.ks; ++k) {
       const double model = 1 - std::exp((1 - alpha) * (log_x[k] - log_x[start]));  // 1 - (x / xmin)^(1 - alpha)
       const double below = static_cast<double>(k - start) / tail, above = static_cast<double>(k - start + 1) / tail;
       ks = std::max(ks, std::max(std::abs(model - below), std::abs(above - model)));
@@ -199,11 +203,19 @@ std::vector<BrokenFractionBin> broken_fraction(const std::vector<double>& s_over
     ++out[k].beams;
     if (broken[b]) ++out[k].broken;
   }
-  const double total = static_cast<double>(s_over_l.size());
+  // The paper's p(s/l) = b N_broken(s/l) / N(s/l) (its Eq. "fraction"), b such that the integral
+  // over the bins that hold beams is p0 = N_broken / N (MODEL.md section 6). A bin without beams
+  // has no fraction (NaN, an empty CSV cell).
+  int broken_total = 0;
+  double fraction_integral = 0;
   for (auto& bin : out) {
-    bin.fraction = bin.beams ? static_cast<double>(bin.broken) / bin.beams : 0.0;
-    bin.density = bin.broken / total / width;
+    broken_total += bin.broken;
+    bin.fraction = bin.beams ? static_cast<double>(bin.broken) / bin.beams : NAN;
+    if (bin.beams) fraction_integral += bin.fraction * width;
   }
+  const double p0 = static_cast<double>(broken_total) / static_cast<double>(s_over_l.size());
+  const double b = fraction_integral > 0 ? p0 / fraction_integral : 0.0;
+  for (auto& bin : out) bin.p = bin.beams ? b * bin.fraction : NAN;
   return out;
 }
 
@@ -223,10 +235,11 @@ std::string histogram_csv(const std::vector<HistogramBin>& all, const std::vecto
 
 std::string broken_fraction_csv(const std::vector<BrokenFractionBin>& bins) {
   std::ostringstream s;
-  s << "s_over_l_low,s_over_l_high,s_over_l_centre,beams,broken,fraction_broken,p_density\n";
+  s << "s_over_l_low,s_over_l_high,s_over_l_centre,beams,broken,fraction_broken,p\n";
+  const auto cell = [](double v) { return std::isfinite(v) ? format_exact(v) : std::string(); };
   for (const auto& b : bins)
     s << format_exact(b.low) << ',' << format_exact(b.high) << ',' << format_exact(0.5 * (b.low + b.high)) << ','
-      << b.beams << ',' << b.broken << ',' << format_exact(b.fraction) << ',' << format_exact(b.density) << '\n';
+      << b.beams << ',' << b.broken << ',' << cell(b.fraction) << ',' << cell(b.p) << '\n';
   return s.str();
 }
 
@@ -248,7 +261,9 @@ FragmentAnalysis analyse_fragments(const std::vector<double>& masses, const std:
   const double smallest = *std::min_element(masses.begin(), masses.end());
   const std::vector<double> edges = log_bin_edges(smallest, a.largest_mass, kHistogramBinsPerDecade);
   a.histogram_all = histogram(masses, edges, static_cast<double>(masses.size()));
-  a.histogram_multi = histogram(multi, edges, static_cast<double>(multi.size()));
+  // F(m) of the fragments of 2+ polygons is normalised by all fragments, singles included
+  // (MODEL.md section 6: singles are left out of the fits, not out of the count).
+  a.histogram_multi = histogram(multi, edges, static_cast<double>(masses.size()));
   a.mle = fit_power_law(multi, 10, bootstrap);
   if (a.mle.valid) {
     const double largest_multi = *std::max_element(multi.begin(), multi.end());

@@ -55,8 +55,8 @@ PowerLawFit fit_power_law(std::vector<double> data, int min_tail = 10, int boots
 struct BrokenFractionBin {
   double low = 0, high = 0;  // s/l bin edges
   int beams = 0, broken = 0;
-  double fraction = 0;       // broken / beams in the bin
-  double density = 0;        // broken / N_all_beams / width: integrates to p0 = N_broken / N
+  double fraction = 0;       // broken / beams in the bin (NaN without beams)
+  double p = 0;              // the paper's p(s/l) = b * fraction, integrating to p0 = N_broken / N (NaN without beams)
 };
 std::vector<BrokenFractionBin> broken_fraction(const std::vector<double>& s_over_l,
                                                const std::vector<uint8_t>& broken, int bins);

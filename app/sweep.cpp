@@ -550,14 +550,17 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
       const bool mle = a.mle.valid, slope = a.slope.valid;
       results << s << ",\"" << series.name << "\"," << series.vary << ',' << value_text(series.values[v]) << ','
               << p.runs << ',' << a.fragments << ',' << a.singles << ',' << cell(mle, a.mle.beta) << ','
-              << cell(mle, a.mle.beta_err) << ',' << cell(mle, a.mle.xmin) << ',' << (mle ? std::to_string(a.mle.tail) : "")
+              << cell(mle && a.mle.bootstrap > 1, a.mle.beta_err) << ',' << cell(mle, a.mle.xmin) << ',' << (mle ? std::to_string(a.mle.tail) : "")
               << ',' << cell(mle, a.tail_decades) << ',' << cell(slope, a.slope.beta) << ','
               << cell(slope, a.slope.beta_err) << ',' << cell(mle, a.mle.llr) << ',' << cell(mle, a.mle.llr_p) << ','
               << cell(mle, a.mle.llr_full) << ',' << cell(mle, a.mle.llr_full_p) << ',' << format_exact(p.p0) << ','
               << at_t_max << ',' << cell(true, paper) << '\n';
+      // Without a bootstrap (sweep.bootstrap < 2 resamples) the exponent has no uncertainty.
+      const bool has_error = a.mle.valid && a.mle.bootstrap > 1;
+      const std::string error_text = has_error ? " ± " + fixed(a.mle.beta_err, 2) : " (no bootstrap)";
       table << "| " << series.name << " | " << value_text(series.values[v]) << " | " << p.runs << " | "
             << a.fragments - a.singles << " | " << a.singles << " | "
-            << (a.mle.valid ? fixed(a.mle.beta, 2) + " ± " + fixed(a.mle.beta_err, 2) : "-") << " | "
+            << (a.mle.valid ? fixed(a.mle.beta, 2) + error_text : "-") << " | "
             << (a.mle.valid ? general(a.mle.xmin) : "-") << " | " << a.mle.tail << " | " << fixed(a.tail_decades, 2)
             << " | " << (a.slope.valid ? fixed(a.slope.beta, 2) + " ± " + fixed(a.slope.beta_err, 2) : "-") << " | "
             << (a.mle.valid ? fixed(a.mle.llr, 1) + " (" + general(a.mle.llr_p) + ")" : "-") << " | "
@@ -565,11 +568,18 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
             << fixed(p.p0, 3) << " | " << at_t_max << " of " << p.runs << " | " << (std::isfinite(paper) ? fixed(paper, 2) : "") << " |\n";
       if (std::isfinite(paper) && a.mle.valid) {
         const double d = a.mle.beta - paper;
-        const double sigma = a.mle.beta_err > 0 ? std::abs(d) / a.mle.beta_err : INFINITY;
-        if (sigma > 2)
+        if (!has_error) {
+          if (std::abs(d) >= 0.005)
+            differences << "- " << series.name << ", " << label << ": beta_mle = " << fixed(a.mle.beta, 2)
+                        << " against the paper's " << fixed(paper, 2)
+                        << " (no uncertainty to judge the difference by: sweep.bootstrap = " << def.bootstrap << ").\n";
+        } else if (a.mle.beta_err > 0 ? std::abs(d) > 2 * a.mle.beta_err : std::abs(d) >= 0.005) {
           differences << "- " << series.name << ", " << label << ": beta_mle = " << fixed(a.mle.beta, 2) << " ± "
                       << fixed(a.mle.beta_err, 2) << " against the paper's " << fixed(paper, 2) << " ("
-                      << fixed(sigma, 1) << " standard errors apart).\n";
+                      << (a.mle.beta_err > 0 ? fixed(std::abs(d) / a.mle.beta_err, 1) + " standard errors apart"
+                                             : std::string("a bootstrap spread of 0"))
+                      << ").\n";
+        }
       }
     }
     if (gnuplot_available() && !curves.empty()) {
@@ -601,14 +611,20 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
   for (const auto& s : def.sets) report << ", `" << s << "`";
   report << ".\n\n";
   report << "- beta_mle: maximum-likelihood exponent of the masses of fragments of 2+ polygons, x_min by the KS "
-            "distance, ± the bootstrap standard deviation over "
-         << def.bootstrap << " resamples (Clauset, Shalizi & Newman 2009).\n";
+            "distance over every distinct mass that leaves at least 10 fragments (Clauset, Shalizi & Newman 2009), ";
+  if (def.bootstrap > 1)
+    report << "± the bootstrap standard deviation over " << def.bootstrap
+           << " resamples of the pooled fragments, x_min chosen again in each (the resampling treats fragments as "
+              "independent; those of one run are not quite, their masses adding up to the solid's).\n";
+  else
+    report << "without an uncertainty (sweep.bootstrap = " << def.bootstrap << ": no bootstrap).\n";
   report << "- beta_slope: the paper's method, a least-squares line through log F(m) over [x_min, largest fragment], "
          << kHistogramBinsPerDecade << " log bins per decade, ± its standard error.\n";
   report << "- LLR: log-likelihood ratio of the power law against an exponential (> 0 favours the power law), with "
             "Vuong's p-value, on the tail above x_min and over the full range of fragments of 2+ polygons. p0: fraction "
             "of beams broken. Ended at t_max: runs stopped by the safety limit run.t_max rather than by the stop rule "
-            "(run.quiet_steps steps without a break).\n\n";
+            "(run.quiet_steps steps without a break). p(s/l) (plots): the paper's b N_broken(s/l) / N(s/l) in 20 bins of s/l, "
+            "b such that its integral is p0.\n\n";
   report << table.str() << "\n";
   report << "## Where ours differs from the paper\n\n";
   report << (differences.str().empty() ? std::string("No point with a paper value differs by more than two standard errors.\n")

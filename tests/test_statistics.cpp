@@ -102,7 +102,8 @@ TEST(Statistics, SlopeOfExactPowerLaw) {
   EXPECT_EQ(fit.bins, 10);
 }
 
-// p(s/l) integrates to p0 = N_broken/N (MODEL.md section 6).
+// p(s/l) is the paper's b N_broken(s/l) / N(s/l) (its Eq. "fraction"), b such that its integral is
+// p0 = N_broken/N (MODEL.md section 6).
 TEST(Statistics, BrokenFractionIntegratesToP0) {
   std::vector<double> s;
   std::vector<uint8_t> broken;
@@ -114,9 +115,82 @@ TEST(Statistics, BrokenFractionIntegratesToP0) {
   const auto bins = broken_fraction(s, broken, 10);
   double integral = 0;
   int n_broken = 0;
-  for (const auto& b : bins) integral += b.density * (b.high - b.low), n_broken += b.broken;
+  for (const auto& b : bins) integral += b.p * (b.high - b.low), n_broken += b.broken;
   EXPECT_NEAR(integral, n_broken / 1000.0, 1e-12);
   EXPECT_GT(bins.front().fraction, bins.back().fraction);
+  for (const auto& b : bins) EXPECT_NEAR(b.p / b.fraction, bins.front().p / bins.front().fraction, 1e-12);
+}
+
+// A breaking that does not depend on s/l gives a flat p(s/l), however the beams are spread over
+// s/l: here one beam in five breaks in every bin, and the bins hold 10, 20, .. 100 beams (the
+// broken beams' density over s/l, which this column once held, would rise tenfold across them).
+// A bin without beams has no p (NaN: an empty CSV cell) and is left out of the normalisation.
+TEST(Statistics, BrokenFractionIsFlatWhenBreakingIgnoresTheShape) {
+  std::vector<double> s;
+  std::vector<uint8_t> broken;
+  for (int k = 0; k < 10; ++k)
+    for (int m = 0; m < 10 * (k + 1); ++m) s.push_back(0.1 * k + 0.05), broken.push_back(m % 5 == 0 ? 1 : 0);
+  s.push_back(1.2), broken.push_back(0);  // one beam in the last of 12 bins; bin 11 (1.0 .. 1.1) is empty
+  const auto bins = broken_fraction(s, broken, 12);
+  ASSERT_EQ(bins.size(), 12u);
+  const double width = 1.2 / 12, p0 = 110.0 / 551.0;
+  // Integral of b * 0.2 over the ten bins (the last bin's fraction is 0) is p0.
+  for (int k = 0; k < 10; ++k) EXPECT_NEAR(bins[k].p, p0 / (10 * width), 1e-12) << k;
+  EXPECT_TRUE(std::isnan(bins[10].p));
+  EXPECT_TRUE(std::isnan(bins[10].fraction));
+  EXPECT_EQ(bins[11].p, 0.0);
+  const std::string csv = broken_fraction_csv(bins);
+  EXPECT_NE(csv.find(",0,0,,\n"), std::string::npos) << csv;  // bin 11: no beams, empty fraction and p
+}
+
+// Masses within an ulp or so of a bin edge, at both ends, are counted: all four of them.
+TEST(Statistics, HistogramKeepsMassesAtTheEdges) {
+  const std::vector<double> x = {std::pow(10.0, 0.4) * (1 - 1e-10), 5, 20, 100 * (1 + 1e-10)};
+  const auto edges = log_bin_edges(x.front(), x.back(), 5);
+  const auto bins = histogram(x, edges, 4);
+  int count = 0;
+  double integral = 0;
+  for (const auto& b : bins) count += b.count, integral += b.density * (b.high - b.low);
+  EXPECT_EQ(count, 4);
+  EXPECT_NEAR(integral, 1.0, 1e-12);
+  EXPECT_LE(edges.front(), x.front());
+  EXPECT_GE(edges.back(), x.back());
+  // A mass on an edge opens no empty bin beyond it.
+  const auto exact = log_bin_edges(std::pow(10.0, 0.4), 100, 5);
+  EXPECT_EQ(exact.front(), std::pow(10.0, 0.4));
+  EXPECT_EQ(exact.back(), 100.0);
+  EXPECT_EQ(exact.size(), 9u);
+}
+
+// Reference: CSN's x_min by a plain scan of every distinct candidate, KS distance from std::pow.
+double reference_xmin(std::vector<double> x, int min_tail) {
+  std::sort(x.begin(), x.end());
+  const size_t n = x.size();
+  double best_ks = INFINITY, best_xmin = 0;
+  for (size_t start = 0; start + min_tail <= n; ++start) {
+    if (start > 0 && x[start] == x[start - 1]) continue;
+    double log_sum = 0;
+    for (size_t k = start; k < n; ++k) log_sum += std::log(x[k] / x[start]);
+    const double tail = static_cast<double>(n - start), alpha = 1 + tail / log_sum;
+    double ks = 0;
+    for (size_t k = start; k < n; ++k) {
+      const double model = 1 - std::pow(x[k] / x[start], 1 - alpha);
+      ks = std::max({ks, std::abs(model - (k - start) / tail), std::abs((k - start + 1) / tail - model)});
+    }
+    if (ks < best_ks) best_ks = ks, best_xmin = x[start];
+  }
+  return best_xmin;
+}
+
+// x_min is the KS minimiser over every distinct candidate, also for data sets with thousands of
+// them (a scan thinned to 400 of these ~2990 candidates, as before, picked 4.97544 instead of 4.9669).
+TEST(Statistics, XminScansEveryCandidate) {
+  std::vector<double> x = power_law_sample(2.0, 5.0, 2000, 11);
+  Random rng(12);
+  for (int k = 0; k < 1000; ++k) x.push_back(1 + 4 * rng.uniform());
+  const PowerLawFit fit = fit_power_law(x, 10, 0);
+  ASSERT_TRUE(fit.valid);
+  EXPECT_EQ(fit.xmin, reference_xmin(x, 10));
 }
 
 TEST(Statistics, AnalysisExcludesSingles) {
@@ -129,6 +203,10 @@ TEST(Statistics, AnalysisExcludesSingles) {
   ASSERT_TRUE(a.mle.valid);
   EXPECT_GE(a.mle.xmin, 10.0);  // singles (mass < 3) never enter the fit
   EXPECT_NEAR(a.mle.beta, 2.0, 4 * 1 / std::sqrt(500.0));
+  // F(m) of the 2+ polygon fragments is normalised by all 700 fragments (MODEL.md section 6).
+  double integral_multi = 0;
+  for (const auto& b : a.histogram_multi) integral_multi += b.density * (b.high - b.low);
+  EXPECT_NEAR(integral_multi, 500.0 / 700.0, 1e-12);
 }
 
 // The fit lines of a mass histogram plot span x_min .. the largest fragment only (a steep fit

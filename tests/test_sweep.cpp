@@ -190,6 +190,40 @@ TEST(Sweep, AnUndefinedFitLeavesItsCellsEmpty) {
   fs::remove_all(dir);
 }
 
+// sweep.bootstrap = 0: the exponent has no uncertainty, so results.csv leaves beta_mle_err empty
+// (never 0), the table says "(no bootstrap)" and a difference from the paper is listed without a
+// count of standard errors.
+TEST(Sweep, WithoutABootstrapTheExponentHasNoUncertainty) {
+  const std::string path = fresh_sweep_file(
+      "noboot", "[sweep]\ntitle = \"noboot\"\nscene = \"explosion\"\nseeds = 1\nbootstrap = 0\n"
+                "set = [\"solid.diameter=16\", \"run.t_max=0.003\"]\n\n"
+                "[[series]]\nname = \"a\"\nvary = \"breaking.t_eps\"\nvalues = [0.02]\npaper_beta = [9.5]\n");
+  const std::string dir = fs::path(path).parent_path().string();
+  SweepOptions o;
+  o.out_dir = dir + "/out";
+  EXPECT_EQ(run_sweep(load_sweep(path), o), 0);
+  std::istringstream rows(read(o.out_dir + "/results.csv"));
+  std::string header, row;
+  std::getline(rows, header);
+  std::getline(rows, row);
+  ASSERT_EQ(header.rfind("series,name,key,value,runs,fragments,singles,beta_mle,beta_mle_err,xmin_g,", 0), 0u) << header;
+  // Split the row: beta_mle (cell 7) is a number, beta_mle_err (cell 8) is empty.
+  std::vector<std::string> cells;
+  std::string cell;
+  for (std::istringstream in(row); std::getline(in, cell, ',');) cells.push_back(cell);
+  ASSERT_GT(cells.size(), 9u) << row;
+  EXPECT_FALSE(cells[7].empty()) << row;
+  EXPECT_TRUE(cells[8].empty()) << row;
+  const std::string report = read(o.out_dir + "/report.md");
+  EXPECT_NE(report.find(" (no bootstrap) |"), std::string::npos) << report;
+  EXPECT_EQ(report.find("± 0.00"), std::string::npos) << report;
+  EXPECT_NE(report.find("against the paper's 9.50 (no uncertainty to judge the difference by: sweep.bootstrap = 0)"),
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("without an uncertainty (sweep.bootstrap = 0"), std::string::npos) << report;
+  fs::remove_all(dir);
+}
+
 TEST(Sweep, BadFilesNameTheProblem) {
   const std::string dir = fs::temp_directory_path().string() + "/fragsim_test_sweep_bad";
   fs::create_directories(dir);
