@@ -88,4 +88,12 @@ inline bool breaks(double ratio, double strain, BreakMode mode) {
   return ratio >= 1.0 && (mode == BreakMode::kAll || strain > 0);
 }
 
+// The breaking ratio as it counts under the mode, which is what the world reports and the
+// renderer colours by: in kStretch mode a beam with eps <= 0 cannot break, so its ratio is 0
+// (otherwise a compressed beam bent past the rule's threshold would read as about to break).
+// breaks(counted_ratio(..), strain, mode) == breaks(breaking_ratio(..), strain, mode).
+inline double counted_ratio(double ratio, double strain, BreakMode mode) {
+  return mode == BreakMode::kStretch && !(strain > 0) ? 0.0 : ratio;
+}
+
 }  // namespace fragsim

@@ -540,7 +540,8 @@ void World::beam_block(int* next, int z, int* intact, int* broke) {
     const Vec2 d(state_.x[0][j] - state_.x[0][i], state_.y[0][j] - state_.y[0][i]);
     const BeamEvaluation e = evaluate_beam(model_.beam[b], model_.beam_length[b], beam_direction0_[b], d,
                                            state_.phi[0][i], state_.phi[0][j], cos_phi_[i], sin_phi_[i]);
-    const double ratio = breaking_ratio(e.strain, e.theta_i, e.theta_j, def_.t_eps, def_.t_theta);
+    const double ratio =
+        counted_ratio(breaking_ratio(e.strain, e.theta_i, e.theta_j, def_.t_eps, def_.t_theta), e.strain, def_.break_mode);
     beam_strain_[b] = e.strain;
     beam_theta_i_[b] = e.theta_i;
     beam_theta_j_[b] = e.theta_j;

@@ -137,6 +137,8 @@ class World {
   const std::vector<double>& beam_strain() const { return beam_strain_; }
   const std::vector<double>& beam_theta_i() const { return beam_theta_i_; }
   const std::vector<double>& beam_theta_j() const { return beam_theta_j_; }
+  // The breaking ratio as it counts under breaking.mode (0 for compressed beams in mode stretch:
+  // counted_ratio in sim/beam.h).
   const std::vector<double>& beam_ratio() const { return beam_ratio_; }
   int intact_beam_count() const { return intact_beams_; }
   int contact_count() const { return contact_count_; }

@@ -130,7 +130,12 @@ TEST(Beam, CompressedBeamNeverBreaksInStretchMode) {
     EXPECT_GT(ratio, 1.0);
     EXPECT_FALSE(breaks(ratio, strain, BreakMode::kStretch));
     EXPECT_TRUE(breaks(ratio, strain, BreakMode::kAll));
+    // The ratio as it counts under each mode: 0 in stretch mode, the rule's value in mode all.
+    EXPECT_EQ(counted_ratio(ratio, strain, BreakMode::kStretch), 0.0);
+    EXPECT_EQ(counted_ratio(ratio, strain, BreakMode::kAll), ratio);
   }
+  EXPECT_EQ(counted_ratio(0.7, 0.0, BreakMode::kStretch), 0.0);   // eps = 0 cannot break either
+  EXPECT_EQ(counted_ratio(0.7, 1e-9, BreakMode::kStretch), 0.7);  // stretched: unchanged
 }
 
 // Angles are wrapped: a polygon that spun by a full turn has theta = 0.

@@ -239,7 +239,12 @@ World two_squares(const PhysicsDef& def) {
 
 // One step of a beam held at a given strain and end rotation. The Gear terms beyond position
 // are zero, so the predicted state (where breaking is evaluated) is exactly the one set.
-bool breaks_after_one_step(double strain, double rotation_i, BreakMode mode) {
+// The beam after that step: intact, and the breaking ratio the world reports for it.
+struct BeamAfterStep {
+  bool intact;
+  double ratio;
+};
+BeamAfterStep after_one_step(double strain, double rotation_i, BreakMode mode) {
   PhysicsDef def;
   def.contacts_enabled = false;
   def.break_mode = mode;
@@ -248,7 +253,11 @@ bool breaks_after_one_step(double strain, double rotation_i, BreakMode mode) {
   s.x[0][1] = s.x[0][0] + 1.0 * (1 + strain);
   s.phi[0][0] = rotation_i;
   world.step();
-  return world.state().beam_intact[0] == 0;
+  return {world.state().beam_intact[0] != 0, world.beam_ratio()[0]};
+}
+
+bool breaks_after_one_step(double strain, double rotation_i, BreakMode mode) {
+  return !after_one_step(strain, rotation_i, mode).intact;
 }
 
 // Fragmentation issue acceptance: a single beam breaks by pure stretching and by pure bending
@@ -265,6 +274,24 @@ TEST(World, SingleBeamBreaksAtThresholds) {
   // Compressed and bent far beyond the thresholds: never in stretch mode, at once in mode all.
   EXPECT_FALSE(breaks_after_one_step(-0.2, 3 * t_theta, BreakMode::kStretch));
   EXPECT_TRUE(breaks_after_one_step(-0.2, 3 * t_theta, BreakMode::kAll));
+}
+
+// The ratio the world reports (and the renderer colours by) counts as the mode does: a compressed
+// beam bent to 0.8 t_theta reads 0.8 plus its stretch term in mode all, 0 in mode stretch, where it
+// cannot break; a stretched one reads the same in both.
+TEST(World, ReportedRatioCountsAsTheModeDoes) {
+  const double t_eps = 0.03, t_theta = 4 * M_PI / 180;
+  auto ratio_after_one_step = [&](double strain, double rotation_i, BreakMode mode) {
+    const BeamAfterStep beam = after_one_step(strain, rotation_i, mode);
+    EXPECT_TRUE(beam.intact);
+    return beam.ratio;
+  };
+  const double compressed = 0.8 + (0.01 / t_eps) * (0.01 / t_eps);
+  EXPECT_NEAR(ratio_after_one_step(-0.01, 0.8 * t_theta, BreakMode::kAll), compressed, 1e-9);
+  EXPECT_EQ(ratio_after_one_step(-0.01, 0.8 * t_theta, BreakMode::kStretch), 0.0);
+  const double stretched = ratio_after_one_step(0.01, 0.5 * t_theta, BreakMode::kStretch);
+  EXPECT_NEAR(stretched, 0.5 + (0.01 / t_eps) * (0.01 / t_eps), 1e-9);
+  EXPECT_EQ(stretched, ratio_after_one_step(0.01, 0.5 * t_theta, BreakMode::kAll));
 }
 
 // A broken beam's elastic energy is counted as dissipated and the event is recorded.
