@@ -85,15 +85,7 @@ int run_command(const std::string& config_name, const std::vector<std::string>& 
   const std::string path = resolve_scene_path(config_name);
   // The default folder is out/<the file's stem>, the scene's name.
   if (out_dir.empty()) out_dir = "out/" + std::filesystem::path(path).stem().string();
-  Config config;
-  try {
-    config = load_config(path, sets);
-  } catch (...) {
-    // A refused config must not leave an earlier run's summary in --out looking like this run's.
-    std::error_code ec;
-    if (std::filesystem::is_directory(out_dir, ec)) remove_output(out_dir, "summary.json");
-    throw;
-  }
+  const Config config = load_config_for_run(path, sets, out_dir);
   return run_config(config, out_dir, quiet, threads, checkpoint_every, nullptr);
 }
 
@@ -117,6 +109,11 @@ void print_keys() {
 
 }  // namespace
 
+// --out "" would fall back to the default folder without a word.
+const CLI::Validator kNonEmptyPath(
+    [](std::string& s) { return s.empty() ? std::string("expected a path, not an empty string") : std::string(); },
+    "PATH");
+
 int main(int argc, char** argv) {
   const fragsim::MpiSession mpi(&argc, &argv);  // only under mpirun
   CLI::App app{"fragsim: fragmentation of brittle solids, the discrete element model of Kun & Herrmann (1996)"};
@@ -131,7 +128,7 @@ int main(int argc, char** argv) {
   run->add_option("config", config_name, "scene config file, or a scene name from assets/scenes (explosion, impact, uniaxial)")
       ->required();
   run->add_option("--set", sets, "override a key: section.key=value (repeatable)");
-  run->add_option("--out", out_dir, "output folder (default: out/<scene name>)");
+  run->add_option("--out", out_dir, "output folder (default: out/<scene name>)")->check(kNonEmptyPath);
   run->add_flag("--quiet", quiet, "no progress bar");
   double checkpoint_every = 0;
   run->add_option("--checkpoint-every", checkpoint_every, "write DIR/checkpoint.bin every T s of simulated time");
@@ -148,7 +145,7 @@ int main(int argc, char** argv) {
   fragsim::SweepOptions sweep_options;
   CLI::App* sweep = app.add_subcommand("sweep", "run a parameter sweep over seeds in parallel, pool and fit the fragments");
   sweep->add_option("sweep", sweep_file, "sweep file, or a name from assets/sweeps (table2, paper, potential, tmax)")->required();
-  sweep->add_option("--out", sweep_options.out_dir, "output folder (default: out/sweep-<title>)");
+  sweep->add_option("--out", sweep_options.out_dir, "output folder (default: out/sweep-<title>)")->check(kNonEmptyPath);
   sweep->add_option("--seeds", sweep_options.seeds, "seeds per point (overrides the file)");
   sweep->add_option("--threads", sweep_options.threads, "parallel runs (default: all cores)");
   sweep->add_option("--set", sweep_options.sets, "override a key in every run: section.key=value (repeatable)");
@@ -160,8 +157,8 @@ int main(int argc, char** argv) {
   fragsim::ReproduceOptions reproduce_options;
   CLI::App* reproduce =
       app.add_subcommand("reproduce", "run the table2, paper, potential and tmax sweeps and write docs/reproduction.md");
-  reproduce->add_option("--out", reproduce_options.out_dir, "sweep outputs")->capture_default_str();
-  reproduce->add_option("--doc", reproduce_options.doc, "the report to write")->capture_default_str();
+  reproduce->add_option("--out", reproduce_options.out_dir, "sweep outputs")->capture_default_str()->check(kNonEmptyPath);
+  reproduce->add_option("--doc", reproduce_options.doc, "the report to write")->capture_default_str()->check(kNonEmptyPath);
   reproduce->add_option("--seeds", reproduce_options.seeds, "seeds per point (default: the sweep files', 8)");
   reproduce->add_option("--threads", reproduce_options.threads, "parallel runs (default: all cores)");
   reproduce->add_option("--set", reproduce_options.sets,
@@ -169,7 +166,7 @@ int main(int argc, char** argv) {
 
   fragsim::ElasticArgs elastic_args;
   CLI::App* elastic = app.add_subcommand("elastic", "elastic moduli K and nu against E by uniaxial loading (paper Figs. 3-5)");
-  elastic->add_option("--out", elastic_args.out_dir, "output folder (default: out/elastic)");
+  elastic->add_option("--out", elastic_args.out_dir, "output folder (default: out/elastic)")->check(kNonEmptyPath);
   elastic->add_option("--set", elastic_args.sets, "override a key in every run: section.key=value (repeatable)");
   elastic->add_flag("--quiet", elastic_args.quiet, "no per-run lines");
 
@@ -177,9 +174,11 @@ int main(int argc, char** argv) {
   CLI::App* render = app.add_subcommand("render", "run a scene and write a numbered PNG frame sequence (offscreen)");
   render->add_option("config", render_args.config, "scene config file or scene name")->required();
   render->add_option("--set", render_args.sets, "override a key: section.key=value (repeatable)");
-  render->add_option("--out", render_args.out_dir, "output folder (default: out/<scene name>-frames)");
-  render->add_option("--every", render_args.every, "a frame every N steps");
-  render->add_option("--fps", render_args.fps, "frames per second of simulated time (5e4: one every 20 us)");
+  render->add_option("--out", render_args.out_dir, "output folder (default: out/<scene name>-frames)")->check(kNonEmptyPath);
+  int render_every = 0;
+  double render_fps = 0;
+  render->add_option("--every", render_every, "a frame every N steps");
+  render->add_option("--fps", render_fps, "frames per second of simulated time (5e4: one every 20 us)");
   render->add_option("--size", render_args.size, "frame size WxH in pixels")->capture_default_str();
   render->add_option("--mode", render_args.mode,
                      "colouring: auto | ratio | strain | fragments | speed | plain (auto: strain when breaking is off)")
@@ -193,7 +192,7 @@ int main(int argc, char** argv) {
 
   fragsim::FiguresArgs figures_args;
   CLI::App* figures = app.add_subcommand("figures", "render the paper's figures (Figs. 6, 7, 8, 15) and plots");
-  figures->add_option("--out", figures_args.out_dir, "output folder (default: out/figures)");
+  figures->add_option("--out", figures_args.out_dir, "output folder (default: out/figures)")->check(kNonEmptyPath);
   figures->add_option("--size", figures_args.size, "frame size WxH in pixels")->capture_default_str();
   figures->add_flag("--quiet", figures_args.quiet, "no progress bar");
 
@@ -208,7 +207,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version print and exit 0; a bad command line is bad input, exit 2 like a
+    // bad config, with the same "error:" prefix.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::fprintf(stderr, "error: %s (fragsim --help lists the commands and options)\n", e.what());
+    return 2;
   }
   try {
     if (app.got_subcommand("run")) return run_command(config_name, sets, out_dir, quiet, threads, checkpoint_every);
@@ -222,7 +225,13 @@ int main(int argc, char** argv) {
       return fragsim::run_reproduction(reproduce_options) ? 1 : 0;
     }
     if (app.got_subcommand("elastic")) return fragsim::elastic_command(elastic_args);
-    if (app.got_subcommand("render")) return fragsim::render_command(render_args);
+    if (app.got_subcommand("render")) {
+      if (render->count("--every")) render_args.every = render_every;
+      if (render->count("--fps")) render_args.fps = render_fps;
+      render_args.interrupt = &g_interrupt;
+      install_signal_handlers();
+      return fragsim::render_command(render_args);
+    }
     if (app.got_subcommand("figures")) return fragsim::figures_command(figures_args);
     if (app.got_subcommand("check-contacts")) return fragsim::check_contacts_command(check_args);
     if (app.got_subcommand("keys")) {

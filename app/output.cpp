@@ -29,8 +29,13 @@ void write_file_atomic(const std::string& dir, const std::string& name, const st
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     if (!out) throw OutputError(path + ": cannot write: " + std::strerror(errno));
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    if (!out) throw OutputError(path + ": write failed: " + std::strerror(errno));
+    out.close();
+    if (!out) {
+      // A full disc, say: no temp file is left behind.
+      const std::string reason = std::strerror(errno);
+      std::remove(temp.c_str());
+      throw OutputError(path + ": write failed: " + reason);
+    }
   }
   if (std::rename(temp.c_str(), path.c_str()) != 0) {
     const std::string reason = std::strerror(errno);

@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <exception>
+#include <limits>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -48,6 +49,13 @@ double thread_cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// A number as a user would type it: 1e-06, 0.03, 50000.
+std::string general_text(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", v);
+  return buffer;
 }
 
 std::string frame_name(int index) {
@@ -113,15 +121,21 @@ int remove_old_frames(const std::string& dir) {
 // ---------------------------------------------------------------------------------------------
 // Argument parsing
 
-int frame_every(int every, double fps, double dt) {
-  if (every < 0) throw std::invalid_argument("--every " + std::to_string(every) + ": expected a positive number of steps");
-  if (fps < 0 || !std::isfinite(fps)) throw std::invalid_argument("--fps " + format_exact(fps) + ": expected a positive rate");
-  if (every > 0 && fps > 0)
-    throw std::invalid_argument("--every " + std::to_string(every) + " and --fps " + format_exact(fps) +
+int frame_every(std::optional<int> every, std::optional<double> fps, double dt) {
+  if (every && *every < 1)
+    throw std::invalid_argument("--every " + std::to_string(*every) + ": expected a positive number of steps");
+  if (fps && !(*fps > 0 && std::isfinite(*fps)))
+    throw std::invalid_argument("--fps " + general_text(*fps) + ": expected a positive rate (frames per simulated second)");
+  if (every && fps)
+    throw std::invalid_argument("--every " + std::to_string(*every) + " and --fps " + general_text(*fps) +
                                 ": give one of them");
-  if (every > 0) return every;
-  const double period = fps > 0 ? 1.0 / fps : 2e-5;  // s of simulated time between frames
-  return static_cast<int>(std::max<long long>(1, std::llround(period / dt)));
+  if (every) return *every;
+  const double period = fps ? 1.0 / *fps : 2e-5;  // s of simulated time between frames
+  const double steps = std::round(period / dt);
+  if (!(steps <= std::numeric_limits<int>::max()))
+    throw std::invalid_argument("--fps " + general_text(*fps) + ": a frame every " + general_text(period) +
+                                " s of simulated time is more than 2^31 - 1 steps of " + general_text(dt) + " s");
+  return std::max(1, static_cast<int>(steps));
 }
 
 void parse_frame_size(const std::string& text, int* width, int* height) {
@@ -172,10 +186,6 @@ size_t snapshot_queue_capacity(const SceneDef& scene) {
 
 SequenceResult render_sequence(const Config& config, const SequenceSettings& settings) {
   const auto start = Clock::now();
-  prepare_output_dir(settings.out_dir);
-  remove_old_frames(settings.out_dir);
-  remove_output(settings.out_dir, "frames.csv");
-  remove_output(settings.out_dir, "frames.mp4");
 
   SequenceResult result;
   SnapshotQueue snapshots(settings.snapshot_capacity ? settings.snapshot_capacity
@@ -189,8 +199,14 @@ SequenceResult render_sequence(const Config& config, const SequenceSettings& set
       RunOptions options;
       options.out_dir = settings.out_dir;
       options.progress = settings.progress;
+      options.interrupt = settings.interrupt;
       RunHooks hooks;
       hooks.every = settings.every;
+      hooks.on_start = [&] {
+        remove_old_frames(settings.out_dir);
+        remove_output(settings.out_dir, "frames.csv");
+        remove_output(settings.out_dir, "frames.mp4");
+      };
       hooks.on_frame = [&](const World& world) {
         if (!snapshots.push(make_snapshot(world))) throw RenderStopped();
       };
@@ -242,7 +258,11 @@ SequenceResult render_sequence(const Config& config, const SequenceSettings& set
     snapshots.close();  // the simulation's next push fails and ends the run
   }
   simulation.join();
-  if (render_error) std::rethrow_exception(render_error);
+  if (render_error) {
+    // The run may have finished and written a complete summary.json before the frame failed.
+    remove_output(settings.out_dir, "summary.json");
+    std::rethrow_exception(render_error);
+  }
   if (simulation_error) std::rethrow_exception(simulation_error);
   write_file_atomic(settings.out_dir, "frames.csv", index);
   result.encode_s = encoder->encode_seconds();
@@ -261,8 +281,12 @@ int render_command(const RenderArgs& args) {
   if (args.mode != "auto" && !parse_colour_mode(args.mode, &settings.draw.mode))
     throw std::invalid_argument("--mode '" + args.mode + "': expected auto, ratio, strain, fragments, speed or plain");
   settings.view = parse_view(args.view);
-  if (args.strain_scale < 0 || args.speed_scale < 0 || !(args.mp4_rate > 0))
-    throw std::invalid_argument("--strain-scale, --speed-scale and --mp4-rate must be positive");
+  // The colour scales: 0 (the default) means automatic; otherwise positive and finite.
+  for (const auto& [name, value] : {std::pair{"--strain-scale", args.strain_scale}, std::pair{"--speed-scale", args.speed_scale}})
+    if (!(value >= 0 && std::isfinite(value)))
+      throw std::invalid_argument(std::string(name) + " " + general_text(value) + ": expected a positive number (0: automatic)");
+  if (!(args.mp4_rate > 0 && std::isfinite(args.mp4_rate)))
+    throw std::invalid_argument("--mp4-rate " + general_text(args.mp4_rate) + ": expected a positive number of frames per second");
   std::string ffmpeg;
   if (args.mp4) {
     ffmpeg = find_on_path("ffmpeg");
@@ -270,11 +294,14 @@ int render_command(const RenderArgs& args) {
       throw std::invalid_argument("--mp4: ffmpeg is not on the PATH (Debian: apt-get install ffmpeg); no frames written");
   }
 
-  const Config config = load_config(resolve_scene_path(args.config), args.sets);
+  const std::string path = resolve_scene_path(args.config);
+  // The default folder is out/<the file's stem, the scene's name>-frames.
+  settings.out_dir = args.out_dir.empty() ? "out/" + fs::path(path).stem().string() + "-frames" : args.out_dir;
+  const Config config = load_config_for_run(path, args.sets, settings.out_dir);
   if (args.mode == "auto")
     settings.draw.mode = config.scene.physics.breaking_enabled ? ColourMode::kRatio : ColourMode::kStrain;
   settings.every = frame_every(args.every, args.fps, config.scene.physics.dt);
-  settings.out_dir = args.out_dir.empty() ? "out/" + config.scene.name + "-frames" : args.out_dir;
+  settings.interrupt = args.interrupt;
   settings.draw.strain_scale = args.strain_scale > 0 ? args.strain_scale : default_strain_scale(config.scene);
   settings.draw.speed_scale = args.speed_scale * 100;  // m/s -> cm/s
   settings.progress = !args.quiet && isatty(STDERR_FILENO);
@@ -290,6 +317,11 @@ int render_command(const RenderArgs& args) {
               "total %.2f s [%s]\n",
               r.run.wall_s, r.simulation_blocked_s, 1e3 * r.draw_s / frames, 1e3 * r.encode_s / frames, r.wall_s,
               r.renderer.c_str());
+  if (!r.run.complete) {
+    std::fprintf(stderr, "interrupted: the %d frames drawn are kept and indexed in %s/frames.csv; summary.json says "
+                 "\"complete\": false%s\n", r.frames, settings.out_dir.c_str(), args.mp4 ? "; no video made" : "");
+    return 130;
+  }
 
   if (args.mp4) {
     const std::string pattern = settings.out_dir + "/frame_%06d.png", video = settings.out_dir + "/frames.mp4";
@@ -493,7 +525,7 @@ int figures_command(const FiguresArgs& args) {
     }
   }
   if (!gnuplot)
-    std::fprintf(stderr, "note: gnuplot is not on the PATH (Debian: gnuplot-nox): energy plots skipped\n");
+    std::fprintf(stderr, "note: gnuplot is not on the PATH (Debian: gnuplot-nox): the energy, F(m) and p(s/l) plots skipped\n");
   return 0;
 }
 

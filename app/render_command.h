@@ -12,6 +12,8 @@
 // never takes CPU time from the simulation; the caller keeps that priority afterwards.
 #pragma once
 
+#include <csignal>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,8 +26,8 @@ struct RenderArgs {
   std::string config;               // scene file or name
   std::vector<std::string> sets;    // --set overrides
   std::string out_dir;              // --out
-  int every = 0;                    // --every N: a frame every N steps (0: use fps)
-  double fps = 0;                   // --fps F: frames per second of simulated time (5e4: every 20 us)
+  std::optional<int> every;         // --every N: a frame every N steps
+  std::optional<double> fps;        // --fps F: frames per second of simulated time (5e4: every 20 us)
   std::string size = "1000x1000";   // --size WxH
   std::string mode = "auto";        // --mode: auto | ratio | strain | fragments | speed | plain
                                     // (auto: strain when breaking is off, else ratio)
@@ -35,6 +37,9 @@ struct RenderArgs {
   double strain_scale = 0;          // --strain-scale: |eps| at the colour bar's ends (0: automatic)
   double speed_scale = 0;           // --speed-scale: m/s at the colour bar's top (0: each frame's 99th percentile)
   double mp4_rate = 25;             // --mp4-rate: frames per second of the video
+  // Set by a signal handler: the run ends after the current step, the frames so far are kept
+  // and indexed, and summary.json says "complete": false (exit 130).
+  const volatile std::sig_atomic_t* interrupt = nullptr;
 };
 
 struct FiguresArgs {
@@ -49,8 +54,8 @@ int figures_command(const FiguresArgs& args);
 // ---- the pipeline behind `fragsim render`, for the tests and the benchmark
 
 // The frame step for --every / --fps (one or neither); throws std::invalid_argument naming
-// the option. Neither: a frame every 20 us of simulated time.
-int frame_every(int every, double fps, double dt);
+// the option and its value. Neither: a frame every 20 us of simulated time.
+int frame_every(std::optional<int> every, std::optional<double> fps, double dt);
 // "WxH" -> width, height; throws std::invalid_argument naming the value.
 void parse_frame_size(const std::string& text, int* width, int* height);
 // "initial" | "fit" | "X0,Y0,X1,Y1"; throws std::invalid_argument naming the value.
@@ -77,6 +82,7 @@ struct SequenceSettings {
   size_t snapshot_capacity = 0;     // frames the simulation may run ahead of the renderer
                                     // (0: snapshot_queue_capacity(scene))
   size_t encoder_capacity = 4;      // frames waiting for the encoder
+  const volatile std::sig_atomic_t* interrupt = nullptr;  // RunOptions::interrupt
 };
 
 struct SequenceResult {
@@ -93,6 +99,9 @@ struct SequenceResult {
 
 // Runs the scene with run_headless on its own thread and writes frame_000000.png, ... (tEXt:
 // time_s, step, config_hash, scene, mode), frames.csv and the run's outputs into out_dir.
+// An earlier sequence's frames, frames.csv and frames.mp4 are removed once the run is accepted
+// (a run refused for its config or time step leaves the folder as it was); if drawing or
+// writing a frame fails, summary.json is removed too, so the folder never looks complete.
 SequenceResult render_sequence(const Config& config, const SequenceSettings& settings);
 
 }  // namespace fragsim

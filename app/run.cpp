@@ -141,6 +141,16 @@ void check_stability(const Stability& s, const std::string& source) {
   }
 }
 
+Config load_config_for_run(const std::string& path, const std::vector<std::string>& sets, const std::string& out_dir) {
+  try {
+    return load_config(path, sets);
+  } catch (...) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(out_dir, ec)) remove_output(out_dir, "summary.json");
+    throw;
+  }
+}
+
 RunResult run_headless(const Config& config, const RunOptions& options, const RunHooks& hooks,
                        const Checkpoint* resume) {
   const SceneDef& def = config.scene;
@@ -167,6 +177,7 @@ RunResult run_headless(const Config& config, const RunOptions& options, const Ru
   if (stability.upper_omega_dt() > kGearStableOmegaDt)
     std::fprintf(stderr, "warning: omega*dt may reach %.3g (bound), above the Gear limit %.2g\n",
                  stability.upper_omega_dt(), kGearStableOmegaDt);
+  if (hooks.on_start) hooks.on_start();
 
   const bool measure_wave = def.kind == SceneKind::kExplosion;
   WaveMonitor wave(world.model(), scene.source, 2 * def.lattice.cell, 3 * def.lattice.cell);

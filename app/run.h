@@ -63,7 +63,14 @@ void check_stability(const Stability& stability, const std::string& source);
 struct RunHooks {
   int every = 0;                                  // 0: never
   std::function<void(const World&)> on_frame;
+  // Called once the run is accepted (output folder ready, time step checked), before the first
+  // frame: where a caller clears what an earlier run left, so a refused run touches nothing.
+  std::function<void()> on_start;
 };
+
+// load_config, and if it refuses the file or an override, removes out_dir/summary.json (an
+// earlier run's summary must not sit in the folder looking like this run's) before rethrowing.
+Config load_config_for_run(const std::string& path, const std::vector<std::string>& sets, const std::string& out_dir);
 
 struct Checkpoint;
 // resume: continue from a checkpoint of this config (fragsim resume) instead of the start.

@@ -505,7 +505,8 @@ FrameGeometry build_frame(const Snapshot& s, const DrawOptions& o, const FontAtl
         for (int k = 0; k < n && k < static_cast<int>(s.fragment.size()); ++k) ++size[s.fragment[k]];
         for (int c : size) (c == 1 ? singles : pieces) += 1;
         char buffer[128];
-        std::snprintf(buffer, sizeof buffer, "%d fragments of 2 or more polygons, %d single polygons", pieces, singles);
+        std::snprintf(buffer, sizeof buffer, "%d fragment%s of 2 or more polygons, %d single polygon%s", pieces,
+                      pieces == 1 ? "" : "s", singles, singles == 1 ? "" : "s");
         text.write(0, buffer, x1, tick_y, Align::kRight, kTextColour);
         break;
       }

@@ -2,7 +2,7 @@
 # Smoke test of the desktop app (CTest gui.smoke): fragsim-gui under Xvfb on the explosion
 # scene runs 300 steps, shows polygon 600 in the inspector, saves a screenshot and quits; the
 # checker reads the screenshot (panels there, solid drawn). Then the errors: a missing config and
-# an invalid parameter end the automated run with status 2, an unwritable screenshot folder with
+# an invalid parameter (in the config or on the command line) end the automated run with status 2, an unwritable screenshot folder with
 # status 1, each with its message and no crash. About 5 s.
 # Usage: gui_smoke.sh FRAGSIM_GUI SMOKE_CHECK WORK_DIR. Exit 77 (skipped) without Xvfb.
 set -euo pipefail
@@ -61,6 +61,17 @@ timeout 60 "$gui" explosion --set material.E=-5 --exit --timeout 30 > "$work/bad
 grep -q "material.E" "$work/bad.log" && [ "$status" -eq 2 ] ||
   { echo "invalid parameter: status $status"; cat "$work/bad.log"; exit 1; }
 echo "ok:   an invalid parameter says so (status 2)"
+# Bad command-line values: refused with their value named and status 2 (the first three before a
+# window opens; a beam id past the solid's once the solid is built).
+for bad in "--mode rainbow" "--run-steps -5" "--select-polygon -3" "--set solid.diameter=8 --select-beam 999999"; do
+  status=0
+  # shellcheck disable=SC2086 # each case is several words
+  timeout 60 "$gui" explosion $bad --exit --timeout 30 > "$work/option.log" 2>&1 || status=$?
+  value=${bad##* }
+  grep -q -- "$value" "$work/option.log" && [ "$status" -eq 2 ] ||
+    { echo "$bad: status $status"; cat "$work/option.log"; exit 1; }
+done
+echo "ok:   bad option values say so (status 2)"
 status=0
 timeout 60 "$gui" explosion --screenshot /proc/fragsim-no/shot.png --exit --timeout 30 \
   > "$work/unwritable.log" 2>&1 || status=$?

@@ -8,6 +8,10 @@
 #include <fstream>
 #include <sstream>
 
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
 #include <gtest/gtest.h>
 
 #include "app/config.h"
@@ -89,12 +93,24 @@ TEST(RenderSequence, SnapshotQueueHoldsAbout256MegabytesOfSnapshots) {
 }
 
 TEST(RenderSequence, FrameStepFromEveryOrFps) {
-  EXPECT_EQ(frame_every(7, 0, 1e-6), 7);
-  EXPECT_EQ(frame_every(0, 5e4, 1e-6), 20);
-  EXPECT_EQ(frame_every(0, 0, 1e-6), 20);   // default: every 20 us of simulated time
-  EXPECT_EQ(frame_every(0, 1e9, 1e-6), 1);  // at most one frame a step
+  EXPECT_EQ(frame_every(7, std::nullopt, 1e-6), 7);
+  EXPECT_EQ(frame_every(std::nullopt, 5e4, 1e-6), 20);
+  EXPECT_EQ(frame_every(std::nullopt, std::nullopt, 1e-6), 20);  // default: every 20 us of simulated time
+  EXPECT_EQ(frame_every(std::nullopt, 1e9, 1e-6), 1);            // at most one frame a step
   EXPECT_THROW(frame_every(5, 5e4, 1e-6), std::invalid_argument);
-  EXPECT_THROW(frame_every(-1, 0, 1e-6), std::invalid_argument);
+  EXPECT_THROW(frame_every(-1, std::nullopt, 1e-6), std::invalid_argument);
+  // Given as 0, or a rate that is not a positive finite number: refused, not taken as "not given".
+  EXPECT_THROW(frame_every(0, std::nullopt, 1e-6), std::invalid_argument);
+  EXPECT_THROW(frame_every(std::nullopt, 0.0, 1e-6), std::invalid_argument);
+  EXPECT_THROW(frame_every(std::nullopt, NAN, 1e-6), std::invalid_argument);
+  // A rate so low that the frame interval overflows an int of steps (it wrapped to a negative count).
+  try {
+    frame_every(std::nullopt, 1e-6, 1e-6);
+    ADD_FAILURE() << "--fps 1e-6 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--fps 1e-06: a frame every 1e+06 s"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(frame_every(std::nullopt, 1.0, 1e-6), 1000000);
 }
 
 TEST(RenderSequence, ArgumentErrorsNameTheValue) {
@@ -155,6 +171,14 @@ TEST(RenderCommand, BadValuesGiveOneLineErrors) {
       {small + "--mode rainbow --out '" + out + "/a'", "'rainbow'"},
       {small + "--every 5 --fps 1000 --out '" + out + "/a'", "--every 5 and --fps 1000"},
       {small + "--out '" + out + "/blocker/frames'", out + "/blocker/frames"},
+      {small + "--every 0 --out '" + out + "/a'", "--every 0"},
+      {small + "--fps 0 --out '" + out + "/a'", "--fps 0"},
+      {small + "--fps 1e-6 --out '" + out + "/a'", "--fps 1e-06: a frame every 1e+06 s"},
+      {small + "--strain-scale -1 --out '" + out + "/a'", "--strain-scale -1"},
+      {small + "--speed-scale inf --out '" + out + "/a'", "--speed-scale inf"},
+      {small + "--mp4-rate 0 --out '" + out + "/a'", "--mp4-rate 0"},
+      {small + "--out ''", "--out: expected a path, not an empty string"},
+      {small + "--every abc --out '" + out + "/a'", "error: "},
   };
   for (const auto& [arguments, expected] : cases) {
     const CommandResult r = fragsim(arguments);
@@ -162,6 +186,61 @@ TEST(RenderCommand, BadValuesGiveOneLineErrors) {
     EXPECT_NE(r.errors.find(expected), std::string::npos) << arguments << "\n" << r.errors;
     EXPECT_EQ(std::count(r.errors.begin(), r.errors.end(), '\n'), 1) << r.errors;
   }
+}
+
+// A render refused for its config or its time step leaves no folder it made, and in an earlier
+// sequence's folder it removes only summary.json (the frames, their index and the other outputs
+// stay, and the folder no longer looks like a complete run).
+TEST(RenderCommand, RefusedRunsLeaveNoFolderAndNoSummary) {
+  const std::string out = work_dir("refused");
+  fs::remove_all(out);
+  const std::string small = "render explosion --set solid.diameter=8 --set run.t_max=4e-5 --every 20 --size 64x48 --quiet ";
+  ASSERT_EQ(fragsim(small + "--out '" + out + "/seq'").status, 0);
+  ASSERT_TRUE(fs::exists(out + "/seq/summary.json"));
+  for (const char* refusal : {"--set run.t_max=-1", "--set run.dt=1e-4"}) {
+    const CommandResult r = fragsim(small + refusal + " --out '" + out + "/seq'");
+    EXPECT_NE(r.status, 0) << refusal;
+    EXPECT_FALSE(fs::exists(out + "/seq/summary.json")) << refusal;
+    EXPECT_TRUE(fs::exists(out + "/seq/frame_000002.png")) << refusal;
+    EXPECT_TRUE(fs::exists(out + "/seq/frames.csv")) << refusal;
+    ASSERT_EQ(fragsim(small + "--out '" + out + "/seq'").status, 0);
+    const CommandResult fresh = fragsim(small + refusal + " --out '" + out + "/new'");
+    EXPECT_NE(fresh.status, 0) << refusal;
+    EXPECT_FALSE(fs::exists(out + "/new")) << refusal << ": " << fresh.errors;
+  }
+}
+
+// SIGTERM during a render: exit 130, the frames drawn so far indexed in frames.csv, and
+// summary.json saying "complete": false (as for fragsim run).
+TEST(RenderCommand, InterruptKeepsTheFramesAndSaysIncomplete) {
+  const std::string out = work_dir("interrupt");
+  fs::remove_all(out);
+  fs::create_directories(fs::path(out).parent_path());
+  const std::string log = out + ".log";
+  // A run far longer than the test (no breaking, so no stop rule): killed once its second frame is on disc.
+  const std::string script = "'" FRAGSIM_EXECUTABLE "' render explosion --set solid.diameter=8 --set run.t_max=10 --set breaking.enabled=false "
+                             "--every 20 --size 64x48 --quiet --out '" + out + "' > /dev/null 2> '" + log + "' & pid=$!; "
+                             "for i in $(seq 600); do [ -e '" + out + "/frame_000001.png' ] && break; sleep 0.1; done; "
+                             "kill -TERM $pid; wait $pid";
+  const std::string script_file = out + ".sh";
+  std::ofstream(script_file) << script << "\n";
+  const int status = std::system(("bash '" + script_file + "'").c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  std::ifstream summary_file(out + "/summary.json");
+  ASSERT_TRUE(summary_file.good());
+  const auto summary = nlohmann::json::parse(summary_file);
+  EXPECT_EQ(summary.value("complete", true), false);
+  EXPECT_EQ(summary.value("stop_reason", std::string()), "interrupted");
+  std::ifstream index(out + "/frames.csv");
+  ASSERT_TRUE(index.good());
+  int rows = -1;  // the header
+  for (std::string line; std::getline(index, line);) ++rows;
+  EXPECT_GE(rows, 2);
+  int frames = 0;
+  for (const auto& entry : fs::directory_iterator(out))
+    if (entry.path().filename().string().rfind("frame_", 0) == 0 && entry.path().extension() == ".png") ++frames;
+  EXPECT_EQ(frames, rows) << "frames.csv indexes every frame on disc, and only those";
 }
 
 // The offscreen executable links Mesa's libOSMesa (which provides GL) and never libGL: one GL

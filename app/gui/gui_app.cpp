@@ -89,8 +89,7 @@ GuiApp::GuiApp(const GuiOptions& options) : options_(options) {
   output_dir_ = options.out_dir;
   scene_names_ = list_scenes(scenes_dir());
   draw_.background = Rgba{255, 255, 255, 255};
-  if (!options.mode.empty() && !parse_colour_mode(options.mode, &draw_.mode))
-    post("--mode " + options.mode + ": not a colour mode (ratio, strain, fragments, speed, plain)", true);
+  if (!options.mode.empty()) parse_colour_mode(options.mode, &draw_.mode);  // checked by main()
   post(std::string("OpenGL: ") + gl_description(), false);
   load_scene(options.config, options.sets);
 }
@@ -606,8 +605,22 @@ void GuiApp::automation() {
   const SimStatus& st = *status_;
   if (!automation_started_ && st.generation > 0) {
     automation_started_ = true;
-    if (options_.select_polygon >= 0) selected_polygon_ = options_.select_polygon;
-    if (options_.select_beam >= 0) selected_beam_ = options_.select_beam, selected_polygon_ = -1;
+    // An id past the solid's is a parameter error (with --exit: status 2), not an empty inspector.
+    if (options_.select_polygon >= st.polygons || options_.select_beam >= st.beams) {
+      const bool polygon = options_.select_polygon >= st.polygons;
+      post(std::string(polygon ? "--select-polygon " : "--select-beam ") +
+               std::to_string(polygon ? options_.select_polygon : options_.select_beam) + ": the solid has " +
+               std::to_string(polygon ? st.polygons : st.beams) + (polygon ? " polygons" : " beams") + " (ids from 0)",
+           true);
+      if (options_.exit) {  // automation: nothing to wait for
+        exit_code_ = 2;
+        exit_requested_ = true;
+        return;
+      }
+    } else {
+      if (options_.select_polygon >= 0) selected_polygon_ = options_.select_polygon;
+      if (options_.select_beam >= 0) selected_beam_ = options_.select_beam, selected_polygon_ = -1;
+    }
     if (!options_.record.empty()) {
       record_view_only_ = options_.record_view;
       try {

@@ -270,7 +270,7 @@ void GuiApp::parameters_section() {
   ImGui::SameLine(ImGui::GetContentRegionAvail().x * 0.5f);
   ImGui::SetNextItemWidth(-FLT_MIN);
   edited |= ImGui::InputScalar("##seed", ImGuiDataType_U64, &d.lattice.seed);
-  ImGui::TextDisabled("%.0f polygons; size for", estimate_polygons(d.lattice));
+  ImGui::TextDisabled("about %.0f polygons; size for", estimate_polygons(d.lattice));
   for (const auto& [target, label] : {std::pair<double, const char*>{1e3, "1e3"}, {1e4, "1e4"}, {3e4, "3e4"}}) {
     ImGui::SameLine();
     if (ImGui::SmallButton(label)) {
@@ -487,7 +487,10 @@ void GuiApp::inspector_section() {
       row("strain \xce\xb5", "%+.4f %%", s.beam_strain[b] * 100);
       row("\xce\xb8_i", "%+.4f deg (%+.3g rad)", s.beam_theta_i[b] * kRadToDeg, s.beam_theta_i[b]);
       row("\xce\xb8_j", "%+.4f deg (%+.3g rad)", s.beam_theta_j[b] * kRadToDeg, s.beam_theta_j[b]);
-      row("breaking ratio", "%.4f", s.beam_ratio[b]);
+      if (def && def->physics.break_mode == BreakMode::kStretch && !(s.beam_strain[b] > 0))
+        row("breaking ratio", "0 (not stretched: mode stretch cannot break it)");
+      else
+        row("breaking ratio", "%.4f", s.beam_ratio[b]);
       if (def) {
         const double stretch = std::pow(s.beam_strain[b] / def->physics.t_eps, 2);
         const double bend = std::max(std::abs(s.beam_theta_i[b]), std::abs(s.beam_theta_j[b])) / def->physics.t_theta;

@@ -22,6 +22,7 @@
 #include "app/build_info.h"
 #include "app/gui/gui_app.h"
 #include "render/font.h"
+#include "render/frame_geometry.h"
 
 namespace {
 
@@ -118,6 +119,20 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return cli.exit(e);
   }
+  // Parameter errors exit 2 before a window opens (app/gui/README.md).
+  const auto refuse = [](const std::string& what) {
+    std::fprintf(stderr, "fragsim-gui: %s\n", what.c_str());
+    return 2;
+  };
+  fragsim::ColourMode mode{};
+  if (!options.mode.empty() && !fragsim::parse_colour_mode(options.mode, &mode))
+    return refuse("--mode " + options.mode + ": expected ratio, strain, fragments, speed or plain");
+  if (cli.count("--run-steps") && options.run_steps < 0)
+    return refuse("--run-steps " + std::to_string(options.run_steps) + ": expected a step number, 0 or more");
+  if (cli.count("--select-polygon") && options.select_polygon < 0)
+    return refuse("--select-polygon " + std::to_string(options.select_polygon) + ": expected a polygon id, 0 or more");
+  if (cli.count("--select-beam") && options.select_beam < 0)
+    return refuse("--select-beam " + std::to_string(options.select_beam) + ": expected a beam id, 0 or more");
   int width = 1600, height = 900;
   if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 640 || height < 480 || width > 8192 ||
       height > 8192) {
