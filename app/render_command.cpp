@@ -396,14 +396,18 @@ void remove_old_panels(const std::string& dir, const std::string& id) {
 
 // Energies against time from series.csv (columns: app/run.cpp), with gnuplot's pngcairo. The
 // script is kept beside the plot (energies.gp) so that it can be edited and rerun.
-// F(m) of the run's final fragments with the fitted power law (and the exponential when beams
+// F(m) of the run's fragments at its end (the last panel) with the fitted power law (and the exponential when beams
 // also break in compression, where the paper finds one), and p(s/l), from the run's outputs.
 void plot_fragment_statistics(const std::string& dir, const std::string& title, const SceneDef& scene) {
   std::ifstream in(dir + "/summary.json");
-  const auto f = nlohmann::json::parse(in)["fragments"];
+  const auto summary = nlohmann::json::parse(in);
+  const auto& f = summary["fragments"];
   PlotCurve curve;
   curve.csv = dir + "/histogram.csv";
-  curve.label = "final fragments (2+ polygons)";
+  // The figure runs end at their last panel's time, by run.t_max, not by the stop rule.
+  char label[96];
+  std::snprintf(label, sizeof label, "fragments at t = %g ms (2+ polygons)", 1e3 * summary.value("sim_time_s", 0.0));
+  curve.label = label;
   curve.beta = f["beta_mle"].is_null() ? NAN : f["beta_mle"].get<double>();
   curve.xmin = f["xmin"].is_null() ? 0 : f["xmin"].get<double>();
   const int multi = f["multi"];
