@@ -24,9 +24,13 @@
 
 namespace {
 
-// SIGINT/SIGTERM: the run ends after the current step and writes its outputs, incomplete.
+// SIGINT/SIGTERM: the run ends after the current step and writes its outputs, incomplete. A
+// second signal is not caught (signal() is async-signal-safe): it ends the process at once.
 volatile std::sig_atomic_t g_interrupt = 0;
-extern "C" void on_signal(int) { g_interrupt = 1; }
+extern "C" void on_signal(int sig) {
+  g_interrupt = 1;
+  std::signal(sig, SIG_DFL);
+}
 
 void install_signal_handlers() {
   struct sigaction action {};
@@ -239,6 +243,9 @@ int main(int argc, char** argv) {
       return 0;
     }
   } catch (const fragsim::ConfigError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {  // a bad option value (fragsim render, figures)
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {

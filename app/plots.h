@@ -13,7 +13,7 @@ struct PlotCurve {
   std::string label;
   double beta = 0;     // fitted exponent (NaN: no fit line)
   double xmin = 0;     // g, where the fit starts
-  double tail_fraction = 1;  // fraction of the fitted fragments at or above x_min
+  double tail_fraction = 1;  // share of all fragments at or above x_min (tail_share in app/statistics.h)
   double exp_lambda = 0;     // 1/g, > 0: also draw the exponential fit of the tail
   double xmax = INFINITY;    // g, where the fit lines end (the largest fragment)
 };

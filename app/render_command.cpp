@@ -18,6 +18,7 @@
 #include <exception>
 #include <limits>
 #include <filesystem>
+#include <future>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -30,6 +31,7 @@
 #include "app/config.h"
 #include "app/output.h"
 #include "app/plots.h"
+#include "app/statistics.h"
 #include "render/offscreen_renderer.h"
 #include "render/png_encoder.h"
 #include "render/thread_priority.h"
@@ -133,8 +135,9 @@ int frame_every(std::optional<int> every, std::optional<double> fps, double dt) 
   const double period = fps ? 1.0 / *fps : 2e-5;  // s of simulated time between frames
   const double steps = std::round(period / dt);
   if (!(steps <= std::numeric_limits<int>::max()))
-    throw std::invalid_argument("--fps " + general_text(*fps) + ": a frame every " + general_text(period) +
-                                " s of simulated time is more than 2^31 - 1 steps of " + general_text(dt) + " s");
+    throw std::invalid_argument((fps ? "--fps " + general_text(*fps) : "the default frame interval") + ": a frame every " +
+                                general_text(period) + " s of simulated time is more than 2^31 - 1 steps of run.dt = " +
+                                general_text(dt) + " s" + (fps ? "" : "; give --every"));
   return std::max(1, static_cast<int>(steps));
 }
 
@@ -186,8 +189,15 @@ size_t snapshot_queue_capacity(const SceneDef& scene) {
 
 SequenceResult render_sequence(const Config& config, const SequenceSettings& settings) {
   const auto start = Clock::now();
+  std::error_code ec;
+  const bool folder_existed = fs::exists(settings.out_dir, ec);
 
   SequenceResult result;
+  // Whether the renderer started: the run clears the old frames only once it has (without
+  // OSMesa it fails at once, and an earlier sequence must not be lost to that).
+  std::promise<bool> renderer_started;
+  std::shared_future<bool> renderer_ok = renderer_started.get_future().share();
+  bool renderer_reported = false;
   SnapshotQueue snapshots(settings.snapshot_capacity ? settings.snapshot_capacity
                                                     : snapshot_queue_capacity(config.scene));
 
@@ -203,6 +213,7 @@ SequenceResult render_sequence(const Config& config, const SequenceSettings& set
       RunHooks hooks;
       hooks.every = settings.every;
       hooks.on_start = [&] {
+        if (!renderer_ok.get()) throw RenderStopped();
         remove_old_frames(settings.out_dir);
         remove_output(settings.out_dir, "frames.csv");
         remove_output(settings.out_dir, "frames.mp4");
@@ -226,6 +237,8 @@ SequenceResult render_sequence(const Config& config, const SequenceSettings& set
   std::unique_ptr<PngEncoderQueue> encoder;
   try {
     OffscreenRenderer renderer(settings.width, settings.height);  // fails at once without OSMesa
+    renderer_started.set_value(true);
+    renderer_reported = true;
     result.renderer = renderer.description();
     const std::string hash = config_hash(config.scene);
     const std::string dir = settings.out_dir;
@@ -235,6 +248,8 @@ SequenceResult render_sequence(const Config& config, const SequenceSettings& set
     DrawOptions draw = settings.draw;
     bool first = true;
     while (std::shared_ptr<const Snapshot> s = snapshots.pop()) {
+      // Interrupted: the frames queued behind are dropped (the run ends after its step).
+      if (settings.interrupt && *settings.interrupt) continue;
       const auto t0 = Clock::now();
       if (first) {
         if (settings.view.kind == ViewChoice::kInitial) draw.view = model_bounds(*s->model, 0.06);
@@ -255,12 +270,14 @@ SequenceResult render_sequence(const Config& config, const SequenceSettings& set
     encoder->finish();
   } catch (...) {
     render_error = std::current_exception();
+    if (!renderer_reported) renderer_started.set_value(false);
     snapshots.close();  // the simulation's next push fails and ends the run
   }
   simulation.join();
   if (render_error) {
     // The run may have finished and written a complete summary.json before the frame failed.
     remove_output(settings.out_dir, "summary.json");
+    if (!folder_existed) fs::remove(settings.out_dir, ec);  // a folder made for it, if empty
     std::rethrow_exception(render_error);
   }
   if (simulation_error) std::rethrow_exception(simulation_error);
@@ -291,7 +308,7 @@ int render_command(const RenderArgs& args) {
   if (args.mp4) {
     ffmpeg = find_on_path("ffmpeg");
     if (ffmpeg.empty())
-      throw std::invalid_argument("--mp4: ffmpeg is not on the PATH (Debian: apt-get install ffmpeg); no frames written");
+      throw std::runtime_error("--mp4: ffmpeg is not on the PATH (Debian: apt-get install ffmpeg); no frames written");
   }
 
   const std::string path = resolve_scene_path(args.config);
@@ -410,8 +427,7 @@ void plot_fragment_statistics(const std::string& dir, const std::string& title, 
   curve.label = label;
   curve.beta = f["beta_mle"].is_null() ? NAN : f["beta_mle"].get<double>();
   curve.xmin = f["xmin"].is_null() ? 0 : f["xmin"].get<double>();
-  const int multi = f["multi"];
-  curve.tail_fraction = multi > 0 ? f["tail"].get<int>() / static_cast<double>(multi) : 1.0;
+  curve.tail_fraction = tail_share(f["tail"].get<int>(), f["count"].get<int>());
   if (f.contains("largest_mass_g") && f["largest_mass_g"].is_number()) curve.xmax = f["largest_mass_g"];
   if (scene.physics.break_mode == BreakMode::kAll && !f["exp_lambda_per_g"].is_null())
     curve.exp_lambda = f["exp_lambda_per_g"];

@@ -100,8 +100,9 @@ struct SequenceResult {
 // Runs the scene with run_headless on its own thread and writes frame_000000.png, ... (tEXt:
 // time_s, step, config_hash, scene, mode), frames.csv and the run's outputs into out_dir.
 // An earlier sequence's frames, frames.csv and frames.mp4 are removed once the run is accepted
-// (a run refused for its config or time step leaves the folder as it was); if drawing or
-// writing a frame fails, summary.json is removed too, so the folder never looks complete.
+// (a run refused for its config or time step removes only summary.json, and a folder it made);
+// if drawing or writing a frame fails, summary.json is removed too, so the folder never looks
+// complete. Interrupted (settings.interrupt), it stops drawing: the frames queued are dropped.
 SequenceResult render_sequence(const Config& config, const SequenceSettings& settings);
 
 }  // namespace fragsim

@@ -96,6 +96,8 @@ nlohmann::ordered_json fragment_json(const FragmentAnalysis& a) {
   j["beta_mle_err"] = number_or_null(a.mle.valid && a.mle.bootstrap > 1, a.mle.beta_err);
   j["xmin"] = number_or_null(a.mle.valid, a.mle.xmin);
   j["ks_distance"] = number_or_null(a.mle.valid, a.mle.ks);
+  j["xmin_candidates"] = a.mle.candidates;
+  j["xmin_candidates_scanned"] = a.mle.scanned;
   j["tail"] = a.mle.tail;
   j["tail_decades"] = a.tail_decades;
   j["bootstrap"] = a.mle.bootstrap;

@@ -81,6 +81,7 @@ namespace {
 struct TailFit {
   double alpha = 0, xmin = 0, ks = INFINITY;
   size_t start = 0;
+  size_t candidates = 0, scanned = 0;  // distinct x_min candidates, and how many were scanned
 };
 
 // Best x_min over candidate ranks of sorted data (Clauset et al. 2009, section 3.3).
@@ -95,9 +96,20 @@ TailFit best_tail(const std::vector<double>& x, int min_tail) {
   std::vector<size_t> candidates;
   for (size_t k = 0; k + min_tail <= n; ++k)
     if (k == 0 || x[k] != x[k - 1]) candidates.push_back(k);
-  // Every candidate is scanned (no thinning). A candidate's KS distance is a running maximum, so
-  // its scan stops as soon as it reaches the best distance so far: it can no longer win (ties go
-  // to the smaller x_min, as in a full scan), and the argmin is exactly that of a full scan.
+  // Every candidate is scanned while candidates x data stay within kXminScanBudget (all the
+  // pooled sweeps here: ~5500 masses); beyond, the scan (O(n^2)) is thinned to that many
+  // candidates, evenly spaced in rank, and the fit says so. A candidate's KS distance is a running
+  // maximum, so its scan stops as soon as it reaches the best distance so far: it can no longer
+  // win (ties go to the smaller x_min, as in a full scan), and the argmin is exactly that of a
+  // scan of every candidate.
+  best.candidates = candidates.size();
+  const size_t most = std::max<size_t>(400, static_cast<size_t>(kXminScanBudget / static_cast<double>(n)));
+  if (candidates.size() > most) {
+    std::vector<size_t> thinned;
+    for (size_t q = 0; q < most; ++q) thinned.push_back(candidates[q * candidates.size() / most]);
+    candidates.swap(thinned);
+  }
+  best.scanned = candidates.size();
   for (size_t start : candidates) {
     const double xmin = x[start];
     const double tail = static_cast<double>(n - start);
@@ -110,7 +122,7 @@ TailFit best_tail(const std::vector<double>& x, int min_tail) {
       const double below = static_cast<double>(k - start) / tail, above = static_cast<double>(k - start + 1) / tail;
       ks = std::max(ks, std::max(std::abs(model - below), std::abs(above - model)));
     }
-    if (ks < best.ks) best = {alpha, xmin, ks, start};
+    if (ks < best.ks) best.alpha = alpha, best.xmin = xmin, best.ks = ks, best.start = start;
   }
   return best;
 }
@@ -158,6 +170,8 @@ PowerLawFit fit_power_law(std::vector<double> data, int min_tail, int bootstrap,
   fit.xmin = t.xmin;
   fit.ks = t.ks;
   fit.tail = static_cast<int>(data.size() - t.start);
+  fit.candidates = static_cast<int>(t.candidates);
+  fit.scanned = static_cast<int>(t.scanned);
 
   // Exponential of the same tail, and Vuong's likelihood ratio test (Clauset et al. section 5);
   // also over the whole range (x_min = smallest datum), which is where the paper's eye compares.

@@ -41,12 +41,19 @@ struct PowerLawFit {
   double ks = 0;         // KS distance at x_min
   int tail = 0;          // n: data >= x_min
   int bootstrap = 0;     // resamples used
+  int candidates = 0;    // distinct x_min candidates (data values leaving at least min_tail points)
+  int scanned = 0;       // of them scanned: all unless candidates x data > kXminScanBudget
   double exp_lambda = 0;        // 1/g, exponential fit of the tail: lambda = 1/mean(x - x_min)
   double llr = 0;               // sum over the tail of ln p_powerlaw - ln p_exponential (> 0: power law)
   double llr_p = 0;             // Vuong's two-sided p-value of the sign of llr
   double llr_full = 0;          // the same comparison over all the data (x_min = smallest datum)
   double llr_full_p = 0;
 };
+
+// The x_min scan's work limit, in candidates times data points: 5500 power-law masses (a pooled
+// 32-seed point) scan all their candidates, 0.03 s a fit here; 20,000 scan 10,000 of theirs,
+// 0.17 s; 10^5 scan 2000, 0.27 s.
+inline constexpr double kXminScanBudget = 2e8;
 
 // Continuous power law on data (masses). Candidate x_min values are the distinct data values
 // leaving at least `min_tail` points. `bootstrap` resamples with a fixed seed (deterministic).
@@ -83,6 +90,12 @@ struct FragmentAnalysis {
 };
 
 inline constexpr int kHistogramBinsPerDecade = 5;
+
+// The share of all fragments (singles too) in the fitted tail: the factor that puts the fitted
+// density (beta-1)/x_min (m/x_min)^-beta on F(m)'s normalisation, which counts every fragment.
+inline double tail_share(int tail, int fragments) {
+  return fragments > 0 ? static_cast<double>(tail) / fragments : 1.0;
+}
 
 FragmentAnalysis analyse_fragments(const std::vector<double>& masses, const std::vector<int>& polygons,
                                    int bootstrap = 200);

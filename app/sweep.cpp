@@ -540,9 +540,8 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
                         histogram_csv(a.histogram_all, a.histogram_multi));
       write_file_atomic(options.out_dir + "/pooled", std::string(base) + "_broken_fraction.csv",
                         broken_fraction_csv(p.broken));
-      const int multi = a.fragments - a.singles;
       curves.push_back({options.out_dir + "/pooled/" + base + "_histogram.csv", label, a.mle.valid ? a.mle.beta : NAN,
-                        a.mle.valid ? a.mle.xmin : NAN, multi > 0 ? a.mle.tail / static_cast<double>(multi) : 1.0,
+                        a.mle.valid ? a.mle.xmin : NAN, tail_share(a.mle.tail, a.fragments),
                         0.0, a.largest_mass});
       fraction_curves.push_back({options.out_dir + "/pooled/" + base + "_broken_fraction.csv", label, NAN, NAN, 1.0});
       // An undefined fit (too few fragments, too few bins) leaves its cells empty, never 0.
@@ -557,7 +556,9 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
               << at_t_max << ',' << cell(true, paper) << '\n';
       // Without a bootstrap (sweep.bootstrap < 2 resamples) the exponent has no uncertainty.
       const bool has_error = a.mle.valid && a.mle.bootstrap > 1;
-      const std::string error_text = has_error ? " ± " + fixed(a.mle.beta_err, 2) : " (no bootstrap)";
+      const std::string error_text = has_error            ? " ± " + fixed(a.mle.beta_err, 2)
+                                     : def.bootstrap > 1 ? " (no bootstrap fit)"
+                                                         : " (no bootstrap)";
       table << "| " << series.name << " | " << value_text(series.values[v]) << " | " << p.runs << " | "
             << a.fragments - a.singles << " | " << a.singles << " | "
             << (a.mle.valid ? fixed(a.mle.beta, 2) + error_text : "-") << " | "
@@ -572,7 +573,10 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
           if (std::abs(d) >= 0.005)
             differences << "- " << series.name << ", " << label << ": beta_mle = " << fixed(a.mle.beta, 2)
                         << " against the paper's " << fixed(paper, 2)
-                        << " (no uncertainty to judge the difference by: sweep.bootstrap = " << def.bootstrap << ").\n";
+                        << " (no uncertainty to judge the difference by: "
+                        << (def.bootstrap > 1 ? "fewer than 2 of the " + std::to_string(def.bootstrap) + " resamples could be fitted"
+                                              : "sweep.bootstrap = " + std::to_string(def.bootstrap))
+                        << ").\n";
         } else if (a.mle.beta_err > 0 ? std::abs(d) > 2 * a.mle.beta_err : std::abs(d) >= 0.005) {
           differences << "- " << series.name << ", " << label << ": beta_mle = " << fixed(a.mle.beta, 2) << " ± "
                       << fixed(a.mle.beta_err, 2) << " against the paper's " << fixed(paper, 2) << " ("
@@ -627,7 +631,8 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
             "b such that its integral is p0.\n\n";
   report << table.str() << "\n";
   report << "## Where ours differs from the paper\n\n";
-  report << (differences.str().empty() ? std::string("No point with a paper value differs by more than two standard errors.\n")
+  report << (differences.str().empty() ? std::string("No point with a paper value differs by more than two standard errors "
+                                                    "(or, without an uncertainty, by 0.005 or more).\n")
                                        : differences.str())
          << "\n";
   if (!plots_md.str().empty()) report << "## Plots\n\n" << plots_md.str();

@@ -16,6 +16,7 @@ add_executable(fragsim_tests
   test_sweep.cpp
   test_elastic.cpp
   test_run.cpp
+  test_output.cpp
   test_snapshot.cpp
   test_config.cpp
 )

@@ -61,9 +61,10 @@ timeout 60 "$gui" explosion --set material.E=-5 --exit --timeout 30 > "$work/bad
 grep -q "material.E" "$work/bad.log" && [ "$status" -eq 2 ] ||
   { echo "invalid parameter: status $status"; cat "$work/bad.log"; exit 1; }
 echo "ok:   an invalid parameter says so (status 2)"
-# Bad command-line values: refused with their value named and status 2 (the first three before a
+# Bad command-line values: refused with their value named and status 2 (all but the last before a
 # window opens; a beam id past the solid's once the solid is built).
-for bad in "--mode rainbow" "--run-steps -5" "--select-polygon -3" "--set solid.diameter=8 --select-beam 999999"; do
+for bad in "--mode rainbow" "--run-steps -5" "--run-steps abc" "--select-polygon -3" "--no-such-option" \
+  "--set solid.diameter=8 --select-beam 999999"; do
   status=0
   # shellcheck disable=SC2086 # each case is several words
   timeout 60 "$gui" explosion $bad --exit --timeout 30 > "$work/option.log" 2>&1 || status=$?

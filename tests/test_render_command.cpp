@@ -111,6 +111,14 @@ TEST(RenderSequence, FrameStepFromEveryOrFps) {
     EXPECT_NE(std::string(e.what()).find("--fps 1e-06: a frame every 1e+06 s"), std::string::npos) << e.what();
   }
   EXPECT_EQ(frame_every(std::nullopt, 1.0, 1e-6), 1000000);
+  // The default interval (20 us) overflows too at a tiny run.dt: named as such, not as --fps.
+  try {
+    frame_every(std::nullopt, std::nullopt, 1e-15);
+    ADD_FAILURE() << "run.dt = 1e-15 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("the default frame interval: a frame every 2e-05 s"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(RenderSequence, ArgumentErrorsNameTheValue) {
@@ -160,32 +168,41 @@ TEST(RenderCommand, SmallRunWritesFrames) {
   EXPECT_FALSE(fs::exists(out + "/frame_000003.png"));
 }
 
+// Each bad value: a one-line error naming it, exit 2 for a bad command line (option values, CLI
+// parse errors) and 1 for an output folder that cannot be made.
 TEST(RenderCommand, BadValuesGiveOneLineErrors) {
   const std::string out = work_dir("bad");
   fs::create_directories(out);
   std::ofstream(out + "/blocker") << "a file, not a folder";
   const std::string small = "render explosion --set solid.diameter=8 --set run.t_max=2e-5 --quiet ";
-  const std::pair<std::string, std::string> cases[] = {
-      {small + "--size 12x --out '" + out + "/a'", "'12x'"},
-      {small + "--size 20000x100 --out '" + out + "/a'", "'20000x100'"},
-      {small + "--mode rainbow --out '" + out + "/a'", "'rainbow'"},
-      {small + "--every 5 --fps 1000 --out '" + out + "/a'", "--every 5 and --fps 1000"},
-      {small + "--out '" + out + "/blocker/frames'", out + "/blocker/frames"},
-      {small + "--every 0 --out '" + out + "/a'", "--every 0"},
-      {small + "--fps 0 --out '" + out + "/a'", "--fps 0"},
-      {small + "--fps 1e-6 --out '" + out + "/a'", "--fps 1e-06: a frame every 1e+06 s"},
-      {small + "--strain-scale -1 --out '" + out + "/a'", "--strain-scale -1"},
-      {small + "--speed-scale inf --out '" + out + "/a'", "--speed-scale inf"},
-      {small + "--mp4-rate 0 --out '" + out + "/a'", "--mp4-rate 0"},
-      {small + "--out ''", "--out: expected a path, not an empty string"},
-      {small + "--every abc --out '" + out + "/a'", "error: "},
+  struct Case {
+    std::string arguments, expected;
+    int status;
   };
-  for (const auto& [arguments, expected] : cases) {
-    const CommandResult r = fragsim(arguments);
-    EXPECT_NE(r.status, 0) << arguments;
-    EXPECT_NE(r.errors.find(expected), std::string::npos) << arguments << "\n" << r.errors;
+  const Case cases[] = {
+      {small + "--size 12x --out '" + out + "/a'", "'12x'", 2},
+      {small + "--size 20000x100 --out '" + out + "/a'", "'20000x100'", 2},
+      {small + "--mode rainbow --out '" + out + "/a'", "'rainbow'", 2},
+      {small + "--every 5 --fps 1000 --out '" + out + "/a'", "--every 5 and --fps 1000", 2},
+      {small + "--out '" + out + "/blocker/frames'", out + "/blocker/frames", 1},
+      {small + "--every 0 --out '" + out + "/a'", "--every 0", 2},
+      {small + "--fps 0 --out '" + out + "/a'", "--fps 0", 2},
+      {small + "--fps 1e-6 --out '" + out + "/a'", "--fps 1e-06: a frame every 1e+06 s", 2},
+      {small + "--strain-scale -1 --out '" + out + "/a'", "--strain-scale -1", 2},
+      {small + "--speed-scale inf --out '" + out + "/a'", "--speed-scale inf", 2},
+      {small + "--mp4-rate 0 --out '" + out + "/a'", "--mp4-rate 0", 2},
+      {small + "--out ''", "--out: expected a path, not an empty string", 2},
+      {small + "--every abc --out '" + out + "/a'", "error: ", 2},
+      {small + "--no-such-option --out '" + out + "/a'", "error: ", 2},
+  };
+  for (const Case& c : cases) {
+    const CommandResult r = fragsim(c.arguments);
+    ASSERT_TRUE(WIFEXITED(r.status)) << c.arguments;
+    EXPECT_EQ(WEXITSTATUS(r.status), c.status) << c.arguments << "\n" << r.errors;
+    EXPECT_NE(r.errors.find(c.expected), std::string::npos) << c.arguments << "\n" << r.errors;
     EXPECT_EQ(std::count(r.errors.begin(), r.errors.end(), '\n'), 1) << r.errors;
   }
+  EXPECT_FALSE(fs::exists(out + "/a")) << "no refused render made its folder";
 }
 
 // A render refused for its config or its time step leaves no folder it made, and in an earlier
@@ -208,6 +225,25 @@ TEST(RenderCommand, RefusedRunsLeaveNoFolderAndNoSummary) {
     EXPECT_NE(fresh.status, 0) << refusal;
     EXPECT_FALSE(fs::exists(out + "/new")) << refusal << ": " << fresh.errors;
   }
+}
+
+// A frame that cannot be written (a full disc: the first frame's temp file is a link to
+// /dev/full) ends the render with exit 1 and the file named, and leaves no summary.json (the run
+// may have finished and written one first), no frames.csv and no temp file.
+TEST(RenderCommand, AFrameThatCannotBeWrittenLeavesNoSummary) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const std::string out = work_dir("full");
+  fs::remove_all(out);
+  fs::create_directories(out);
+  fs::create_symlink("/dev/full", out + "/frame_000000.png.tmp");
+  const CommandResult r = fragsim("render explosion --set solid.diameter=8 --set run.t_max=4e-5 --every 20 --size 64x48 "
+                                  "--quiet --out '" + out + "'");
+  ASSERT_TRUE(WIFEXITED(r.status));
+  EXPECT_EQ(WEXITSTATUS(r.status), 1) << r.errors;
+  EXPECT_NE(r.errors.find("frame_000000.png: write failed"), std::string::npos) << r.errors;
+  EXPECT_FALSE(fs::exists(out + "/summary.json"));
+  EXPECT_FALSE(fs::exists(out + "/frames.csv"));
+  EXPECT_FALSE(fs::exists(fs::symlink_status(out + "/frame_000000.png.tmp")));
 }
 
 // SIGTERM during a render: exit 130, the frames drawn so far indexed in frames.csv, and

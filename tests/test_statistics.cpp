@@ -130,7 +130,7 @@ TEST(Statistics, BrokenFractionIsFlatWhenBreakingIgnoresTheShape) {
   std::vector<uint8_t> broken;
   for (int k = 0; k < 10; ++k)
     for (int m = 0; m < 10 * (k + 1); ++m) s.push_back(0.1 * k + 0.05), broken.push_back(m % 5 == 0 ? 1 : 0);
-  s.push_back(1.2), broken.push_back(0);  // one beam in the last of 12 bins; bin 11 (1.0 .. 1.1) is empty
+  s.push_back(1.2), broken.push_back(0);  // one beam in the last of 12 bins, bins[11]; bins[10] (1.0 .. 1.1) is empty
   const auto bins = broken_fraction(s, broken, 12);
   ASSERT_EQ(bins.size(), 12u);
   const double width = 1.2 / 12, p0 = 110.0 / 551.0;
@@ -140,7 +140,7 @@ TEST(Statistics, BrokenFractionIsFlatWhenBreakingIgnoresTheShape) {
   EXPECT_TRUE(std::isnan(bins[10].fraction));
   EXPECT_EQ(bins[11].p, 0.0);
   const std::string csv = broken_fraction_csv(bins);
-  EXPECT_NE(csv.find(",0,0,,\n"), std::string::npos) << csv;  // bin 11: no beams, empty fraction and p
+  EXPECT_NE(csv.find(",0,0,,\n"), std::string::npos) << csv;  // bins[10]: no beams, empty fraction and p
 }
 
 // Masses within an ulp or so of a bin edge, at both ends, are counted: all four of them.
@@ -184,6 +184,18 @@ double reference_xmin(std::vector<double> x, int min_tail) {
 
 // x_min is the KS minimiser over every distinct candidate, also for data sets with thousands of
 // them (a scan thinned to 400 of these ~2990 candidates, as before, picked 4.97544 instead of 4.9669).
+// Within the work limit every candidate is scanned; beyond it, kXminScanBudget / n of them, and
+// the fit says how many of how many.
+TEST(Statistics, XminScanIsThinnedOnlyBeyondItsBudget) {
+  const PowerLawFit small = fit_power_law(power_law_sample(2.3, 14.0, 5500, 21), 10, 0);
+  EXPECT_EQ(small.candidates, 5491);
+  EXPECT_EQ(small.scanned, 5491);
+  const PowerLawFit large = fit_power_law(power_law_sample(2.3, 14.0, 20000, 22), 10, 0);
+  EXPECT_EQ(large.candidates, 19991);
+  EXPECT_EQ(large.scanned, static_cast<int>(kXminScanBudget / 20000));
+  EXPECT_NEAR(large.beta, 2.3, 4 * 1.3 / std::sqrt(20000.0 * 0.5));
+}
+
 TEST(Statistics, XminScansEveryCandidate) {
   std::vector<double> x = power_law_sample(2.0, 5.0, 2000, 11);
   Random rng(12);
@@ -207,6 +219,17 @@ TEST(Statistics, AnalysisExcludesSingles) {
   double integral_multi = 0;
   for (const auto& b : a.histogram_multi) integral_multi += b.density * (b.high - b.low);
   EXPECT_NEAR(integral_multi, 500.0 / 700.0, 1e-12);
+  // The fitted density drawn over F(m), tail_share (beta-1)/x_min (m/x_min)^-beta, integrates
+  // from x_min to tail_share, which lies between F_multi's integral over the bins above x_min and
+  // over those reaching past it (the plots' line sits on the points).
+  double above = 0, reaching = 0;
+  for (const auto& b : a.histogram_multi) {
+    if (b.low >= a.mle.xmin) above += b.density * (b.high - b.low);
+    if (b.high > a.mle.xmin) reaching += b.density * (b.high - b.low);
+  }
+  const double share = tail_share(a.mle.tail, a.fragments);
+  EXPECT_LE(above, share + 1e-12);
+  EXPECT_GE(reaching, share - 1e-12);
 }
 
 // The fit lines of a mass histogram plot span x_min .. the largest fragment only (a steep fit

@@ -277,8 +277,8 @@ void GuiApp::read_simulation() {
           if (b.count > 0) plot_mass_all_.push_back(std::sqrt(b.low * b.high)), plot_density_all_.push_back(b.density);
         const int multi = a.fragments - a.singles;
         if (a.mle.valid && multi > 0) {
-          // The fitted density of the tail, on F's normalisation: (tail / multi) (beta-1)/xmin (m/xmin)^-beta.
-          const double amplitude = static_cast<double>(a.mle.tail) / multi * (a.mle.beta - 1) / a.mle.xmin;
+          // The fitted density of the tail, on F's normalisation: tail_share (beta-1)/xmin (m/xmin)^-beta.
+          const double amplitude = tail_share(a.mle.tail, a.fragments) * (a.mle.beta - 1) / a.mle.xmin;
           double largest = a.mle.xmin;
           for (size_t k = 0; k < report.masses.size(); ++k)
             if (report.polygons[k] > 1) largest = std::max(largest, report.masses[k]);

@@ -117,7 +117,9 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
+    if (e.get_exit_code() == 0) return cli.exit(e);  // --help, --version
+    std::fprintf(stderr, "fragsim-gui: %s (fragsim-gui --help lists the options)\n", e.what());
+    return 2;
   }
   // Parameter errors exit 2 before a window opens (app/gui/README.md).
   const auto refuse = [](const std::string& what) {
