@@ -384,8 +384,8 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
       std::printf("sweep %s: %zu runs, %zu to run now on %d MPI workers (the others are done or shared)\n",
                   def.title.c_str(), runs.size(), todo.size(), mpi_size() - 1);
     else
-      std::printf("sweep %s: %zu runs, %zu to run now on %d threads (the others are done or shared)\n",
-                  def.title.c_str(), runs.size(), todo.size(), threads);
+      std::printf("sweep %s: %zu runs, %zu to run now on %d thread%s (the others are done or shared)\n",
+                  def.title.c_str(), runs.size(), todo.size(), threads, threads == 1 ? "" : "s");
     std::fflush(stdout);
   }
 
