@@ -74,7 +74,7 @@ bool plot_broken_fractions(const std::vector<PlotCurve>& curves, const std::stri
     << "set xlabel 's/l (beam section / length)'\nset ylabel 'p(s/l), integral = p_0'\n"
     << "set title " << quoted(title) << " noenhanced\nset key outside right top\n";
   for (size_t k = 0; k < curves.size(); ++k)
-    g << (k ? ", \\\n  " : "plot ") << quoted(curves[k].csv) << " every ::1 using 3:7 with linespoints lc " << k + 1
+    g << (k ? ", \\\n  " : "plot ") << quoted(curves[k].csv) << " every ::1 using 3:7:8 with yerrorlines lc " << k + 1
       << " pt 7 ps 0.8 title " << quoted(curves[k].label) << " noenhanced";
   g << "\n";
   return run_gnuplot(g.str());

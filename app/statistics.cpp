@@ -229,8 +229,39 @@ std::vector<BrokenFractionBin> broken_fraction(const std::vector<double>& s_over
   }
   const double p0 = static_cast<double>(broken_total) / static_cast<double>(s_over_l.size());
   const double b = fraction_integral > 0 ? p0 / fraction_integral : 0.0;
-  for (auto& bin : out) bin.p = bin.beams ? b * bin.fraction : NAN;
+  for (auto& bin : out) {
+    bin.p = bin.beams ? b * bin.fraction : NAN;
+    const double f = (bin.broken + 0.5) / (bin.beams + 1.0);
+    bin.p_err = bin.beams ? b * std::sqrt(f * (1 - f) / bin.beams) : NAN;
+  }
   return out;
+}
+
+BrokenFractionTrend broken_fraction_trend(const std::vector<BrokenFractionBin>& bins, int min_beams) {
+  BrokenFractionTrend t;
+  double all_beams = 0;
+  for (const auto& b : bins) all_beams += b.beams;
+  const BrokenFractionBin* low = nullptr;
+  for (const auto& b : bins) {
+    if (b.beams < min_beams) continue;
+    ++t.bins;
+    t.last_s_over_l = 0.5 * (b.low + b.high);
+    if (!t.rises && low) {
+      const double err = std::hypot(b.p_err, low->p_err);
+      if (b.p - low->p > 2 * err) {
+        t.rises = true;
+        t.low_s_over_l = 0.5 * (low->low + low->high), t.low_p = low->p, t.low_err = low->p_err;
+        t.rise_s_over_l = 0.5 * (b.low + b.high), t.rise_p = b.p, t.rise_err = b.p_err;
+        t.sigmas = (b.p - low->p) / err;
+        double after = 0;
+        for (const auto& c : bins)
+          if (c.low > low->low) after += c.beams;
+        t.beams_after_low = all_beams > 0 ? after / all_beams : 0;
+      }
+    }
+    if (!low || b.p < low->p) low = &b;
+  }
+  return t;
 }
 
 // ---------------------------------------------------------------- CSV
@@ -249,11 +280,11 @@ std::string histogram_csv(const std::vector<HistogramBin>& all, const std::vecto
 
 std::string broken_fraction_csv(const std::vector<BrokenFractionBin>& bins) {
   std::ostringstream s;
-  s << "s_over_l_low,s_over_l_high,s_over_l_centre,beams,broken,fraction_broken,p\n";
+  s << "s_over_l_low,s_over_l_high,s_over_l_centre,beams,broken,fraction_broken,p,p_err\n";
   const auto cell = [](double v) { return std::isfinite(v) ? format_exact(v) : std::string(); };
   for (const auto& b : bins)
     s << format_exact(b.low) << ',' << format_exact(b.high) << ',' << format_exact(0.5 * (b.low + b.high)) << ','
-      << b.beams << ',' << b.broken << ',' << cell(b.fraction) << ',' << cell(b.p) << '\n';
+      << b.beams << ',' << b.broken << ',' << cell(b.fraction) << ',' << cell(b.p) << ',' << cell(b.p_err) << '\n';
   return s.str();
 }
 

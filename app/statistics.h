@@ -64,7 +64,22 @@ struct BrokenFractionBin {
   int beams = 0, broken = 0;
   double fraction = 0;       // broken / beams in the bin (NaN without beams)
   double p = 0;              // the paper's p(s/l) = b * fraction, integrating to p0 = N_broken / N (NaN without beams)
+  double p_err = 0;          // its binomial standard error b sqrt(f (1 - f) / beams), f = (broken + 1/2) / (beams + 1)
 };
+
+// Whether p(s/l) decreases, as the paper finds it does (monotonically), over the bins holding at
+// least `min_beams` beams: it rises where a bin's p lies more than two combined standard errors
+// above the lowest p of the bins before it.
+struct BrokenFractionTrend {
+  int bins = 0;                // bins with at least min_beams beams
+  double last_s_over_l = 0;    // the centre of the last of them
+  bool rises = false;
+  double low_s_over_l = 0, low_p = 0, low_err = 0;    // the lowest bin before the rise
+  double rise_s_over_l = 0, rise_p = 0, rise_err = 0; // the first bin that rises above it
+  double sigmas = 0;           // (rise_p - low_p) / combined standard error
+  double beams_after_low = 0;  // the share of all beams in the bins after the low one
+};
+BrokenFractionTrend broken_fraction_trend(const std::vector<BrokenFractionBin>& bins, int min_beams = 30);
 std::vector<BrokenFractionBin> broken_fraction(const std::vector<double>& s_over_l,
                                                const std::vector<uint8_t>& broken, int bins);
 

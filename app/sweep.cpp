@@ -469,6 +469,7 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
            "beta_slope | LLR at x_min (p) | LLR full range (p) | p0 | ended at t_max | paper beta |\n";
   table << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::ostringstream differences;
+  std::ostringstream trends;  // p(s/l) per point: decreasing, or where it rises
   std::ostringstream plots_md;
   // Distinct runs pooled (Table 2 shares one point between its series): wall time and build.
   std::map<std::string, std::pair<double, std::string>> pooled_runs;
@@ -567,6 +568,24 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
             << (a.mle.valid ? fixed(a.mle.llr, 1) + " (" + general(a.mle.llr_p) + ")" : "-") << " | "
             << (a.mle.valid ? fixed(a.mle.llr_full, 1) + " (" + general(a.mle.llr_full_p) + ")" : "-") << " | "
             << fixed(p.p0, 3) << " | " << at_t_max << " of " << p.runs << " | " << (std::isfinite(paper) ? fixed(paper, 2) : "") << " |\n";
+      // p(s/l): the paper finds it decreasing for all its parameter values.
+      const BrokenFractionTrend trend = broken_fraction_trend(p.broken);
+      trends << "- " << series.name << ", " << label << ": ";
+      if (trend.rises) {
+        const std::string rise = "falls to " + fixed(trend.low_p, 3) + " ± " + fixed(trend.low_err, 3) + " at s/l = " +
+                                 fixed(trend.low_s_over_l, 2) + ", then rises to " + fixed(trend.rise_p, 3) + " ± " +
+                                 fixed(trend.rise_err, 3) + " at s/l = " + fixed(trend.rise_s_over_l, 2) + " (" +
+                                 fixed(trend.sigmas, 1) + " standard errors; the bins beyond s/l = " +
+                                 fixed(trend.low_s_over_l, 2) + " hold " + fixed(100 * trend.beams_after_low, 1) +
+                                 " % of the beams)";
+        trends << rise << ".\n";
+        if (std::isfinite(paper))
+          differences << "- " << series.name << ", " << label << ": p(s/l) " << rise
+                      << ", where the paper's decreases monotonically.\n";
+      } else {
+        trends << "decreasing within two standard errors over its " << trend.bins << " bins of 30 or more beams (s/l up to "
+               << fixed(trend.last_s_over_l, 2) << ").\n";
+      }
       if (std::isfinite(paper) && a.mle.valid) {
         const double d = a.mle.beta - paper;
         if (!has_error) {
@@ -630,6 +649,10 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
             "(run.quiet_steps steps without a break). p(s/l) (plots): the paper's b N_broken(s/l) / N(s/l) in 20 bins of s/l, "
             "b such that its integral is p0.\n\n";
   report << table.str() << "\n";
+  report << "## p(s/l)\n\nIts trend over the bins of 30 or more beams (the paper: monotonically decreasing). It rises "
+            "where a bin lies more than two combined standard errors (binomial, b sqrt(f (1 - f) / N)) above the lowest bin "
+            "before it.\n\n"
+         << trends.str() << "\n";
   report << "## Where ours differs from the paper\n\n";
   report << (differences.str().empty() ? std::string("No point with a paper value differs by more than two standard errors "
                                                     "(or, without an uncertainty, by 0.005 or more).\n")

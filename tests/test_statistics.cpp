@@ -140,7 +140,39 @@ TEST(Statistics, BrokenFractionIsFlatWhenBreakingIgnoresTheShape) {
   EXPECT_TRUE(std::isnan(bins[10].fraction));
   EXPECT_EQ(bins[11].p, 0.0);
   const std::string csv = broken_fraction_csv(bins);
-  EXPECT_NE(csv.find(",0,0,,\n"), std::string::npos) << csv;  // bins[10]: no beams, empty fraction and p
+  EXPECT_NE(csv.find(",0,0,,,\n"), std::string::npos) << csv;  // bins[10]: no beams, empty fraction, p and error
+  // The standard error: b sqrt(f (1 - f) / N) with f = (broken + 1/2) / (N + 1); bins[0]: 2 of 10.
+  const double b = bins[0].p / bins[0].fraction, f = 2.5 / 11;
+  EXPECT_NEAR(bins[0].p_err, b * std::sqrt(f * (1 - f) / 10), 1e-15);
+  EXPECT_GT(bins[11].p_err, 0.0) << "one unbroken beam is not an exact 0";
+}
+
+// The trend check: a p(s/l) that falls and then rises by more than two combined standard errors
+// is caught at the first bin that does, measured from the lowest bin before it; bins with fewer
+// than min_beams beams are ignored; a flat or falling one does not rise.
+TEST(Statistics, BrokenFractionTrendFindsARise) {
+  auto bins_of = [](const std::vector<std::pair<int, int>>& beams_broken) {
+    std::vector<double> s;
+    std::vector<uint8_t> broken;
+    for (size_t k = 0; k < beams_broken.size(); ++k)
+      for (int m = 0; m < beams_broken[k].first; ++m)
+        s.push_back(0.1 * static_cast<double>(k) + 0.05), broken.push_back(m < beams_broken[k].second ? 1 : 0);
+    return broken_fraction(s, broken, static_cast<int>(beams_broken.size()));
+  };
+  // Fractions 0.8, 0.6, 0.4, 0.4, 0.7 (1000 beams each): a rise at the fifth bin, from the third.
+  const BrokenFractionTrend rise = broken_fraction_trend(bins_of({{1000, 800}, {1000, 600}, {1000, 400}, {1000, 400}, {1000, 700}}));
+  EXPECT_TRUE(rise.rises);
+  EXPECT_EQ(rise.bins, 5);
+  EXPECT_NEAR(rise.low_s_over_l, 0.225, 1e-9);  // bins of 0.09 (0 .. the largest s/l, 0.45)
+  EXPECT_NEAR(rise.rise_s_over_l, 0.405, 1e-9);
+  EXPECT_GT(rise.sigmas, 10);
+  EXPECT_NEAR(rise.beams_after_low, 0.4, 1e-12);
+  // Falling, with a last bin of 10 beams all broken (below min_beams = 30): no rise.
+  const BrokenFractionTrend falling = broken_fraction_trend(bins_of({{1000, 800}, {1000, 600}, {1000, 400}, {10, 10}}));
+  EXPECT_FALSE(falling.rises);
+  EXPECT_EQ(falling.bins, 3);
+  // A rise within the errors: 0.40 then 0.42 of 400 beams (2 standard errors are ~0.07).
+  EXPECT_FALSE(broken_fraction_trend(bins_of({{400, 160}, {400, 168}})).rises);
 }
 
 // Masses within an ulp or so of a bin edge, at both ends, are counted: all four of them.

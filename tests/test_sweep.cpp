@@ -61,6 +61,16 @@ TEST(Sweep, RunsResumesAndIsThreadCountIndependent) {
   const std::string report = read(one.out_dir + "/report.md");
   EXPECT_NE(report.find("| t_eps | 0.02 | 2 |"), std::string::npos) << report;
   EXPECT_NE(report.find("| t_eps | 0.04 | 2 |"), std::string::npos) << report;
+  // The p(s/l) trend of each point, decreasing or where it rises.
+  EXPECT_NE(report.find("## p(s/l)"), std::string::npos) << report;
+  for (const char* point : {"- t_eps, breaking.t_eps = 0.02: ", "- t_eps, breaking.t_eps = 0.04: "}) {
+    const size_t at = report.find(point);
+    ASSERT_NE(at, std::string::npos) << point << "\n" << report;
+    const std::string line = report.substr(at, report.find('\n', at) - at);
+    EXPECT_TRUE(line.find("decreasing within two standard errors") != std::string::npos ||
+                line.find("then rises to") != std::string::npos)
+        << line;
+  }
   // The report names the build that made its runs, as each run's summary.json records it.
   const std::string build = std::string(FRAGSIM_VERSION) + ", commit " + build_commit();
   EXPECT_NE(report.find("Made by: fragsim " + build + " (4 runs)."), std::string::npos) << report;
