@@ -241,9 +241,10 @@ BrokenFractionTrend broken_fraction_trend(const std::vector<BrokenFractionBin>& 
   BrokenFractionTrend t;
   double all_beams = 0;
   for (const auto& b : bins) all_beams += b.beams;
-  const BrokenFractionBin* low = nullptr;
+  const BrokenFractionBin *low = nullptr, *first = nullptr;
   for (const auto& b : bins) {
     if (b.beams < min_beams) continue;
+    if (!first) first = &b;
     ++t.bins;
     t.last_s_over_l = 0.5 * (b.low + b.high);
     if (!t.rises && low) {
@@ -251,6 +252,7 @@ BrokenFractionTrend broken_fraction_trend(const std::vector<BrokenFractionBin>& 
       if (b.p - low->p > 2 * err) {
         t.rises = true;
         t.low_s_over_l = 0.5 * (low->low + low->high), t.low_p = low->p, t.low_err = low->p_err;
+        t.low_is_first = low == first;
         t.rise_s_over_l = 0.5 * (b.low + b.high), t.rise_p = b.p, t.rise_err = b.p_err;
         t.sigmas = (b.p - low->p) / err;
         double after = 0;

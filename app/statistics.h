@@ -75,6 +75,7 @@ struct BrokenFractionTrend {
   double last_s_over_l = 0;    // the centre of the last of them
   bool rises = false;
   double low_s_over_l = 0, low_p = 0, low_err = 0;    // the lowest bin before the rise
+  bool low_is_first = false;                          // ... is the first bin: p never falls before it rises
   double rise_s_over_l = 0, rise_p = 0, rise_err = 0; // the first bin that rises above it
   double sigmas = 0;           // (rise_p - low_p) / combined standard error
   double beams_after_low = 0;  // the share of all beams in the bins after the low one

@@ -572,8 +572,9 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
       const BrokenFractionTrend trend = broken_fraction_trend(p.broken);
       trends << "- " << series.name << ", " << label << ": ";
       if (trend.rises) {
-        const std::string rise = "falls to " + fixed(trend.low_p, 3) + " ± " + fixed(trend.low_err, 3) + " at s/l = " +
-                                 fixed(trend.low_s_over_l, 2) + ", then rises to " + fixed(trend.rise_p, 3) + " ± " +
+        const std::string rise = (trend.low_is_first ? "starts at " : "falls to ") + fixed(trend.low_p, 3) + " ± " + fixed(trend.low_err, 3) + " at s/l = " +
+                                 fixed(trend.low_s_over_l, 2) + (trend.low_is_first ? " and rises to " : ", then rises to ") +
+                                 fixed(trend.rise_p, 3) + " ± " +
                                  fixed(trend.rise_err, 3) + " at s/l = " + fixed(trend.rise_s_over_l, 2) + " (" +
                                  fixed(trend.sigmas, 1) + " standard errors; the bins beyond s/l = " +
                                  fixed(trend.low_s_over_l, 2) + " hold " + fixed(100 * trend.beams_after_low, 1) +

@@ -167,6 +167,8 @@ TEST(Statistics, BrokenFractionTrendFindsARise) {
   EXPECT_NEAR(rise.rise_s_over_l, 0.405, 1e-9);
   EXPECT_GT(rise.sigmas, 10);
   EXPECT_NEAR(rise.beams_after_low, 0.4, 1e-12);
+  EXPECT_FALSE(rise.low_is_first);
+  EXPECT_TRUE(broken_fraction_trend(bins_of({{1000, 400}, {1000, 500}})).low_is_first);
   // Falling, with a last bin of 10 beams all broken (below min_beams = 30): no rise.
   const BrokenFractionTrend falling = broken_fraction_trend(bins_of({{1000, 800}, {1000, 600}, {1000, 400}, {10, 10}}));
   EXPECT_FALSE(falling.rises);

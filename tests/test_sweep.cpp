@@ -68,7 +68,7 @@ TEST(Sweep, RunsResumesAndIsThreadCountIndependent) {
     ASSERT_NE(at, std::string::npos) << point << "\n" << report;
     const std::string line = report.substr(at, report.find('\n', at) - at);
     EXPECT_TRUE(line.find("decreasing within two standard errors") != std::string::npos ||
-                line.find("then rises to") != std::string::npos)
+                line.find(" rises to ") != std::string::npos)
         << line;
   }
   // The report names the build that made its runs, as each run's summary.json records it.
