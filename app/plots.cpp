@@ -71,7 +71,7 @@ bool plot_broken_fractions(const std::vector<PlotCurve>& curves, const std::stri
   g << "set terminal pngcairo size 900,650 enhanced font 'DejaVu Sans,11'\n"
     << "set output " << quoted(png) << "\n"
     << "set datafile separator ','\nset grid\n"
-    << "set xlabel 's/l (beam section / length)'\nset ylabel 'p(s/l), integral = p_0'\n"
+    << "set xlabel 's/l (beam section / length)'\nset ylabel 'p(s/l), integral = p_0'\nset yrange [0:*]\n"
     << "set title " << quoted(title) << " noenhanced\nset key outside right top\n";
   for (size_t k = 0; k < curves.size(); ++k)
     g << (k ? ", \\\n  " : "plot ") << quoted(curves[k].csv) << " every ::1 using 3:7:8 with yerrorlines lc " << k + 1
