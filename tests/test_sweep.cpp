@@ -46,6 +46,25 @@ std::string fresh_sweep_file(const std::string& name, const std::string& text) {
   return path;
 }
 
+// A sweep file of one point run into DIR/out (DIR from fresh_sweep_file): results.csv's header
+// and first row, and the report.
+struct OnePointSweep {
+  std::string dir, header, row, report;
+};
+OnePointSweep run_one_point_sweep(const std::string& name, const std::string& text) {
+  const std::string path = fresh_sweep_file(name, text);
+  OnePointSweep r;
+  r.dir = fs::path(path).parent_path().string();
+  SweepOptions o;
+  o.out_dir = r.dir + "/out";
+  EXPECT_EQ(run_sweep(load_sweep(path), o), 0);
+  std::istringstream rows(read(o.out_dir + "/results.csv"));
+  std::getline(rows, r.header);
+  std::getline(rows, r.row);
+  r.report = read(o.out_dir + "/report.md");
+  return r;
+}
+
 TEST(Sweep, RunsResumesAndIsThreadCountIndependent) {
   const std::string dir = fs::temp_directory_path().string() + "/fragsim_test_sweep";
   fs::remove_all(dir);
@@ -182,40 +201,27 @@ TEST(Sweep, APointSharedByTwoSeriesIsRunAndTimedOnce) {
 // A point whose fragments allow no fit (breaking off: one fragment, the whole disc) leaves the fit
 // cells of results.csv empty rather than 0, and the report shows "-".
 TEST(Sweep, AnUndefinedFitLeavesItsCellsEmpty) {
-  const std::string path = fresh_sweep_file(
+  const OnePointSweep sweep = run_one_point_sweep(
       "nofit", "[sweep]\ntitle = \"nofit\"\nscene = \"explosion\"\nseeds = 1\nbootstrap = 20\n"
                "set = [\"solid.diameter=8\", \"run.t_max=1e-4\", \"breaking.enabled=false\"]\n\n"
                "[[series]]\nname = \"a\"\nvary = \"breaking.t_eps\"\nvalues = [0.03]\n");
-  const std::string dir = fs::path(path).parent_path().string();
-  SweepOptions o;
-  o.out_dir = dir + "/out";
-  EXPECT_EQ(run_sweep(load_sweep(path), o), 0);
-  std::istringstream rows(read(o.out_dir + "/results.csv"));
-  std::string header, row;
-  std::getline(rows, header);
-  std::getline(rows, row);
   // series,name,key,value,runs,fragments,singles, then the fit cells up to p0.
-  EXPECT_NE(row.find("0,\"a\",breaking.t_eps,0.03,1,1,0,,,,,,,,,,,,"), std::string::npos) << header << "\n" << row;
-  EXPECT_NE(read(o.out_dir + "/report.md").find("| a | 0.03 | 1 | 1 | 0 | - |"), std::string::npos);
-  fs::remove_all(dir);
+  EXPECT_NE(sweep.row.find("0,\"a\",breaking.t_eps,0.03,1,1,0,,,,,,,,,,,,"), std::string::npos)
+      << sweep.header << "\n" << sweep.row;
+  EXPECT_NE(sweep.report.find("| a | 0.03 | 1 | 1 | 0 | - |"), std::string::npos);
+  fs::remove_all(sweep.dir);
 }
 
 // sweep.bootstrap = 0: the exponent has no uncertainty, so results.csv leaves beta_mle_err empty
 // (never 0), the table says "(no bootstrap)" and a difference from the paper is listed without a
 // count of standard errors.
 TEST(Sweep, WithoutABootstrapTheExponentHasNoUncertainty) {
-  const std::string path = fresh_sweep_file(
+  const OnePointSweep sweep = run_one_point_sweep(
       "noboot", "[sweep]\ntitle = \"noboot\"\nscene = \"explosion\"\nseeds = 1\nbootstrap = 0\n"
                 "set = [\"solid.diameter=16\", \"run.t_max=0.003\"]\n\n"
                 "[[series]]\nname = \"a\"\nvary = \"breaking.t_eps\"\nvalues = [0.02]\npaper_beta = [9.5]\n");
-  const std::string dir = fs::path(path).parent_path().string();
-  SweepOptions o;
-  o.out_dir = dir + "/out";
-  EXPECT_EQ(run_sweep(load_sweep(path), o), 0);
-  std::istringstream rows(read(o.out_dir + "/results.csv"));
-  std::string header, row;
-  std::getline(rows, header);
-  std::getline(rows, row);
+  const std::string& header = sweep.header;
+  const std::string& row = sweep.row;
   ASSERT_EQ(header.rfind("series,name,key,value,runs,fragments,singles,beta_mle,beta_mle_err,xmin_g,", 0), 0u) << header;
   // Split the row: beta_mle (cell 7) is a number, beta_mle_err (cell 8) is empty.
   std::vector<std::string> cells;
@@ -224,14 +230,14 @@ TEST(Sweep, WithoutABootstrapTheExponentHasNoUncertainty) {
   ASSERT_GT(cells.size(), 9u) << row;
   EXPECT_FALSE(cells[7].empty()) << row;
   EXPECT_TRUE(cells[8].empty()) << row;
-  const std::string report = read(o.out_dir + "/report.md");
+  const std::string& report = sweep.report;
   EXPECT_NE(report.find(" (no bootstrap) |"), std::string::npos) << report;
   EXPECT_EQ(report.find("± 0.00"), std::string::npos) << report;
   EXPECT_NE(report.find("against the paper's 9.50 (no uncertainty to judge the difference by: sweep.bootstrap = 0)"),
             std::string::npos)
       << report;
   EXPECT_NE(report.find("without an uncertainty (sweep.bootstrap = 0"), std::string::npos) << report;
-  fs::remove_all(dir);
+  fs::remove_all(sweep.dir);
 }
 
 TEST(Sweep, BadFilesNameTheProblem) {
