@@ -78,6 +78,14 @@ SlopeFit fit_slope(const std::vector<HistogramBin>& bins, double low, double hig
 
 namespace {
 
+double standard_deviation(const std::vector<double>& v) {
+  if (v.size() < 2) return 0;
+  const double m = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+  double s = 0;
+  for (double e : v) s += (e - m) * (e - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
 struct TailFit {
   double alpha = 0, xmin = 0, ks = INFINITY;
   size_t start = 0;
@@ -194,13 +202,33 @@ PowerLawFit fit_power_law(std::vector<double> data, int min_tail, int bootstrap,
     if (std::isfinite(r.ks)) estimates.push_back(r.alpha);
   }
   fit.bootstrap = static_cast<int>(estimates.size());
-  if (estimates.size() > 1) {
-    const double m = std::accumulate(estimates.begin(), estimates.end(), 0.0) / static_cast<double>(estimates.size());
-    double v = 0;
-    for (double e : estimates) v += (e - m) * (e - m);
-    fit.beta_err = std::sqrt(v / static_cast<double>(estimates.size() - 1));
-  }
+  fit.beta_err = standard_deviation(estimates);
   return fit;
+}
+
+GroupBootstrap group_bootstrap(const std::vector<std::vector<double>>& groups, int min_tail, int bootstrap,
+                               uint64_t seed) {
+  GroupBootstrap out;
+  if (groups.empty()) return out;
+  std::vector<std::vector<double>> clean(groups.size());
+  for (size_t g = 0; g < groups.size(); ++g)
+    for (double v : groups[g])
+      if (v > 0 && std::isfinite(v)) clean[g].push_back(v);
+  Random rng(seed);
+  std::vector<double> estimates, pooled;
+  for (int b = 0; b < bootstrap; ++b) {
+    pooled.clear();
+    for (size_t k = 0; k < clean.size(); ++k) {
+      const auto& g = clean[static_cast<size_t>(rng.uniform() * static_cast<double>(clean.size()))];
+      pooled.insert(pooled.end(), g.begin(), g.end());
+    }
+    std::sort(pooled.begin(), pooled.end());
+    const TailFit r = best_tail(pooled, min_tail);
+    if (std::isfinite(r.ks)) estimates.push_back(r.alpha);
+  }
+  out.resamples = static_cast<int>(estimates.size());
+  out.beta_err = standard_deviation(estimates);
+  return out;
 }
 
 // ---------------------------------------------------------------- broken fraction

@@ -59,6 +59,19 @@ inline constexpr double kXminScanBudget = 2e8;
 // leaving at least `min_tail` points. `bootstrap` resamples with a fixed seed (deterministic).
 PowerLawFit fit_power_law(std::vector<double> data, int min_tail = 10, int bootstrap = 200, uint64_t seed = 1);
 
+// Bootstrap of a pooled fit by its groups (the runs of a sweep point): resample whole groups with
+// replacement, pool them, redo the whole fit (x_min included). The fragments of one run are not
+// independent (their masses add up to the solid's, and one run's state shapes all of them), so
+// resampling fragments as in fit_power_law understates a pooled fit's spread where runs differ;
+// resampling runs does not assume that (a cluster bootstrap). Data <= 0 or not finite are left out,
+// as in fit_power_law; resamples that cannot be fitted are skipped.
+struct GroupBootstrap {
+  int resamples = 0;     // resamples fitted
+  double beta_err = 0;   // standard deviation of their exponents (0 with fewer than 2)
+};
+GroupBootstrap group_bootstrap(const std::vector<std::vector<double>>& groups, int min_tail = 10,
+                               int bootstrap = 200, uint64_t seed = 2);
+
 struct BrokenFractionBin {
   double low = 0, high = 0;  // s/l bin edges
   int beams = 0, broken = 0;

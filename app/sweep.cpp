@@ -223,6 +223,7 @@ std::vector<std::vector<double>> read_columns(const std::string& path, const std
 struct Pooled {
   int runs = 0;
   FragmentAnalysis fragments;
+  GroupBootstrap by_run;  // beta_mle's bootstrap by resampling whole runs (statistics.h)
   std::vector<BrokenFractionBin> broken;
   double p0 = 0;
   std::vector<std::string> stop_reasons;
@@ -241,10 +242,14 @@ Pooled pool(const std::vector<const PlannedRun*>& runs, int bootstrap) {
   std::vector<double> masses, s_over_l;
   std::vector<int> polygons;
   std::vector<uint8_t> broken;
+  std::vector<std::vector<double>> multi_by_run;  // each run's fragments of 2+ polygons
   for (const PlannedRun* r : runs) {
     const auto f = read_columns(r->dir + "/fragments.csv", {"mass_g", "polygons"});
     masses.insert(masses.end(), f[0].begin(), f[0].end());
     for (double n : f[1]) polygons.push_back(static_cast<int>(n));
+    multi_by_run.emplace_back();
+    for (size_t k = 0; k < f[0].size(); ++k)
+      if (f[1][k] != 1) multi_by_run.back().push_back(f[0][k]);
     const auto b = read_columns(r->dir + "/beams.csv", {"s_over_l", "broken"});
     s_over_l.insert(s_over_l.end(), b[0].begin(), b[0].end());
     for (double x : b[1]) broken.push_back(x != 0);
@@ -260,9 +265,26 @@ Pooled pool(const std::vector<const PlannedRun*>& runs, int bootstrap) {
     ++p.runs;
   }
   p.fragments = analyse_fragments(masses, polygons, bootstrap);
+  if (p.fragments.mle.valid) p.by_run = group_bootstrap(multi_by_run, 10, bootstrap);
   p.broken = broken_fraction(s_over_l, broken, 20);
   p.p0 = broken.empty() ? 0 : std::count(broken.begin(), broken.end(), 1) / static_cast<double>(broken.size());
   return p;
+}
+
+// The uncertainty a pooled point's beta_mle is reported with: the bootstrap by runs once the point
+// pools at least kMinRunsForRunBootstrap runs (fewer give too few distinct resamples to measure a
+// spread), else the bootstrap by fragments, which treats fragments as independent.
+constexpr int kMinRunsForRunBootstrap = 8;
+struct BetaError {
+  bool valid = false;  // a bootstrap with 2+ fitted resamples
+  double value = 0;
+  std::string by;      // "runs" or "fragments"
+};
+BetaError reported_error(const Pooled& p) {
+  const PowerLawFit& fit = p.fragments.mle;
+  if (!fit.valid) return {};
+  if (p.runs >= kMinRunsForRunBootstrap && p.by_run.resamples > 1) return {true, p.by_run.beta_err, "runs"};
+  return {fit.bootstrap > 1, fit.beta_err, "fragments"};
 }
 
 std::string fixed(double v, int digits) {
@@ -463,11 +485,12 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
   fs::create_directories(options.out_dir + "/pooled");
   std::ostringstream results;
   results << "series,name,key,value,runs,fragments,singles,beta_mle,beta_mle_err,xmin_g,tail,tail_decades,beta_slope,"
-             "beta_slope_err,llr_powerlaw_vs_exp,llr_p,llr_full_range,llr_full_range_p,p0,runs_at_t_max,paper_beta\n";
+             "beta_slope_err,llr_powerlaw_vs_exp,llr_p,llr_full_range,llr_full_range_p,p0,runs_at_t_max,paper_beta,"
+             "beta_mle_err_by,beta_mle_err_runs,beta_mle_err_fragments\n";
   std::ostringstream table;
-  table << "| series | " << "value | seeds | fragments (2+ polygons) | singles | beta_mle | x_min (g) | tail | decades | "
+  table << "| series | " << "value | seeds | fragments (2+ polygons) | singles | beta_mle | bootstrap by runs / by fragments | x_min (g) | tail | decades | "
            "beta_slope | LLR at x_min (p) | LLR full range (p) | p0 | ended at t_max | paper beta |\n";
-  table << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  table << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::ostringstream differences;
   std::ostringstream trends;  // p(s/l) per point: decreasing, or where it rises
   std::ostringstream plots_md;
@@ -533,6 +556,7 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
       const Pooled& p = point.pooled;
       for (const auto& info : p.run_info) pooled_runs[info.dir] = {info.wall_s, info.made_by};
       const FragmentAnalysis& a = p.fragments;
+      const BetaError error = reported_error(p);
       const auto at_t_max = std::count(p.stop_reasons.begin(), p.stop_reasons.end(), std::string("t_max"));
       const double paper = v < series.paper_beta.size() ? series.paper_beta[v] : NAN;
       char base[64];
@@ -550,19 +574,24 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
       const bool mle = a.mle.valid, slope = a.slope.valid;
       results << s << ",\"" << series.name << "\"," << series.vary << ',' << value_text(series.values[v]) << ','
               << p.runs << ',' << a.fragments << ',' << a.singles << ',' << cell(mle, a.mle.beta) << ','
-              << cell(mle && a.mle.bootstrap > 1, a.mle.beta_err) << ',' << cell(mle, a.mle.xmin) << ',' << (mle ? std::to_string(a.mle.tail) : "")
+              << cell(error.valid, error.value) << ',' << cell(mle, a.mle.xmin) << ',' << (mle ? std::to_string(a.mle.tail) : "")
               << ',' << cell(mle, a.tail_decades) << ',' << cell(slope, a.slope.beta) << ','
               << cell(slope, a.slope.beta_err) << ',' << cell(mle, a.mle.llr) << ',' << cell(mle, a.mle.llr_p) << ','
               << cell(mle, a.mle.llr_full) << ',' << cell(mle, a.mle.llr_full_p) << ',' << format_exact(p.p0) << ','
-              << at_t_max << ',' << cell(true, paper) << '\n';
+              << at_t_max << ',' << cell(true, paper) << ',' << (error.valid ? error.by : "") << ','
+              << cell(mle && p.by_run.resamples > 1, p.by_run.beta_err) << ','
+              << cell(mle && a.mle.bootstrap > 1, a.mle.beta_err) << '\n';
       // Without a bootstrap (sweep.bootstrap < 2 resamples) the exponent has no uncertainty.
-      const bool has_error = a.mle.valid && a.mle.bootstrap > 1;
-      const std::string error_text = has_error            ? " ± " + fixed(a.mle.beta_err, 2)
+      const bool has_error = error.valid;
+      const std::string error_text = has_error            ? " ± " + fixed(error.value, 2)
                                      : def.bootstrap > 1 ? " (no bootstrap fit)"
                                                          : " (no bootstrap)";
+      const std::string both_errors = !a.mle.valid ? "-"
+                                      : (p.by_run.resamples > 1 ? fixed(p.by_run.beta_err, 2) : "-") + " / " +
+                                            (a.mle.bootstrap > 1 ? fixed(a.mle.beta_err, 2) : "-");
       table << "| " << series.name << " | " << value_text(series.values[v]) << " | " << p.runs << " | "
             << a.fragments - a.singles << " | " << a.singles << " | "
-            << (a.mle.valid ? fixed(a.mle.beta, 2) + error_text : "-") << " | "
+            << (a.mle.valid ? fixed(a.mle.beta, 2) + error_text : "-") << " | " << both_errors << " | "
             << (a.mle.valid ? general(a.mle.xmin) : "-") << " | " << a.mle.tail << " | " << fixed(a.tail_decades, 2)
             << " | " << (a.slope.valid ? fixed(a.slope.beta, 2) + " ± " + fixed(a.slope.beta_err, 2) : "-") << " | "
             << (a.mle.valid ? fixed(a.mle.llr, 1) + " (" + general(a.mle.llr_p) + ")" : "-") << " | "
@@ -597,11 +626,11 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
                         << (def.bootstrap > 1 ? "fewer than 2 of the " + std::to_string(def.bootstrap) + " resamples could be fitted"
                                               : "sweep.bootstrap = " + std::to_string(def.bootstrap))
                         << ").\n";
-        } else if (a.mle.beta_err > 0 ? std::abs(d) > 2 * a.mle.beta_err : std::abs(d) >= 0.005) {
+        } else if (error.value > 0 ? std::abs(d) > 2 * error.value : std::abs(d) >= 0.005) {
           differences << "- " << series.name << ", " << label << ": beta_mle = " << fixed(a.mle.beta, 2) << " ± "
-                      << fixed(a.mle.beta_err, 2) << " against the paper's " << fixed(paper, 2) << " ("
-                      << (a.mle.beta_err > 0 ? fixed(std::abs(d) / a.mle.beta_err, 1) + " standard errors apart"
-                                             : std::string("a bootstrap spread of 0"))
+                      << fixed(error.value, 2) << " against the paper's " << fixed(paper, 2) << " ("
+                      << (error.value > 0 ? fixed(std::abs(d) / error.value, 1) + " standard errors apart"
+                                          : std::string("a bootstrap spread of 0"))
                       << ").\n";
         }
       }
@@ -637,9 +666,13 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
   report << "- beta_mle: maximum-likelihood exponent of the masses of fragments of 2+ polygons, x_min by the KS "
             "distance over every distinct mass that leaves at least 10 fragments (Clauset, Shalizi & Newman 2009), ";
   if (def.bootstrap > 1)
-    report << "± the bootstrap standard deviation over " << def.bootstrap
-           << " resamples of the pooled fragments, x_min chosen again in each (the resampling treats fragments as "
-              "independent; those of one run are not quite, their masses adding up to the solid's).\n";
+    report << "± a bootstrap standard deviation over " << def.bootstrap
+           << " resamples, the whole fit (x_min included) made again in each. Where a point pools "
+           << kMinRunsForRunBootstrap
+           << " runs or more, the resamples draw whole runs (seeds) with replacement: the fragments of one run are "
+              "not independent (their masses add up to the solid's), and resampling runs does not assume they "
+              "are. With fewer runs they draw fragments, as if independent. Column \"bootstrap by runs / by "
+              "fragments\" gives both.\n";
   else
     report << "without an uncertainty (sweep.bootstrap = " << def.bootstrap << ": no bootstrap).\n";
   report << "- beta_slope: the paper's method, a least-squares line through log F(m) over [x_min, largest fragment], "

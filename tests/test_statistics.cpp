@@ -72,6 +72,56 @@ TEST(Statistics, BootstrapDeterministic) {
   EXPECT_EQ(fit_power_law(x, 10, 30, 4).beta_err, fit_power_law(x, 10, 30, 4).beta_err);
 }
 
+// The bootstrap by runs (group_bootstrap) sees what the bootstrap by fragments cannot: fragments
+// of one run that are not independent. 16 runs of one power law (alpha = 2, x_min = 1), each run 20
+// independent masses taken 10 times over (its fragments alike): 3200 masses, but only 320
+// independent ones. Resampling runs measures the spread of those, (alpha - 1) / sqrt(320) = 0.056
+// (Clauset et al. eq. 3.2; x_min refitted adds to it); resampling fragments sees
+// (alpha - 1) / sqrt(3200) = 0.018, sqrt(10) times less.
+TEST(Statistics, BootstrapByRunsSeesFragmentsThatAreNotIndependent) {
+  std::vector<std::vector<double>> runs;
+  std::vector<double> pooled;
+  for (int r = 0; r < 16; ++r) {
+    runs.emplace_back();
+    for (double m : power_law_sample(2.0, 1.0, 20, 100 + r))
+      for (int copy = 0; copy < 10; ++copy) runs.back().push_back(m);
+    pooled.insert(pooled.end(), runs.back().begin(), runs.back().end());
+  }
+  const PowerLawFit fragments = fit_power_law(pooled, 10, 200);
+  const GroupBootstrap by_run = group_bootstrap(runs, 10, 200);
+  ASSERT_TRUE(fragments.valid);
+  EXPECT_EQ(by_run.resamples, 200);
+  EXPECT_GT(fragments.beta_err, 0.5 * 0.018);
+  EXPECT_LT(fragments.beta_err, 2.0 * 0.018);
+  EXPECT_GT(by_run.beta_err, 0.5 * 0.056);
+  EXPECT_LT(by_run.beta_err, 2.0 * 0.056);
+  EXPECT_GT(by_run.beta_err, 2 * fragments.beta_err);
+}
+
+// Runs drawn alike (16 x 200 masses of one power law, alpha = 2): resampling runs or fragments
+// measures the same spread, (alpha - 1) / sqrt(3200) = 0.018 plus x_min's share; each estimate of
+// it from 200 resamples is within ~10 %, so the two agree well within a factor 1.5.
+TEST(Statistics, BootstrapByRunsMatchesByFragmentsForLikeRuns) {
+  std::vector<std::vector<double>> runs;
+  std::vector<double> pooled;
+  for (int r = 0; r < 16; ++r) {
+    runs.push_back(power_law_sample(2.0, 1.0, 200, 300 + r));
+    pooled.insert(pooled.end(), runs.back().begin(), runs.back().end());
+  }
+  const double fragments = fit_power_law(pooled, 10, 200).beta_err;
+  const GroupBootstrap by_run = group_bootstrap(runs, 10, 200);
+  EXPECT_GT(by_run.beta_err, fragments / 1.5);
+  EXPECT_LT(by_run.beta_err, fragments * 1.5);
+  // Deterministic for a seed; one run resamples to itself, so it has no spread.
+  EXPECT_EQ(group_bootstrap(runs, 10, 50, 7).beta_err, group_bootstrap(runs, 10, 50, 7).beta_err);
+  const GroupBootstrap one = group_bootstrap({runs[0]}, 10, 20);
+  EXPECT_EQ(one.resamples, 20);
+  EXPECT_NEAR(one.beta_err, 0.0, 1e-12);
+  // Nothing to fit: no resamples, no spread.
+  EXPECT_EQ(group_bootstrap({}, 10, 20).resamples, 0);
+  EXPECT_EQ(group_bootstrap({{1.0, 2.0}}, 10, 20).resamples, 0);
+}
+
 // F(m) integrates to 1 over all bins (it is a density normalised by the fragment count), and
 // log bins are anchored at powers of ten.
 TEST(Statistics, HistogramIsNormalisedDensity) {

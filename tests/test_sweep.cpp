@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
@@ -238,6 +239,34 @@ TEST(Sweep, WithoutABootstrapTheExponentHasNoUncertainty) {
       << report;
   EXPECT_NE(report.find("without an uncertainty (sweep.bootstrap = 0"), std::string::npos) << report;
   fs::remove_all(sweep.dir);
+}
+
+// A pooled point's beta_mle_err is the bootstrap by runs from 8 runs on, else by fragments
+// (sweep.cpp, kMinRunsForRunBootstrap); results.csv says which and gives both, the report too.
+TEST(Sweep, PooledErrorResamplesRunsFromEightRunsOn) {
+  for (const int seeds : {7, 8}) {
+    const OnePointSweep sweep = run_one_point_sweep(
+        "byruns", "[sweep]\ntitle = \"byruns\"\nscene = \"explosion\"\nseeds = " + std::to_string(seeds) +
+                      "\nbootstrap = 50\nset = [\"solid.diameter=16\", \"run.t_max=0.003\"]\n\n"
+                      "[[series]]\nname = \"a\"\nvary = \"breaking.t_eps\"\nvalues = [0.03]\n");
+    std::map<std::string, std::string> cell;
+    {
+      std::istringstream names(sweep.header), values(sweep.row);
+      std::string name, value;
+      while (std::getline(names, name, ',') && std::getline(values, value, ',')) cell[name] = value;
+    }
+    ASSERT_EQ(cell.count("beta_mle_err_fragments"), 1u) << sweep.header << "\n" << sweep.row;
+    ASSERT_EQ(cell["runs"], std::to_string(seeds));
+    ASSERT_FALSE(cell["beta_mle_err_runs"].empty()) << sweep.row;
+    ASSERT_FALSE(cell["beta_mle_err_fragments"].empty()) << sweep.row;
+    // Two different bootstraps of the same fit (a tie would make the check below vacuous).
+    EXPECT_NE(cell["beta_mle_err_runs"], cell["beta_mle_err_fragments"]);
+    const std::string by = seeds >= 8 ? "runs" : "fragments";
+    EXPECT_EQ(cell["beta_mle_err_by"], by);
+    EXPECT_EQ(cell["beta_mle_err"], cell["beta_mle_err_" + by]);
+    EXPECT_NE(sweep.report.find("bootstrap by runs / by fragments"), std::string::npos);
+    fs::remove_all(sweep.dir);
+  }
 }
 
 TEST(Sweep, BadFilesNameTheProblem) {
