@@ -168,7 +168,8 @@ void SimController::build(const std::shared_ptr<const SceneDef>& def) {
   std::unique_ptr<Scene> scene;
   try {
     scene = std::make_unique<Scene>(build_scene(*def, threads_));
-    check_stability(*scene->world, def->name);
+    // Named as the user sets it here: the Physics panel's field (or run.dt in the scene's file).
+    check_stability(*scene->world, "scene " + def->name + ", field dt (s) (run.dt in its file)");
   } catch (const std::exception& e) {
     state_.building = false;
     fail(std::string(scene_ ? "reset failed, the previous world is kept: " : "cannot build the world: ") + e.what());
