@@ -106,6 +106,7 @@ struct Layout {
   float margin = 0;  // px, around the view region
   float label = 0, large = 0;  // px, font sizes
   float band = 0;    // px, height of the bottom band (colour bar, length scale); 0 if none
+  float top = 0;     // px, height of the top band (the time and caption box); 0 if none
   float region_x0 = 0, region_y0 = 0, region_x1 = 0, region_y1 = 0;  // view region
 };
 
@@ -117,8 +118,13 @@ Layout make_layout(const DrawOptions& o, int width, int height) {
   l.large = sizes[1];
   l.margin = std::round(0.03f * l.unit);
   l.band = (o.show_colour_bar || o.show_scale_bar) ? std::round(3.4f * l.label) : 0.0f;
+  // The time box has a band of its own above the view region, so that it never covers the solid
+  // (it did at the paper's 4 ms panels, whose fragments fill the corners). Its height from the
+  // font sizes: a line of the large size (DejaVu Sans: ascent + descent = 1.16 of the size), the
+  // caption's line, the box's padding (0.4 label each side) and a gap of 0.4 label below it.
+  l.top = o.show_time ? std::round(1.2f * l.large + (o.title.empty() ? 0.0f : 1.3f * l.label) + 1.2f * l.label) : 0.0f;
   l.region_x0 = l.margin;
-  l.region_y0 = l.margin;
+  l.region_y0 = l.margin + l.top;
   l.region_x1 = width - l.margin;
   l.region_y1 = height - l.margin - l.band;
   return l;
@@ -437,7 +443,7 @@ FrameGeometry build_frame(const Snapshot& s, const DrawOptions& o, const FontAtl
     const float pad = 0.4f * l.label;
     const float w = std::max(text.width(1, time), o.title.empty() ? 0.0f : text.width(0, o.title));
     const float h = font->ascent(1) + font->descent(1) + (o.title.empty() ? 0.0f : 1.3f * l.label);
-    const float x0 = l.region_x0, y0 = l.region_y0;
+    const float x0 = l.region_x0, y0 = l.margin;  // in the top band, above the view region
     shapes.rect(x0, y0, x0 + w + 2 * pad, y0 + h + 2 * pad, panel);
     text.write(1, time, x0 + pad, y0 + pad + font->ascent(1), Align::kLeft, kTextColour);
     if (!o.title.empty())

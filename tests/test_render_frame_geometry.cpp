@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "render/font.h"
 #include "test_render_fixtures.h"
 
@@ -112,6 +114,33 @@ TEST(FrameGeometry, RobustBoundsIgnoreAFarOutlier) {
   EXPECT_GT(all.x1, 9e3);
   EXPECT_LT(robust.x1, 201.0);
   EXPECT_LT(robust.x0, 1.0);
+}
+
+// The time and its caption sit in a band of their own above the region the solid is fitted into,
+// so they never cover it (they covered the top fragments of the paper's 4 ms panels). A view fitted
+// by its height reaches the region's top; every text vertex and the box lie above it, at any size.
+TEST(FrameGeometry, TimeBoxLiesAboveTheSolid) {
+  const auto s = resting_snapshot(square_row_model(2), 0.0, 0.0);
+  for (const int size : {240, 400, 1000}) {
+    const FontAtlas font(default_font_path(), overlay_font_sizes(size, size));
+    DrawOptions o = bare(ColourMode::kPlain);
+    o.show_time = true;
+    o.title = "Fig. 6(c): explosion, only stretched beams break";
+    o.view = ViewRect{0, 0, 1, 1};
+    const FrameGeometry g = build_frame(*s, o, &font, size, size);
+    const float view_top = static_cast<float>(g.view.y(1.0));
+    ASSERT_FALSE(g.text.empty());
+    float lowest_text = 0;
+    for (const Vertex& v : g.text) lowest_text = std::max(lowest_text, v.y);
+    EXPECT_LE(lowest_text, view_top) << size << " px";
+    float lowest_box = -1;
+    for (const Vertex& v : g.shapes)
+      if (v.colour.a == 215) lowest_box = std::max(lowest_box, v.y);  // the box's translucent white
+    EXPECT_GT(lowest_box, 0.0f) << "no time box drawn";
+    EXPECT_LE(lowest_box, view_top) << size << " px";
+    // The band costs no more than a fifth of the frame.
+    EXPECT_LT(view_top, 0.2f * size) << size << " px";
+  }
 }
 
 TEST(Font, LaysOutTextWithTheDejaVuFont) {
