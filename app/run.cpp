@@ -94,6 +94,7 @@ nlohmann::ordered_json fragment_json(const FragmentAnalysis& a) {
   auto number_or_null = [](bool valid, double v) { return valid ? nlohmann::json(v) : nlohmann::json(nullptr); };
   j["beta_mle"] = number_or_null(a.mle.valid, a.mle.beta);
   j["beta_mle_err"] = number_or_null(a.mle.valid && a.mle.bootstrap > 1, a.mle.beta_err);
+  j["beta_mle_half68"] = number_or_null(a.mle.valid && a.mle.bootstrap > 1, a.mle.beta_half68);
   j["xmin"] = number_or_null(a.mle.valid, a.mle.xmin);
   j["ks_distance"] = number_or_null(a.mle.valid, a.mle.ks);
   j["xmin_candidates"] = a.mle.candidates;

@@ -166,6 +166,17 @@ LikelihoodRatio compare_tails(const std::vector<double>& data, size_t start) {
 
 }  // namespace
 
+double half_range68(std::vector<double> v) {
+  if (v.size() < 2) return 0;
+  std::sort(v.begin(), v.end());
+  const auto quantile = [&](double q) {
+    const double at = q * static_cast<double>(v.size() - 1);
+    const size_t k = std::min(v.size() - 2, static_cast<size_t>(at));
+    return v[k] + (at - static_cast<double>(k)) * (v[k + 1] - v[k]);
+  };
+  return 0.5 * (quantile(0.84134) - quantile(0.15866));
+}
+
 PowerLawFit fit_power_law(std::vector<double> data, int min_tail, int bootstrap, uint64_t seed) {
   PowerLawFit fit;
   data.erase(std::remove_if(data.begin(), data.end(), [](double v) { return !(v > 0) || !std::isfinite(v); }),
@@ -202,6 +213,7 @@ PowerLawFit fit_power_law(std::vector<double> data, int min_tail, int bootstrap,
     if (std::isfinite(r.ks)) estimates.push_back(r.alpha);
   }
   fit.bootstrap = static_cast<int>(estimates.size());
+  fit.beta_half68 = half_range68(estimates);
   fit.beta_err = standard_deviation(estimates);
   return fit;
 }
@@ -228,6 +240,7 @@ GroupBootstrap group_bootstrap(const std::vector<std::vector<double>>& groups, i
   }
   out.resamples = static_cast<int>(estimates.size());
   out.beta_err = standard_deviation(estimates);
+  out.beta_half68 = half_range68(estimates);
   return out;
 }
 

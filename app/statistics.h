@@ -41,6 +41,7 @@ struct PowerLawFit {
   double ks = 0;         // KS distance at x_min
   int tail = 0;          // n: data >= x_min
   int bootstrap = 0;     // resamples used
+  double beta_half68 = 0;  // half the 16 - 84 % range of the resamples' exponents (beta_err if they are normal)
   int candidates = 0;    // distinct x_min candidates (data values leaving at least min_tail points)
   int scanned = 0;       // of them scanned: all unless candidates x data > kXminScanBudget
   double exp_lambda = 0;        // 1/g, exponential fit of the tail: lambda = 1/mean(x - x_min)
@@ -59,15 +60,25 @@ inline constexpr double kXminScanBudget = 2e8;
 // leaving at least `min_tail` points. `bootstrap` resamples with a fixed seed (deterministic).
 PowerLawFit fit_power_law(std::vector<double> data, int min_tail = 10, int bootstrap = 200, uint64_t seed = 1);
 
+// A bootstrap whose standard deviation exceeds this many times the half 16 - 84 % range of its
+// resamples (equal for a normal spread) is heavy-tailed: a few resamples fell far off, on another
+// KS minimum of x_min, and its standard deviation depends on how many happen to (the resampling's
+// own seed changed it by up to 8x at such points of docs/reproduction.md). Reports mark it.
+inline constexpr double kHeavyTailedBootstrap = 1.5;
+inline bool heavy_tailed(double sd, double half68) { return sd > kHeavyTailedBootstrap * half68; }
+// Half the 16 - 84 % range of the values (linear interpolation between order statistics).
+double half_range68(std::vector<double> values);
+
 // Bootstrap of a pooled fit by its groups (the runs of a sweep point): resample whole groups with
 // replacement, pool them, redo the whole fit (x_min included). The fragments of one run are not
 // independent (their masses add up to the solid's, and one run's state shapes all of them), so
-// resampling fragments as in fit_power_law understates a pooled fit's spread where runs differ;
-// resampling runs does not assume that (a cluster bootstrap). Data <= 0 or not finite are left out,
-// as in fit_power_law; resamples that cannot be fitted are skipped.
+// resampling fragments as in fit_power_law can misstate a pooled fit's spread, either way;
+// resampling runs does not assume they are (a cluster bootstrap). Data <= 0 or not finite are left
+// out, as in fit_power_law; resamples that cannot be fitted are skipped.
 struct GroupBootstrap {
   int resamples = 0;     // resamples fitted
   double beta_err = 0;   // standard deviation of their exponents (0 with fewer than 2)
+  double beta_half68 = 0;  // half the 16 - 84 % range of their exponents
 };
 GroupBootstrap group_bootstrap(const std::vector<std::vector<double>>& groups, int min_tail = 10,
                                int bootstrap = 200, uint64_t seed = 2);

@@ -272,19 +272,31 @@ Pooled pool(const std::vector<const PlannedRun*>& runs, int bootstrap) {
 }
 
 // The uncertainty a pooled point's beta_mle is reported with: the bootstrap by runs once the point
-// pools at least kMinRunsForRunBootstrap runs (fewer give too few distinct resamples to measure a
-// spread), else the bootstrap by fragments, which treats fragments as independent.
+// pools at least kMinRunsForRunBootstrap runs, else (or when fewer than 2 of its resamples could be
+// fitted) the bootstrap by fragments, which treats fragments as independent. With G runs the
+// bootstrap's spread is low by sqrt((G - 1) / G) (6.5 % at 8) and, from G runs, itself uncertain by
+// roughly 1 / sqrt(2 (G - 1)) (27 % at 8): fewer runs than 8 measure it too poorly.
 constexpr int kMinRunsForRunBootstrap = 8;
 struct BetaError {
-  bool valid = false;  // a bootstrap with 2+ fitted resamples
+  bool valid = false;     // a bootstrap with 2+ fitted resamples
   double value = 0;
-  std::string by;      // "runs" or "fragments"
+  std::string by;         // "runs" or "fragments"
+  double half68 = 0;      // half the 16 - 84 % range of its resamples (statistics.h, heavy_tailed)
 };
 BetaError reported_error(const Pooled& p) {
   const PowerLawFit& fit = p.fragments.mle;
   if (!fit.valid) return {};
-  if (p.runs >= kMinRunsForRunBootstrap && p.by_run.resamples > 1) return {true, p.by_run.beta_err, "runs"};
-  return {fit.bootstrap > 1, fit.beta_err, "fragments"};
+  if (p.runs >= kMinRunsForRunBootstrap && p.by_run.resamples > 1)
+    return {true, p.by_run.beta_err, "runs", p.by_run.beta_half68};
+  return {fit.bootstrap > 1, fit.beta_err, "fragments", fit.beta_half68};
+}
+
+// The mark of a heavy-tailed bootstrap (statistics.h), whose standard deviation is not a stable figure.
+std::string heavy_tail_mark(const BetaError& e) {
+  if (!e.valid || !heavy_tailed(e.value, e.half68)) return "";
+  char b[96];
+  std::snprintf(b, sizeof b, " (heavy-tailed bootstrap: 16-84 %% half-range %.2f)", e.half68);
+  return b;
 }
 
 std::string fixed(double v, int digits) {
@@ -486,7 +498,7 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
   std::ostringstream results;
   results << "series,name,key,value,runs,fragments,singles,beta_mle,beta_mle_err,xmin_g,tail,tail_decades,beta_slope,"
              "beta_slope_err,llr_powerlaw_vs_exp,llr_p,llr_full_range,llr_full_range_p,p0,runs_at_t_max,paper_beta,"
-             "beta_mle_err_by,beta_mle_err_runs,beta_mle_err_fragments\n";
+             "beta_mle_err_by,beta_mle_err_runs,beta_mle_err_fragments,beta_mle_half68\n";
   std::ostringstream table;
   table << "| series | " << "value | seeds | fragments (2+ polygons) | singles | beta_mle | bootstrap by runs / by fragments | x_min (g) | tail | decades | "
            "beta_slope | LLR at x_min (p) | LLR full range (p) | p0 | ended at t_max | paper beta |\n";
@@ -580,10 +592,10 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
               << cell(mle, a.mle.llr_full) << ',' << cell(mle, a.mle.llr_full_p) << ',' << format_exact(p.p0) << ','
               << at_t_max << ',' << cell(true, paper) << ',' << (error.valid ? error.by : "") << ','
               << cell(mle && p.by_run.resamples > 1, p.by_run.beta_err) << ','
-              << cell(mle && a.mle.bootstrap > 1, a.mle.beta_err) << '\n';
+              << cell(mle && a.mle.bootstrap > 1, a.mle.beta_err) << ',' << cell(error.valid, error.half68) << '\n';
       // Without a bootstrap (sweep.bootstrap < 2 resamples) the exponent has no uncertainty.
       const bool has_error = error.valid;
-      const std::string error_text = has_error            ? " ± " + fixed(error.value, 2)
+      const std::string error_text = has_error            ? " ± " + fixed(error.value, 2) + heavy_tail_mark(error)
                                      : def.bootstrap > 1 ? " (no bootstrap fit)"
                                                          : " (no bootstrap)";
       const std::string both_errors = !a.mle.valid ? "-"
@@ -628,7 +640,7 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
                         << ").\n";
         } else if (error.value > 0 ? std::abs(d) > 2 * error.value : std::abs(d) >= 0.005) {
           differences << "- " << series.name << ", " << label << ": beta_mle = " << fixed(a.mle.beta, 2) << " ± "
-                      << fixed(error.value, 2) << " against the paper's " << fixed(paper, 2) << " ("
+                      << fixed(error.value, 2) << heavy_tail_mark(error) << " against the paper's " << fixed(paper, 2) << " ("
                       << (error.value > 0 ? fixed(std::abs(d) / error.value, 1) + " standard errors apart"
                                           : std::string("a bootstrap spread of 0"))
                       << ").\n";
@@ -671,8 +683,12 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
            << kMinRunsForRunBootstrap
            << " runs or more, the resamples draw whole runs (seeds) with replacement: the fragments of one run are "
               "not independent (their masses add up to the solid's), and resampling runs does not assume they "
-              "are. With fewer runs they draw fragments, as if independent. Column \"bootstrap by runs / by "
-              "fragments\" gives both.\n";
+              "are. With fewer runs (or when fewer than 2 of those resamples can be fitted) they draw fragments, "
+              "as if independent. Column \"bootstrap by runs / by fragments\" gives both. Where that standard deviation exceeds "
+           << fixed(kHeavyTailedBootstrap, 1)
+           << " times half the 16-84 % range of the resamples' exponents (equal for a normal spread), a few "
+              "resamples fell far off, on another KS minimum of x_min: the ± then depends on how many happen to, "
+              "and is marked with that half-range.\n";
   else
     report << "without an uncertainty (sweep.bootstrap = " << def.bootstrap << ": no bootstrap).\n";
   report << "- beta_slope: the paper's method, a least-squares line through log F(m) over [x_min, largest fragment], "

@@ -75,9 +75,13 @@ TEST(Statistics, BootstrapDeterministic) {
 // The bootstrap by runs (group_bootstrap) sees what the bootstrap by fragments cannot: fragments
 // of one run that are not independent. 16 runs of one power law (alpha = 2, x_min = 1), each run 20
 // independent masses taken 10 times over (its fragments alike): 3200 masses, but only 320
-// independent ones. Resampling runs measures the spread of those, (alpha - 1) / sqrt(320) = 0.056
-// (Clauset et al. eq. 3.2; x_min refitted adds to it); resampling fragments sees
-// (alpha - 1) / sqrt(3200) = 0.018, sqrt(10) times less.
+// independent ones. With x_min held fixed, resampling runs would measure (alpha - 1) / sqrt(320) =
+// 0.056 (Clauset et al. eq. 3.2) and resampling fragments (alpha - 1) / sqrt(3200) = 0.018,
+// sqrt(10) = 3.2 times less; x_min chosen again in each resample widens both. Over 60 other data
+// seeds (2026-12-18): by fragments 0.019 - 0.146 (median 0.029), by runs 0.050 - 0.154 (median
+// 0.083), their ratio 0.96 - 5.8 (median 2.7; 95 % within 1.1 - 5.7). For this seed they are 0.025
+// and 0.084, ratio 3.4; resampling fragments in place of runs would give a ratio near 1 (the next
+// test: 0.48 - 1.23 over 60 seeds).
 TEST(Statistics, BootstrapByRunsSeesFragmentsThatAreNotIndependent) {
   std::vector<std::vector<double>> runs;
   std::vector<double> pooled;
@@ -88,19 +92,24 @@ TEST(Statistics, BootstrapByRunsSeesFragmentsThatAreNotIndependent) {
     pooled.insert(pooled.end(), runs.back().begin(), runs.back().end());
   }
   const PowerLawFit fragments = fit_power_law(pooled, 10, 200);
-  const GroupBootstrap by_run = group_bootstrap(runs, 10, 200);
   ASSERT_TRUE(fragments.valid);
+  const GroupBootstrap by_run = group_bootstrap(runs, 10, 200);
   EXPECT_EQ(by_run.resamples, 200);
-  EXPECT_GT(fragments.beta_err, 0.5 * 0.018);
-  EXPECT_LT(fragments.beta_err, 2.0 * 0.018);
-  EXPECT_GT(by_run.beta_err, 0.5 * 0.056);
-  EXPECT_LT(by_run.beta_err, 2.0 * 0.056);
+  // Within the range over data seeds above.
+  EXPECT_GT(fragments.beta_err, 0.018);
+  EXPECT_LT(fragments.beta_err, 0.15);
+  EXPECT_GT(by_run.beta_err, 0.056 * 0.85);
+  EXPECT_LT(by_run.beta_err, 0.16);
   EXPECT_GT(by_run.beta_err, 2 * fragments.beta_err);
+  // Not heavy-tailed: the resamples' exponents spread about normally.
+  EXPECT_FALSE(heavy_tailed(by_run.beta_err, by_run.beta_half68)) << by_run.beta_half68;
 }
 
 // Runs drawn alike (16 x 200 masses of one power law, alpha = 2): resampling runs or fragments
-// measures the same spread, (alpha - 1) / sqrt(3200) = 0.018 plus x_min's share; each estimate of
-// it from 200 resamples is within ~10 %, so the two agree well within a factor 1.5.
+// measures the same spread, (alpha - 1) / sqrt(3200) = 0.018 plus x_min's share. From 16 runs the
+// spread by runs is itself uncertain by about 1 / sqrt(2 x 15) = 18 % (and low by sqrt(15/16));
+// over 60 data seeds (2026-12-18) the ratio by runs / by fragments was 0.48 - 1.23 (median 0.88,
+// 95 % within 0.63 - 1.20). For this seed it is 1.01; we allow 1/1.5 - 1.5.
 TEST(Statistics, BootstrapByRunsMatchesByFragmentsForLikeRuns) {
   std::vector<std::vector<double>> runs;
   std::vector<double> pooled;
@@ -108,10 +117,10 @@ TEST(Statistics, BootstrapByRunsMatchesByFragmentsForLikeRuns) {
     runs.push_back(power_law_sample(2.0, 1.0, 200, 300 + r));
     pooled.insert(pooled.end(), runs.back().begin(), runs.back().end());
   }
-  const double fragments = fit_power_law(pooled, 10, 200).beta_err;
+  const PowerLawFit fit = fit_power_law(pooled, 10, 200);
   const GroupBootstrap by_run = group_bootstrap(runs, 10, 200);
-  EXPECT_GT(by_run.beta_err, fragments / 1.5);
-  EXPECT_LT(by_run.beta_err, fragments * 1.5);
+  EXPECT_GT(by_run.beta_err, fit.beta_err / 1.5);
+  EXPECT_LT(by_run.beta_err, fit.beta_err * 1.5);
   // Deterministic for a seed; one run resamples to itself, so it has no spread.
   EXPECT_EQ(group_bootstrap(runs, 10, 50, 7).beta_err, group_bootstrap(runs, 10, 50, 7).beta_err);
   const GroupBootstrap one = group_bootstrap({runs[0]}, 10, 20);
@@ -120,6 +129,39 @@ TEST(Statistics, BootstrapByRunsMatchesByFragmentsForLikeRuns) {
   // Nothing to fit: no resamples, no spread.
   EXPECT_EQ(group_bootstrap({}, 10, 20).resamples, 0);
   EXPECT_EQ(group_bootstrap({{1.0, 2.0}}, 10, 20).resamples, 0);
+}
+
+// half_range68 is half the 16 - 84 % range: the standard deviation of a normal sample (2000
+// values of sd 1: within 0.1, the quantiles' standard error being ~0.03). A sample with 5 % of
+// its values far off (at +10) has a standard deviation of ~2.4 but the same half-range (~1.05):
+// heavy-tailed. A pure power law's bootstrap (3000 masses, alpha = 2) is not.
+TEST(Statistics, HeavyTailedBootstrapIsRecognised) {
+  Random rng(21);
+  std::vector<double> normal(2000), mixed;
+  for (double& v : normal) {
+    const double u1 = 1 - rng.uniform(), u2 = rng.uniform();
+    v = std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);  // Box-Muller
+  }
+  EXPECT_NEAR(half_range68(normal), 1.0, 0.1);
+  double mean = 0, var = 0;
+  for (double v : normal) mean += v / normal.size();
+  for (double v : normal) var += (v - mean) * (v - mean) / (normal.size() - 1);
+  EXPECT_FALSE(heavy_tailed(std::sqrt(var), half_range68(normal)));
+  mixed = normal;
+  for (size_t k = 0; k < mixed.size(); k += 20) mixed[k] = 10;
+  mean = var = 0;
+  for (double v : mixed) mean += v / mixed.size();
+  for (double v : mixed) var += (v - mean) * (v - mean) / (mixed.size() - 1);
+  EXPECT_NEAR(std::sqrt(var), 2.4, 0.2);
+  EXPECT_NEAR(half_range68(mixed), 1.05, 0.15);
+  EXPECT_TRUE(heavy_tailed(std::sqrt(var), half_range68(mixed)));
+  EXPECT_EQ(half_range68({}), 0.0);
+  EXPECT_EQ(half_range68({3.0}), 0.0);
+  EXPECT_NEAR(half_range68({1.0, 2.0}), 0.5 * (0.84134 - 0.15866), 1e-12);
+  const PowerLawFit pure = fit_power_law(power_law_sample(2.0, 1.0, 3000, 11), 10, 200);
+  ASSERT_TRUE(pure.valid);
+  EXPECT_GT(pure.beta_half68, 0.0);
+  EXPECT_FALSE(heavy_tailed(pure.beta_err, pure.beta_half68)) << pure.beta_err << " " << pure.beta_half68;
 }
 
 // F(m) integrates to 1 over all bins (it is a density normalised by the fragment count), and

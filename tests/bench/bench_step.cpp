@@ -91,10 +91,11 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// The shaken start: reset, a random velocity of ~1 m/s for every polygon, initialize.
-void shake(World& world) {
+// The shaken start: reset, a random velocity of ~1 m/s for every polygon, initialize. Seed 7 is
+// every timed case's; the scaling diagnosis also draws others.
+void shake(World& world, uint64_t seed = 7) {
   world.reset();
-  Random rng(7);
+  Random rng(seed);
   for (int k = 0; k < world.model().polygon_count; ++k)
     world.set_velocity(k, Vec2(200 * (rng.uniform() - 0.5), 200 * (rng.uniform() - 0.5)), 0);
   world.initialize();
@@ -167,6 +168,10 @@ Result scaling_case(int window, int repeats_1e3, int pairs) {
 // phase, ns per polygon-step of the first `window` steps from the shaken start, for
 //   1e3          the baseline disc, one world, its window run 10 times from the same start
 //                (the disc 1e3 case takes the median of 100; here the 10 are summed);
+//   1e3 fresh    the same disc, each of the 10 windows from a different shaken start (velocity
+//                seeds 1000, 1001, ...): no window repeats another;
+//   1e3 other    10 discs of that size (lattice seeds 101-110), one window each, in turn: neither
+//                the solid nor its data repeat from one window to the next;
 //   1e3 x32 same 32 copies of that disc, stepped in turn: 32x the data (beyond the caches), the
 //                same branches (every copy takes the same ones);
 //   1e3 x32 diff 32 discs of the same size, lattice seeds 101-132, stepped in turn: the data of
@@ -174,7 +179,8 @@ Result scaling_case(int window, int repeats_1e3, int pairs) {
 //   1e6          one disc;
 // and the work per polygon of each (beams, overlapping contacts: a small disc has more surface).
 // If x32 same costs about what 1e3 does and x32 diff more, the difference is the branch predictor
-// learning the branches of one small solid stepped again and again, not memory.
+// learning the branches of one small solid stepped again and again, not memory. If 1e3 fresh and
+// 1e3 other cost what 1e3 does, the baseline's repeated window is not what makes it cheap.
 void scaling_diagnosis(int rounds, int window) {
   const int copies = 32;
   std::vector<Scene> same, diff;
@@ -226,6 +232,20 @@ void scaling_diagnosis(int rounds, int window) {
       single.add(*same[0].world, window);
     }
     print_row("1e3", single);
+    Sum fresh, other;
+    for (int r = 0; r < 10; ++r) {
+      shake(*same[0].world, 1000 + static_cast<uint64_t>(round) * 10 + r);
+      for (int t = 0; t < window; ++t) same[0].world->step();
+      fresh.add(*same[0].world, window);
+    }
+    print_row("1e3 fresh", fresh);
+    for (int r = 0; r < 10; ++r) {
+      World& w = *diff[r].world;
+      shake(w);
+      for (int t = 0; t < window; ++t) w.step();
+      other.add(w, window);
+    }
+    print_row("1e3 other", other);
     print_row("1e3 x32 same", step_in_turn(same));
     print_row("1e3 x32 diff", step_in_turn(diff));
     Sum big;
