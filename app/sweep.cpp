@@ -638,9 +638,19 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
                         << (def.bootstrap > 1 ? "fewer than 2 of the " + std::to_string(def.bootstrap) + " resamples could be fitted"
                                               : "sweep.bootstrap = " + std::to_string(def.bootstrap))
                         << ").\n";
+        } else if (heavy_tailed(error.value, error.half68)) {
+          // Its standard deviation is unstable: judged by the half-range too, and listed if either
+          // puts the paper's value more than two away.
+          if (std::abs(d) > 2 * error.half68)
+            differences << "- " << series.name << ", " << label << ": beta_mle = " << fixed(a.mle.beta, 2) << " ± "
+                        << fixed(error.value, 2) << heavy_tail_mark(error) << " against the paper's " << fixed(paper, 2)
+                        << " (" << fixed(std::abs(d) / error.value, 1) << " standard deviations, "
+                        << (error.half68 > 0 ? fixed(std::abs(d) / error.half68, 1) + " half-ranges apart"
+                                             : std::string("a half-range of 0"))
+                        << ").\n";
         } else if (error.value > 0 ? std::abs(d) > 2 * error.value : std::abs(d) >= 0.005) {
           differences << "- " << series.name << ", " << label << ": beta_mle = " << fixed(a.mle.beta, 2) << " ± "
-                      << fixed(error.value, 2) << heavy_tail_mark(error) << " against the paper's " << fixed(paper, 2) << " ("
+                      << fixed(error.value, 2) << " against the paper's " << fixed(paper, 2) << " ("
                       << (error.value > 0 ? fixed(std::abs(d) / error.value, 1) + " standard errors apart"
                                           : std::string("a bootstrap spread of 0"))
                       << ").\n";
