@@ -92,8 +92,12 @@ inline bool breaks(double ratio, double strain, BreakMode mode) {
 // renderer colours by: in kStretch mode a beam with eps <= 0 cannot break, so its ratio is 0
 // (otherwise a compressed beam bent past the rule's threshold would read as about to break).
 // breaks(counted_ratio(..), strain, mode) == breaks(breaking_ratio(..), strain, mode).
+// Without a branch: in a vibrating solid the strain's sign is a coin toss, and the branch GCC made
+// of the conditional cost the beam loop 15 % (fragsim_bench --scaling-diagnosis, 2026-12-18). A
+// NaN ratio (a state gone bad) stays NaN.
 inline double counted_ratio(double ratio, double strain, BreakMode mode) {
-  return mode == BreakMode::kStretch && !(strain > 0) ? 0.0 : ratio;
+  const bool counts = mode == BreakMode::kAll || strain > 0;
+  return ratio * static_cast<double>(counts);
 }
 
 }  // namespace fragsim
