@@ -265,7 +265,8 @@ Pooled pool(const std::vector<const PlannedRun*>& runs, int bootstrap) {
     ++p.runs;
   }
   p.fragments = analyse_fragments(masses, polygons, bootstrap);
-  if (p.fragments.mle.valid) p.by_run = group_bootstrap(multi_by_run, 10, bootstrap);
+  // One run has no spread between runs to resample: no bootstrap by runs (an empty cell, not 0).
+  if (p.fragments.mle.valid && runs.size() > 1) p.by_run = group_bootstrap(multi_by_run, 10, bootstrap);
   p.broken = broken_fraction(s_over_l, broken, 20);
   p.p0 = broken.empty() ? 0 : std::count(broken.begin(), broken.end(), 1) / static_cast<double>(broken.size());
   return p;

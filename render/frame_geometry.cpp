@@ -118,10 +118,12 @@ Layout make_layout(const DrawOptions& o, int width, int height) {
   l.large = sizes[1];
   l.margin = std::round(0.03f * l.unit);
   l.band = (o.show_colour_bar || o.show_scale_bar) ? std::round(3.4f * l.label) : 0.0f;
-  // The time box has a band of its own above the view region, so that it never covers the solid
-  // (it did at the paper's 4 ms panels, whose fragments fill the corners). Its height from the
-  // font sizes: a line of the large size (DejaVu Sans: ascent + descent = 1.16 of the size), the
-  // caption's line, the box's padding (0.4 label each side) and a gap of 0.4 label below it.
+  // The time box has a band of its own above the view region, so that it never covers the fitted
+  // view (it covered the paper's 4 ms panels, whose fragments fill the corners). Its height from
+  // the font sizes: a line of the large size (stb_truetype scales a font so that ascent + descent
+  // is the pixel size; 1.2 of it leaves a margin), the caption's line, the box's padding (0.4
+  // label each side) and a gap of 0.4 label below it. Reserved even if no font could be loaded
+  // (then no box is drawn).
   l.top = o.show_time ? std::round(1.2f * l.large + (o.title.empty() ? 0.0f : 1.3f * l.label) + 1.2f * l.label) : 0.0f;
   l.region_x0 = l.margin;
   l.region_y0 = l.margin + l.top;

@@ -93,8 +93,9 @@ inline bool breaks(double ratio, double strain, BreakMode mode) {
 // (otherwise a compressed beam bent past the rule's threshold would read as about to break).
 // breaks(counted_ratio(..), strain, mode) == breaks(breaking_ratio(..), strain, mode).
 // Without a branch: in a vibrating solid the strain's sign is a coin toss, and the branch GCC made
-// of the conditional cost the beam loop 15 % (fragsim_bench --scaling-diagnosis, 2026-12-18). A
-// NaN ratio (a state gone bad) stays NaN.
+// of the conditional cost the beam phase ~10-15 % at 10^3 polygons and ~25-35 % at 10^6
+// (fragsim_bench --scaling-diagnosis, 2026-12-18). A NaN ratio (a state gone bad) stays NaN, and
+// an infinite one that does not count becomes NaN; breaks() is false for both, as before.
 inline double counted_ratio(double ratio, double strain, BreakMode mode) {
   const bool counts = mode == BreakMode::kAll || strain > 0;
   return ratio * static_cast<double>(counts);

@@ -121,11 +121,12 @@ TEST(FrameGeometry, RobustBoundsIgnoreAFarOutlier) {
 // by its height reaches the region's top; every text vertex and the box lie above it, at any size.
 TEST(FrameGeometry, TimeBoxLiesAboveTheSolid) {
   const auto s = resting_snapshot(square_row_model(2), 0.0, 0.0);
-  for (const int size : {240, 400, 1000}) {
+  for (const int size : {240, 400, 1000})
+  for (const bool title : {true, false}) {
     const FontAtlas font(default_font_path(), overlay_font_sizes(size, size));
     DrawOptions o = bare(ColourMode::kPlain);
     o.show_time = true;
-    o.title = "Fig. 6(c): explosion, only stretched beams break";
+    if (title) o.title = "Fig. 6(c): explosion, only stretched beams break";
     o.view = ViewRect{0, 0, 1, 1};
     const FrameGeometry g = build_frame(*s, o, &font, size, size);
     const float view_top = static_cast<float>(g.view.y(1.0));

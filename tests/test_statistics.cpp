@@ -80,8 +80,9 @@ TEST(Statistics, BootstrapDeterministic) {
 // sqrt(10) = 3.2 times less; x_min chosen again in each resample widens both. Over 60 other data
 // seeds (2026-12-18): by fragments 0.019 - 0.146 (median 0.029), by runs 0.050 - 0.154 (median
 // 0.083), their ratio 0.96 - 5.8 (median 2.7; 95 % within 1.1 - 5.7). For this seed they are 0.025
-// and 0.084, ratio 3.4; resampling fragments in place of runs would give a ratio near 1 (the next
-// test: 0.48 - 1.23 over 60 seeds).
+// and 0.084, ratio 3.4 (the assertions below are for this seed: the test is deterministic);
+// resampling fragments in place of runs would give a ratio near 1 (the next test: 0.48 - 1.23
+// over 60 seeds).
 TEST(Statistics, BootstrapByRunsSeesFragmentsThatAreNotIndependent) {
   std::vector<std::vector<double>> runs;
   std::vector<double> pooled;
@@ -109,7 +110,7 @@ TEST(Statistics, BootstrapByRunsSeesFragmentsThatAreNotIndependent) {
 // measures the same spread, (alpha - 1) / sqrt(3200) = 0.018 plus x_min's share. From 16 runs the
 // spread by runs is itself uncertain by about 1 / sqrt(2 x 15) = 18 % (and low by sqrt(15/16));
 // over 60 data seeds (2026-12-18) the ratio by runs / by fragments was 0.48 - 1.23 (median 0.88,
-// 95 % within 0.63 - 1.20). For this seed it is 1.01; we allow 1/1.5 - 1.5.
+// 95 % within 0.63 - 1.20). For this seed it is 1.01; we allow 0.55 - 1.4, wider than that 95 %.
 TEST(Statistics, BootstrapByRunsMatchesByFragmentsForLikeRuns) {
   std::vector<std::vector<double>> runs;
   std::vector<double> pooled;
@@ -119,8 +120,8 @@ TEST(Statistics, BootstrapByRunsMatchesByFragmentsForLikeRuns) {
   }
   const PowerLawFit fit = fit_power_law(pooled, 10, 200);
   const GroupBootstrap by_run = group_bootstrap(runs, 10, 200);
-  EXPECT_GT(by_run.beta_err, fit.beta_err / 1.5);
-  EXPECT_LT(by_run.beta_err, fit.beta_err * 1.5);
+  EXPECT_GT(by_run.beta_err, fit.beta_err * 0.55);
+  EXPECT_LT(by_run.beta_err, fit.beta_err * 1.4);
   // Deterministic for a seed; one run resamples to itself, so it has no spread.
   EXPECT_EQ(group_bootstrap(runs, 10, 50, 7).beta_err, group_bootstrap(runs, 10, 50, 7).beta_err);
   const GroupBootstrap one = group_bootstrap({runs[0]}, 10, 20);

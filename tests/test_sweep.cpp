@@ -242,9 +242,10 @@ TEST(Sweep, WithoutABootstrapTheExponentHasNoUncertainty) {
 }
 
 // A pooled point's beta_mle_err is the bootstrap by runs from 8 runs on, else by fragments
-// (sweep.cpp, kMinRunsForRunBootstrap); results.csv says which and gives both, the report too.
+// (sweep.cpp, kMinRunsForRunBootstrap); results.csv says which and gives both, the report too;
+// one run has no bootstrap by runs.
 TEST(Sweep, PooledErrorResamplesRunsFromEightRunsOn) {
-  for (const int seeds : {7, 8}) {
+  for (const int seeds : {1, 7, 8}) {
     const OnePointSweep sweep = run_one_point_sweep(
         "byruns", "[sweep]\ntitle = \"byruns\"\nscene = \"explosion\"\nseeds = " + std::to_string(seeds) +
                       "\nbootstrap = 50\nset = [\"solid.diameter=16\", \"run.t_max=0.003\"]\n\n"
@@ -257,8 +258,16 @@ TEST(Sweep, PooledErrorResamplesRunsFromEightRunsOn) {
     }
     ASSERT_EQ(cell.count("beta_mle_err_fragments"), 1u) << sweep.header << "\n" << sweep.row;
     ASSERT_EQ(cell["runs"], std::to_string(seeds));
-    ASSERT_FALSE(cell["beta_mle_err_runs"].empty()) << sweep.row;
     ASSERT_FALSE(cell["beta_mle_err_fragments"].empty()) << sweep.row;
+    if (seeds == 1) {
+      // One run: nothing to resample between runs, so no bootstrap by runs (empty, never 0).
+      EXPECT_TRUE(cell["beta_mle_err_runs"].empty()) << sweep.row;
+      EXPECT_EQ(cell["beta_mle_err_by"], "fragments");
+      EXPECT_NE(sweep.report.find("| - / "), std::string::npos) << sweep.report;
+      fs::remove_all(sweep.dir);
+      continue;
+    }
+    ASSERT_FALSE(cell["beta_mle_err_runs"].empty()) << sweep.row;
     // Two different bootstraps of the same fit (a tie would make the check below vacuous).
     EXPECT_NE(cell["beta_mle_err_runs"], cell["beta_mle_err_fragments"]);
     const std::string by = seeds >= 8 ? "runs" : "fragments";

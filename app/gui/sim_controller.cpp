@@ -169,7 +169,7 @@ void SimController::build(const std::shared_ptr<const SceneDef>& def) {
   try {
     scene = std::make_unique<Scene>(build_scene(*def, threads_));
     // Named as the user sets it here: the Physics panel's field (or run.dt in the scene's file).
-    check_stability(*scene->world, "scene " + def->name + ", field dt (s) (run.dt in its file)");
+    check_stability(*scene->world, "scene " + def->name + ", field dt (s) (run.dt in a scene file)");
   } catch (const std::exception& e) {
     state_.building = false;
     fail(std::string(scene_ ? "reset failed, the previous world is kept: " : "cannot build the world: ") + e.what());
