@@ -177,6 +177,20 @@ double half_range68(std::vector<double> v) {
   return 0.5 * (quantile(0.84134) - quantile(0.15866));
 }
 
+// The exponents of `bootstrap` resamples, each drawn by draw(resample), sorted and fitted whole
+// (x_min included); resamples that cannot be fitted are skipped.
+template <typename Draw>
+std::vector<double> bootstrap_exponents(int bootstrap, int min_tail, Draw draw) {
+  std::vector<double> estimates, resample;
+  for (int b = 0; b < bootstrap; ++b) {
+    draw(resample);
+    std::sort(resample.begin(), resample.end());
+    const TailFit r = best_tail(resample, min_tail);
+    if (std::isfinite(r.ks)) estimates.push_back(r.alpha);
+  }
+  return estimates;
+}
+
 PowerLawFit fit_power_law(std::vector<double> data, int min_tail, int bootstrap, uint64_t seed) {
   PowerLawFit fit;
   data.erase(std::remove_if(data.begin(), data.end(), [](double v) { return !(v > 0) || !std::isfinite(v); }),
@@ -204,14 +218,10 @@ PowerLawFit fit_power_law(std::vector<double> data, int min_tail, int bootstrap,
 
   // Bootstrap: resample the whole data set, redo the whole fit (x_min included).
   Random rng(seed);
-  std::vector<double> estimates;
-  std::vector<double> resample(data.size());
-  for (int b = 0; b < bootstrap; ++b) {
+  const std::vector<double> estimates = bootstrap_exponents(bootstrap, min_tail, [&](std::vector<double>& resample) {
+    resample.resize(data.size());
     for (double& v : resample) v = data[static_cast<size_t>(rng.uniform() * static_cast<double>(data.size()))];
-    std::sort(resample.begin(), resample.end());
-    const TailFit r = best_tail(resample, min_tail);
-    if (std::isfinite(r.ks)) estimates.push_back(r.alpha);
-  }
+  });
   fit.bootstrap = static_cast<int>(estimates.size());
   fit.beta_half68 = half_range68(estimates);
   fit.beta_err = standard_deviation(estimates);
@@ -227,17 +237,13 @@ GroupBootstrap group_bootstrap(const std::vector<std::vector<double>>& groups, i
     for (double v : groups[g])
       if (v > 0 && std::isfinite(v)) clean[g].push_back(v);
   Random rng(seed);
-  std::vector<double> estimates, pooled;
-  for (int b = 0; b < bootstrap; ++b) {
+  const std::vector<double> estimates = bootstrap_exponents(bootstrap, min_tail, [&](std::vector<double>& pooled) {
     pooled.clear();
     for (size_t k = 0; k < clean.size(); ++k) {
       const auto& g = clean[static_cast<size_t>(rng.uniform() * static_cast<double>(clean.size()))];
       pooled.insert(pooled.end(), g.begin(), g.end());
     }
-    std::sort(pooled.begin(), pooled.end());
-    const TailFit r = best_tail(pooled, min_tail);
-    if (std::isfinite(r.ks)) estimates.push_back(r.alpha);
-  }
+  });
   out.resamples = static_cast<int>(estimates.size());
   out.beta_err = standard_deviation(estimates);
   out.beta_half68 = half_range68(estimates);

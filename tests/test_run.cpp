@@ -12,6 +12,7 @@
 
 #include "app/checkpoint.h"
 #include "app/output.h"
+#include "app/statistics.h"
 #include "sim/scene.h"
 #include "app/config.h"
 
@@ -31,6 +32,41 @@ std::string temp(const std::string& name) {
   const std::string dir = fs::temp_directory_path().string() + "/fragsim_test_run_" + name;
   fs::remove_all(dir);
   return dir;
+}
+
+// summary.json's fit figures are those of the run's own fragments: refitting fragments.csv's
+// masses of 2+ polygons with the same bootstrap (200 resamples, seed 1) gives beta_mle,
+// beta_mle_err and beta_mle_half68 to the last bit; the half-range is that of a spread about
+// normal here (within a factor 1.5 of the standard deviation, statistics.h heavy_tailed).
+TEST(Run, SummaryGivesTheFitOfItsFragments) {
+  const Config c = load_config(resolve_scene_path("explosion"), {"solid.diameter=16", "run.t_max=0.003"});
+  RunOptions o;
+  o.out_dir = temp("summary_fit");
+  run_headless(c, o);
+  const auto f = nlohmann::json::parse(read(o.out_dir + "/summary.json"))["fragments"];
+  std::vector<double> masses;
+  std::vector<int> polygons;
+  std::istringstream rows(read(o.out_dir + "/fragments.csv"));
+  std::string line, cell;
+  std::getline(rows, line);
+  ASSERT_EQ(line.rfind("id,polygons,mass_g,", 0), 0u) << line;
+  while (std::getline(rows, line)) {
+    std::istringstream cells(line);
+    std::getline(cells, cell, ',');
+    std::getline(cells, cell, ',');
+    polygons.push_back(std::stoi(cell));
+    std::getline(cells, cell, ',');
+    masses.push_back(std::stod(cell));
+  }
+  const FragmentAnalysis a = analyse_fragments(masses, polygons, 200);
+  ASSERT_TRUE(a.mle.valid);
+  ASSERT_GT(a.mle.bootstrap, 1);
+  EXPECT_EQ(f["beta_mle"].get<double>(), a.mle.beta);
+  EXPECT_EQ(f["beta_mle_err"].get<double>(), a.mle.beta_err);
+  EXPECT_EQ(f["beta_mle_half68"].get<double>(), a.mle.beta_half68);
+  EXPECT_GT(a.mle.beta_half68, a.mle.beta_err / 1.5);
+  EXPECT_LT(a.mle.beta_half68, a.mle.beta_err * 1.5);
+  fs::remove_all(o.out_dir);
 }
 
 // A 10x time step (omega*dt ~ 1.2, far beyond the Gear limit) blows up; the guard stops the
