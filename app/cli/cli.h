@@ -15,7 +15,8 @@
 
 namespace fragsim {
 struct Checkpoint;
-}
+struct RunResult;
+}  // namespace fragsim
 
 namespace fragsim::cli {
 
@@ -68,11 +69,25 @@ struct VtkArgs {
 };
 void add_vtk_options(CLI::App* app, VtkArgs* args);
 
+// --quiet: nothing but errors (and warnings) on stderr; --summary: no progress, the result lines
+// at the end; neither: progress on stderr (a bar on a terminal, a line per tenth of run.t_max
+// otherwise) and the result lines.
+enum class Verbosity { kQuiet, kSummary, kProgress };
+struct OutputArgs {
+  bool quiet = false, summary = false;
+  Verbosity verbosity() const;
+};
+void add_output_options(CLI::App* app, OutputArgs* args);
+
+// The line that says what a run that ended at run.t_max under the paper's contact law means
+// (it never goes quiet: docs/model.md#contact-law); nothing for other runs.
+void print_t_max_note(const Config& config, const RunResult& r);
+
 // Runs a config (from the start, or from a checkpoint) with the CLI's options and signal
 // handling, and prints the result; exit code 0, or 130 when interrupted. A run from the start
 // writes the VTK series `vtk` asks for and removes an earlier one from out_dir (a resumed run
 // leaves the interrupted run's series as it is and adds nothing to it).
-int run_config(const Config& config, const std::string& out_dir, bool quiet, int threads, double checkpoint_every,
-               const Checkpoint* resume, bool allow_large = false, const VtkArgs& vtk = {});
+int run_config(const Config& config, const std::string& out_dir, Verbosity verbosity, int threads,
+               double checkpoint_every, const Checkpoint* resume, bool allow_large = false, const VtkArgs& vtk = {});
 
 }  // namespace fragsim::cli

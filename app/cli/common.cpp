@@ -6,14 +6,19 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <memory>
+#include <optional>
 
 #include <unistd.h>
+
+#include <nlohmann/json.hpp>
 
 #include "app/cli/cli.h"
 #include "app/lib/assets.h"
 #include "app/lib/build_info.h"
 #include "app/lib/checkpoint.h"
+#include "app/lib/format.h"
 #include "app/lib/run.h"
 #include "app/lib/vtk_writer.h"
 
@@ -36,9 +41,65 @@ extern "C" void on_signal(int sig) {
   std::signal(sig, SIG_DFL);
 }
 
-void print_run(const std::string& name, const RunResult& r, const std::string& out_dir, int vtk_files) {
-  std::printf("%s: %lld steps, t = %.6g s, %.2f s wall, stopped by %s\n", name.c_str(), static_cast<long long>(r.steps),
-              r.sim_time_s, r.wall_s, describe_stop(r.stop_reason).c_str());
+// A number of summary.json, or nullopt where it is null or absent.
+std::optional<double> json_number(const nlohmann::json& j, const char* key) {
+  const auto it = j.find(key);
+  if (it == j.end() || !it->is_number()) return std::nullopt;
+  return it->get<double>();
+}
+
+// beta: the MLE of the power-law tail of the fragments of 2+ polygons (docs/model.md#statistics),
+// with its bootstrap error; then the other exponent estimates summary.json may hold, each as
+// "beta_X" with "beta_X_err" (beta_large, the fit to the large fragments, where the build writes it).
+void print_beta_lines(const nlohmann::json& f) {
+  if (const auto beta = json_number(f, "beta_mle")) {
+    const auto err = json_number(f, "beta_mle_err");
+    std::printf("beta_mle = %.3f%s (the power-law tail: %lld fragments of 2+ polygons above xmin = %.3g g)\n", *beta,
+                err ? (" +- " + format_general(*err, 2) + " (bootstrap)").c_str() : "", f.value("tail", 0LL),
+                json_number(f, "xmin").value_or(0));
+  } else {
+    std::printf("beta_mle: none (too few fragments of 2+ polygons to fit a power law)\n");
+  }
+  for (const char* other : {"beta_large"})
+    if (const auto beta = json_number(f, other)) {
+      const auto err = json_number(f, (std::string(other) + "_err").c_str());
+      std::printf("%s = %.3f%s\n", other, *beta, err ? (" +- " + format_general(*err, 2)).c_str() : "");
+    }
+}
+
+// The result a user came for, from the run's summary.json (written last, so it is the run's
+// own): fragments, broken beams, the exponent with its error, K and nu (uniaxial). False when
+// there is no readable summary.json.
+bool print_result_lines(const std::string& out_dir) {
+  nlohmann::json s;
+  try {
+    std::ifstream in(out_dir + "/summary.json");
+    if (!in) return false;
+    s = nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    return false;
+  }
+  const nlohmann::json f = s.value("fragments", nlohmann::json::object());
+  std::printf("fragments: %lld (%lld of one polygon), broken beams: %lld of %lld\n", f.value("count", 0LL),
+              f.value("singles", 0LL), s.value("broken_beams", 0LL), s.value("beams", 0LL));
+  const auto uniaxial = s.find("uniaxial");
+  if (uniaxial == s.end()) print_beta_lines(f);  // a uniaxial run measures moduli, not fragments
+  if (uniaxial != s.end() && uniaxial->is_object()) {
+    const nlohmann::json& u = *uniaxial;
+    const auto K = json_number(u, "K_dyn_per_cm2");
+    const auto nu = json_number(u, "nu");
+    if (K && nu)
+      std::printf("uniaxial %s: K = %.4g dyn/cm^2 (r^2 = %.4f), nu = %.4f\n", u.value("mode", "").c_str(), *K,
+                  json_number(u, "K_r2").value_or(0), *nu);
+    else
+      std::printf("uniaxial: K and nu not measured (the run ended before the layers' ramp was over)\n");
+  }
+  return true;
+}
+
+void print_run(const Config& config, const RunResult& r, const std::string& out_dir, int vtk_files) {
+  std::printf("%s: %lld steps, t = %.6g s, %.2f s wall, stopped by %s\n", config.name.c_str(),
+              static_cast<long long>(r.steps), r.sim_time_s, r.wall_s, describe_stop(r.stop_reason).c_str());
   if (r.wave) {
     if (r.wave->valid)
       std::printf("wave: compression front reaches the boundary (r = %.2f cm) at %.4g s, front speed %.1f m/s\n",
@@ -46,6 +107,7 @@ void print_run(const std::string& name, const RunResult& r, const std::string& o
     else
       std::printf("wave: the compression front did not reach the boundary before the run ended\n");
   }
+  print_result_lines(out_dir);
   std::printf(
       "outputs in %s/ (summary.json, series.csv, breaks.csv, fragments.csv, histogram.csv, broken_fraction.csv, "
       "beams.csv, polygons.csv, fragments_series.csv, config.toml)\n",
@@ -56,9 +118,28 @@ void print_run(const std::string& name, const RunResult& r, const std::string& o
   if (!r.complete)
     std::printf("interrupted: the outputs are marked \"complete\": false; continue with: fragsim resume %s\n",
                 out_dir.c_str());
+  print_t_max_note(config, r);
 }
 
 }  // namespace
+
+void print_t_max_note(const Config& config, const RunResult& r) {
+  const PhysicsDef& p = config.scene.physics;
+  if (r.complete && r.stop_reason == StopReason::kTMax && p.breaking_enabled && p.contacts_enabled &&
+      p.contact_law == ContactLaw::kPaper)
+    std::printf(
+        "note: the run ended at run.t_max, not by the stop rule: under the paper's contact law beams keep breaking "
+        "and the fragments depend on run.t_max (docs/model.md#contact-law)\n");
+}
+
+void add_output_options(CLI::App* app, OutputArgs* args) {
+  auto* quiet = app->add_flag("--quiet", args->quiet, "print nothing but errors");
+  app->add_flag("--summary", args->summary, "no progress, only the result lines at the end")->excludes(quiet);
+}
+
+Verbosity OutputArgs::verbosity() const {
+  return quiet ? Verbosity::kQuiet : summary ? Verbosity::kSummary : Verbosity::kProgress;
+}
 
 void install_signal_handlers() {
   g_run_setting_up.store(true, std::memory_order_relaxed);
@@ -139,11 +220,13 @@ void add_vtk_options(CLI::App* app, VtkArgs* args) {
   app->add_flag("--vtk-compress", args->compress, "zlib-compress the VTK files' arrays");
 }
 
-int run_config(const Config& config, const std::string& out_dir, bool quiet, int threads, double checkpoint_every,
-               const Checkpoint* resume, bool allow_large, const VtkArgs& vtk) {
+int run_config(const Config& config, const std::string& out_dir, Verbosity verbosity, int threads,
+               double checkpoint_every, const Checkpoint* resume, bool allow_large, const VtkArgs& vtk) {
   RunOptions options;
   options.out_dir = out_dir;
-  options.progress = !quiet && isatty(STDERR_FILENO);
+  // On a terminal a bar redrawn in place; in a log, a line at each tenth of run.t_max.
+  options.progress = verbosity == Verbosity::kProgress && isatty(STDERR_FILENO);
+  options.progress_lines = verbosity == Verbosity::kProgress && !options.progress;
   options.threads = threads;
   options.checkpoint_every = checkpoint_every;
   options.interrupt = &g_interrupt;
@@ -163,7 +246,7 @@ int run_config(const Config& config, const std::string& out_dir, bool quiet, int
   });
   const RunResult r = run_headless(config, options, hooks, resume);
   fan.finish();  // nothing left: the one consumer takes every call
-  print_run(config.name, r, out_dir, series ? series->written() : 0);
+  if (verbosity != Verbosity::kQuiet) print_run(config, r, out_dir, series ? series->written() : 0);
   return r.complete ? 0 : 130;
 }
 

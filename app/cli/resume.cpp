@@ -36,7 +36,7 @@ bool summary_complete(const std::string& dir) {
 Command add_resume(CLI::App& app) {
   struct Args {
     std::string dir;
-    bool quiet = false;
+    OutputArgs output;
     int threads = 0;
     double checkpoint_every = 0;
     std::vector<std::string> sets;
@@ -50,7 +50,7 @@ Command add_resume(CLI::App& app) {
   resume
       ->add_option("--checkpoint-every", args->checkpoint_every, "keep writing checkpoints every T s of simulated time")
       ->check(kPositiveSeconds);
-  resume->add_flag("--quiet", args->quiet, "no progress bar");
+  add_output_options(resume, &args->output);
   return {resume, [args] {
             for (const std::string& set : args->sets)
               if (!safe_to_change(set))
@@ -66,14 +66,16 @@ Command add_resume(CLI::App& app) {
                                 " does not exist: a run leaves one when it is interrupted, or every T s "
                                 "when it was started with --checkpoint-every T");
             if (args->sets.empty() && summary_complete(args->dir)) {
-              std::printf("%s: the run is complete (summary.json); nothing to do (--set run.t_max=T continues it)\n",
-                          args->dir.c_str());
+              if (args->output.verbosity() != Verbosity::kQuiet)
+                std::printf("%s: the run is complete (summary.json); nothing to do (--set run.t_max=T continues it)\n",
+                            args->dir.c_str());
               return 0;
             }
             const Checkpoint checkpoint = read_checkpoint(path);
             Config config = parse_config(checkpoint.config_toml, path, args->sets);
             config.name = checkpoint.scene_name;
-            return run_config(config, args->dir, args->quiet, args->threads, args->checkpoint_every, &checkpoint);
+            return run_config(config, args->dir, args->output.verbosity(), args->threads, args->checkpoint_every,
+                              &checkpoint);
           }};
 }
 

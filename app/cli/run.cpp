@@ -37,7 +37,7 @@ Command add_run(CLI::App& app) {
   struct Args {
     std::string config, out_dir;
     std::vector<std::string> sets;
-    bool quiet = false;
+    OutputArgs output;
     int threads = 0;
     double checkpoint_every = 0;
     bool allow_large = false, dry_run = false;
@@ -50,7 +50,7 @@ Command add_run(CLI::App& app) {
       ->required();
   run->add_option("--set", args->sets, "override a key: section.key=value (repeatable)");
   run->add_option("--out", args->out_dir, "output folder (default: out/<scene name>)")->check(kNonEmptyPath);
-  run->add_flag("--quiet", args->quiet, "no progress bar");
+  add_output_options(run, &args->output);
   run->add_option("--checkpoint-every", args->checkpoint_every, "write DIR/checkpoint.bin every T s of simulated time")
       ->check(kPositiveSeconds);
   run->add_option("--threads", args->threads,
@@ -68,7 +68,7 @@ Command add_run(CLI::App& app) {
                 args->out_dir.empty() ? "out/" + std::filesystem::path(path).stem().string() : args->out_dir;
             const Config config = load_config_for_run(path, args->sets, out_dir);
             if (args->dry_run) return dry_run(config, args->threads, args->allow_large);
-            return run_config(config, out_dir, args->quiet, args->threads, args->checkpoint_every, nullptr,
+            return run_config(config, out_dir, args->output.verbosity(), args->threads, args->checkpoint_every, nullptr,
                               args->allow_large, args->vtk);
           }};
 }

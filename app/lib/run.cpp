@@ -3,11 +3,13 @@
 // the loop | run_headless.
 #include "app/lib/run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -18,6 +20,7 @@
 #include "app/lib/run_outputs.h"
 #include "app/lib/run_record.h"
 #include "app/lib/run_rules.h"
+#include "sim/fragments.h"
 
 namespace fragsim {
 
@@ -236,14 +239,71 @@ class BlowUpGuard {
 
 // ---------------------------------------------------------------- the loop
 
-void print_progress(double fraction, double elapsed, double sim_time) {
-  const int width = 30;
-  const int filled = static_cast<int>(fraction * width);
-  const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
-  std::fprintf(stderr, "\r[%-*.*s] %5.1f%%  t = %.3e s  elapsed %.1f s  ETA %.1f s ", width, filled,
-               "##############################", 100 * fraction, sim_time, elapsed, eta);
-  std::fflush(stderr);
-}
+// The progress report: on a terminal (RunOptions::progress) a bar redrawn in place every 0.2 s
+// of wall time; otherwise (RunOptions::progress_lines) one line at each tenth of run.t_max, so a
+// log shows the run moving. Both give the broken beams and the fragments so far; the fragments
+// are labelled here only (O(polygons + beams), about 1 ms at 10^5 polygons), never per step.
+class Progress {
+ public:
+  Progress(const RunOptions& options, const StopRule& stop, Clock::time_point start)
+      : bar_(options.progress),
+        lines_(!options.progress && options.progress_lines),
+        stop_(stop),
+        start_(start),
+        last_print_(start) {}
+
+  // Called after each step; does nothing most of the time.
+  void after_step(const World& world) {
+    if (!bar_ && !lines_) return;
+    const int64_t step = world.state().step;
+    const double fraction = static_cast<double>(step) / static_cast<double>(stop_.max_steps());
+    if (bar_) {
+      if ((step & 63) != 0) return;
+      const auto now = Clock::now();
+      if (std::chrono::duration<double>(now - last_print_).count() <= 0.2) return;
+      last_print_ = now;
+      print(world, fraction, now);
+    } else if (fraction * 10 >= next_tenth_) {
+      while (fraction * 10 >= next_tenth_) ++next_tenth_;
+      print(world, fraction, Clock::now());
+    }
+  }
+
+  // After the last step: the bar's final state and its line end (the lines need no more).
+  void finish(const World& world) {
+    if (!bar_) return;
+    print(world, 1.0, Clock::now());
+    std::fprintf(stderr, "\n");
+  }
+
+ private:
+  void print(const World& world, double fraction, Clock::time_point now) const {
+    const Model& model = world.model();
+    std::vector<int> label;
+    const int fragments =
+        label_fragments(model.polygon_count, model.beam_i, model.beam_j, world.state().beam_intact, &label);
+    const int broken = model.beam_count - world.intact_beam_count();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
+    if (bar_) {
+      const int width = 30;
+      const int filled = static_cast<int>(std::min(1.0, fraction) * width);
+      std::fprintf(stderr, "\r[%-*.*s] %5.1f%%  t = %.3e s  %d broken beams, %d fragments  elapsed %.1f s  ETA %.1f s ",
+                   width, filled, "##############################", 100 * fraction, world.state().time, broken,
+                   fragments, elapsed, eta);
+    } else {
+      std::fprintf(stderr,
+                   "progress: %3.0f%% of run.t_max, t = %.3e s, %d broken beams, %d fragments, %.1f s elapsed\n",
+                   100 * fraction, world.state().time, broken, fragments, elapsed);
+    }
+    std::fflush(stderr);
+  }
+
+  bool bar_, lines_;
+  const StopRule& stop_;
+  Clock::time_point start_, last_print_;
+  int next_tenth_ = 1;  // the next tenth of run.t_max that prints a line
+};
 
 Checkpoint checkpoint_now(const Config& config, const World& world, const RunRecorder& recorder, const StopRule& stop) {
   Checkpoint c;
@@ -267,7 +327,7 @@ RunResult step_loop(const Config& config, const RunOptions& options, const RunHo
           ? std::max<int64_t>(1, std::llround(options.checkpoint_every / config.scene.physics.dt))
           : 0;
   const auto start = Clock::now();
-  auto last_print = start;
+  Progress progress(options, stop, start);
   while (world.state().step < stop.max_steps()) {
     world.step();
     const int64_t step = world.state().step;
@@ -286,14 +346,7 @@ RunResult step_loop(const Config& config, const RunOptions& options, const RunHo
       result.complete = false;
       break;
     }
-    if (options.progress && (step & 63) == 0) {
-      const auto now = Clock::now();
-      if (std::chrono::duration<double>(now - last_print).count() > 0.2) {
-        last_print = now;
-        print_progress(static_cast<double>(step) / stop.max_steps(), std::chrono::duration<double>(now - start).count(),
-                       world.state().time);
-      }
-    }
+    progress.after_step(world);
   }
   // An interrupted run can be resumed from here (before the final rows are added).
   if (!result.complete) write_checkpoint(options.out_dir, checkpoint_now(config, world, recorder, stop));
@@ -302,10 +355,7 @@ RunResult step_loop(const Config& config, const RunOptions& options, const RunHo
   result.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   result.steps = world.state().step;
   result.sim_time_s = world.state().time;
-  if (options.progress) {
-    print_progress(1.0, result.wall_s, result.sim_time_s);
-    std::fprintf(stderr, "\n");
-  }
+  progress.finish(world);
   return result;
 }
 

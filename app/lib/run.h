@@ -24,6 +24,7 @@ namespace fragsim {
 struct RunOptions {
   std::string out_dir;             // where the outputs go (created)
   bool progress = false;           // progress bar with ETA on stderr
+  bool progress_lines = false;     // without progress: a line on stderr at each tenth of run.t_max
   int bootstrap = 200;             // bootstrap resamples of the power-law fit
   int threads = 1;                 // threads of the step (<= 0: all cores); results do not depend on it
   double checkpoint_every = 0;     // s of simulated time between checkpoints (0: none)
