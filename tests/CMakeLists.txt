@@ -53,6 +53,10 @@ add_test(NAME cli.reproduce_small COMMAND ${CMAKE_COMMAND}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_reproduce.cmake)
 add_test(NAME cli.keys_match_readme COMMAND ${CMAKE_COMMAND}
   -DFRAGSIM=$<TARGET_FILE:fragsim> -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_keys_readme.cmake)
+# Every key's stated valid range (fragsim keys, docs/config.md) is the range the config check applies.
+add_test(NAME cli.keys_ranges COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_keys_ranges.py
+  $<TARGET_FILE:fragsim> ${CMAKE_CURRENT_BINARY_DIR}/cli_keys_ranges)
+set_tests_properties(cli.keys_ranges PROPERTIES TIMEOUT 180)
 # Every relative link in the Markdown files resolves (file and #anchor).
 add_test(NAME docs.links COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_links.cmake)
 # Every source file names its license (GPL-3.0-or-later, LICENSE).

@@ -69,6 +69,7 @@ struct Key {
   // Checks and stores the value; returns "" or what is wrong with it ("must be > 0").
   std::function<std::string(Config&, const Value&)> set;
   std::function<Value(const Config&)> get;
+  std::string range;  // the values `set` accepts, for `fragsim keys` ("> 0", "(0, 1)", ...)
 };
 
 std::string positive(double v) { return v > 0 && std::isfinite(v) ? "" : "must be a finite number > 0"; }
@@ -90,6 +91,20 @@ std::string fraction(double v) {
   return "must be a fraction in (0, 1)";
 }
 
+std::string disorder(double v) { return v > 0 && v <= 1 ? std::string() : std::string("must be in (0, 1]"); }
+
+// The range a number check accepts, as `fragsim keys` shows it (every value finite); "" for a
+// check not listed here (tests/cli_keys_ranges.py then fails).
+std::string range_of(std::string (*check)(double)) {
+  if (check == positive) return "> 0";
+  if (check == below_light) return "(0, 3e10)";
+  if (check == time_step) return ">= 1e-30";
+  if (check == non_negative) return ">= 0";
+  if (check == fraction) return "(0, 1)";
+  if (check == disorder) return "(0, 1]";
+  return "";
+}
+
 template <typename Field>
 Key number_key(const char* name, const char* unit, const char* description, Field field,
                std::string (*check)(double) = positive) {
@@ -103,7 +118,8 @@ Key number_key(const char* name, const char* unit, const char* description, Fiel
             if (problem.empty()) field(d) = x;
             return problem;
           },
-          [field](const Config& d) { return Value(field(const_cast<Config&>(d))); }};
+          [field](const Config& d) { return Value(field(const_cast<Config&>(d))); },
+          range_of(check)};
 }
 
 template <typename Field>
@@ -116,7 +132,17 @@ Key bool_key(const char* name, const char* description, Field field) {
             field(d) = std::get<bool>(v);
             return std::string();
           },
-          [field](const Config& d) { return Value(field(const_cast<Config&>(d))); }};
+          [field](const Config& d) { return Value(field(const_cast<Config&>(d))); },
+          "true or false"};
+}
+
+// "\"a\", \"b\" or \"c\"": the choices of an enum key, in their order.
+template <typename E>
+std::string choice_list(const std::vector<std::pair<const char*, E>>& choices) {
+  std::string list;
+  for (size_t k = 0; k < choices.size(); ++k)
+    list += std::string(k == 0 ? "" : k + 1 == choices.size() ? " or " : ", ") + "\"" + choices[k].first + "\"";
+  return list;
 }
 
 // A string key naming one of a fixed set of values: choices are (name, value) pairs, in the order
@@ -147,15 +173,13 @@ Key enum_key(const char* name, const char* description, Field field, std::vector
             for (const auto& [text, value] : choices)
               if (value == current) return Value(std::string(text));
             return Value(std::string(choices.front().first));
-          }};
+          },
+          choice_list(choices)};
 }
 
 template <typename Field>
 Key int_key(const char* name, const char* unit, const char* description, Field field, int64_t minimum) {
-  return {name,
-          Type::kInt,
-          unit,
-          description,
+  return {name, Type::kInt, unit, description,
           [field, minimum](Config& d, const Value& v) {
             using Stored = std::decay_t<decltype(field(d))>;
             const int64_t x = std::get<int64_t>(v);
@@ -167,7 +191,12 @@ Key int_key(const char* name, const char* unit, const char* description, Field f
             field(d) = static_cast<Stored>(x);
             return std::string();
           },
-          [field](const Config& d) { return Value(static_cast<int64_t>(field(const_cast<Config&>(d)))); }};
+          [field](const Config& d) { return Value(static_cast<int64_t>(field(const_cast<Config&>(d)))); },
+          // A TOML integer is an int64: the largest a file can give.
+          "integer " + std::to_string(minimum) + " to " +
+              std::to_string(
+                  std::min<uint64_t>(std::numeric_limits<std::decay_t<decltype(field(std::declval<Config&>()))>>::max(),
+                                     std::numeric_limits<int64_t>::max()))};
 }
 
 const std::vector<Key>& keys() {
@@ -191,8 +220,7 @@ const std::vector<Key>& keys() {
                  [](Config& c) -> double& { return c.scene.lattice.cell; }),
       number_key(
           "solid.disorder", "", "seed disorder a in (0, 1]: seeds uniform in a centred square of side a*cell",
-          [](Config& c) -> double& { return c.scene.lattice.disorder; },
-          [](double v) { return v > 0 && v <= 1 ? std::string() : std::string("must be in (0, 1]"); }),
+          [](Config& c) -> double& { return c.scene.lattice.disorder; }, disorder),
       number_key("solid.diameter", "cm", "disc diameter",
                  [](Config& c) -> double& { return c.scene.lattice.diameter; }),
       number_key("solid.width", "cm", "block width (x)", [](Config& c) -> double& { return c.scene.lattice.width; }),
@@ -230,7 +258,7 @@ const std::vector<Key>& keys() {
          if (problem.empty()) d.scene.physics.t_theta = x * M_PI / 180.0;
          return problem;
        },
-       [](const Config& d) { return Value(d.scene.physics.t_theta * 180.0 / M_PI); }},
+       [](const Config& d) { return Value(d.scene.physics.t_theta * 180.0 / M_PI); }, range_of(positive)},
       bool_key("damping.enabled", "velocity-dependent damping (quasi-static runs); off in the paper's runs",
                [](Config& c) -> bool& { return c.scene.physics.damping_enabled; }),
       number_key(
@@ -590,7 +618,7 @@ std::vector<KeyDoc> config_keys() {
   const Config d = defaults_for(SceneKind::kExplosion);
   std::vector<KeyDoc> docs;
   for (const Key& k : keys())
-    docs.push_back({k.name, type_name(k.type), k.unit, format_value(k.get(d)), k.description});
+    docs.push_back({k.name, type_name(k.type), k.unit, format_value(k.get(d)), k.range, k.description});
   return docs;
 }
 

@@ -64,7 +64,9 @@ std::string resolved_config_toml(const Config& config);
 std::string config_hash(const Config& config);
 
 struct KeyDoc {
-  std::string name, type, unit, default_value, description;
+  std::string name, type, unit, default_value;
+  std::string range;  // the values the key accepts: "> 0", "(0, 1)", "integer 1 to 2147483647", "true or false"
+  std::string description;
 };
 // Every key with the defaults of the explosion scene (solid.shape's default depends on scene.kind).
 std::vector<KeyDoc> config_keys();
