@@ -109,7 +109,7 @@ add_test(NAME cli.bad_options COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOUR
 set_tests_properties(cli.bad_options PROPERTIES TIMEOUT 300)
 # What fragsim run prints: --quiet, --summary, the result lines against summary.json, progress.
 add_test(NAME cli.output COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_output.py
-  $<TARGET_FILE:fragsim> ${CMAKE_CURRENT_BINARY_DIR}/cli_output)
+  $<TARGET_FILE:fragsim> ${CMAKE_CURRENT_BINARY_DIR}/cli_output ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli.output PROPERTIES TIMEOUT 120)
 # SIGINT during a render's set-up, simulation and drawing: exit 130, never a complete summary.
 add_test(NAME cli.render_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_interrupt.sh $<TARGET_FILE:fragsim>

@@ -5,7 +5,10 @@ reason, where the outputs are), each number the one summary.json holds; the t_ma
 paper's contact law only; progress off a terminal as a line per tenth of run.t_max, and on a
 terminal (a pty) a bar with the broken beams and fragments so far.
 
-Usage: cli_output.py FRAGSIM WORKDIR
+Also the counts the docs give: docs/model.md's impact block of N x M cells is the dry run's
+polygon count, and README.md's exit codes are main.cpp's (2 bad input, 1 the rest, 130).
+
+Usage: cli_output.py FRAGSIM WORKDIR SOURCE_DIR
 """
 import json
 import os
@@ -15,7 +18,7 @@ import shutil
 import subprocess
 import sys
 
-fragsim, work = sys.argv[1], sys.argv[2]
+fragsim, work, source = sys.argv[1], sys.argv[2], sys.argv[3]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 failures = []
@@ -114,6 +117,24 @@ tty = tty.decode(errors="replace")
 check(re.search(r"\[#*\s*\]\s+[0-9.]+%.*\d+ broken beams, \d+ fragments", tty) is not None,
       f"terminal: no bar with broken beams and fragments: {tty[-300:]!r}")
 check("progress:" not in tty, "terminal: the log lines were printed as well")
+
+# 6. The docs' counts. The impact block, one polygon per cell (sim/lattice.cpp rounds the cell
+# per axis): docs/model.md's "N x M cells" against the polygons the dry run builds.
+with open(os.path.join(source, "docs/model.md")) as f:
+    m = re.search(r"40 x 20 cm at 1.07 cm gives (\d+) x (\d+) cells", f.read())
+r = run("run", "impact", "--dry-run", "--out", f"{work}/impact")
+built = re.search(r"^(\d+) polygons", r.stdout, re.M)
+check(m is not None and built is not None and int(m.group(1)) * int(m.group(2)) == int(built.group(1)),
+      f"docs/model.md's impact block {m and m.groups()} vs {built and built.group(1)} polygons built")
+# README's exit codes: bad input 2 (a refused key), the rest 1 (an unwritable folder).
+with open(os.path.join(source, "README.md")) as f:
+    readme = f.read()
+check("2 bad input" in readme and "1 anything else" in readme and "130 interrupted" in readme,
+      "README.md does not list the exit codes 2, 1 and 130")
+r = run("run", "explosion", "--set", "breaking.t_eps=3", "--out", f"{work}/bad")
+check(r.returncode == 2, f"a refused key: exit {r.returncode}, README says 2")
+r = run("run", "explosion", *SMALL, "--out", "/proc/fragsim-cannot-write", "--quiet")
+check(r.returncode == 1, f"an unwritable folder: exit {r.returncode}, README says 1")
 
 if failures:
     print("FAIL:\n  " + "\n  ".join(failures))
