@@ -116,6 +116,11 @@ add_test(NAME cli.render_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_
   ${CMAKE_CURRENT_BINARY_DIR}/cli_render_interrupt)
 set_tests_properties(cli.render_interrupt PROPERTIES TIMEOUT 300)
 
+# SIGINT/SIGTERM while a sweep plans, runs and pools and while the renderer starts: exit 130 within
+# 1 s, nothing half-written; an interrupted sweep says what it kept and the same command finishes it.
+add_test(NAME cli.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals.sh $<TARGET_FILE:fragsim>
+  ${CMAKE_CURRENT_BINARY_DIR}/cli_signals)
+set_tests_properties(cli.signals PROPERTIES TIMEOUT 300)
 # Sweeps on MPI ranks: identical numbers to serial and threads; a killed worker loses nothing.
 find_program(MPIRUN mpirun)
 if(FRAGSIM_MPI AND MPIRUN)

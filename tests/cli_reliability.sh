@@ -6,12 +6,7 @@
 # with exit 139, a false blow-up, 21 GB resident with no word, a SIGTERM ignored for 20 s, a
 # 300 % threshold accepted, options accepted that write nothing).
 # usage: cli_reliability.sh FRAGSIM WORKDIR
-set -u
-fragsim=$1
-work=$2
-rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/cli_common.sh" "$1" "$2"
 
 # expect_refusal NAME EXIT PATTERN ARGS...: exit code EXIT, one line on stderr matching PATTERN.
 expect_refusal() {
@@ -42,6 +37,13 @@ grep -q '"complete": true' tiny/summary.json 2>/dev/null || fail "explosion.ener
 # A solid too large for the (faked) machine: refused before anything is built, no folder made.
 FRAGSIM_MEMORY_AVAILABLE=1e9 expect_refusal memory 2 "about 1.1e+07 polygons, which need about 36.3 GB of memory, more than the 1 GB available: check solid.diameter and solid.cell, or pass --allow-large" run explosion --set solid.diameter=4000 --out big
 [ -e big ] && fail "the memory refusal made its folder"
+# A sweep: its parallel runs at once (2 x 65 MB for tiny.toml's 395 polygons) against 100 MB;
+# one at a time fits. (The estimate was per run before.)
+tiny=$tests_dir/sweeps/tiny.toml
+FRAGSIM_MEMORY_AVAILABLE=1e8 expect_refusal sweep-memory 2 "tiny.toml: 2 runs at once (--threads 2) need about 131 MB of memory (the largest solid has about 395 polygons, 65.3 MB), more than the 100 MB available: pass a smaller --threads" sweep "$tiny" --threads 2 --out sweep
+[ -e sweep ] && fail "the sweep's memory refusal made its folder"
+FRAGSIM_MEMORY_AVAILABLE=1e8 timeout 120 "$fragsim" sweep "$tiny" --threads 1 --seeds 1 --quiet --out sweep > /dev/null 2> err.txt ||
+  fail "a sweep whose one run at a time fits: $(cat err.txt)"
 # --allow-large lets it past the estimate (a dry run then builds; keep that small).
 FRAGSIM_MEMORY_AVAILABLE=1e6 timeout 60 "$fragsim" run explosion --set solid.diameter=12 --dry-run --allow-large > out.txt 2> err.txt ||
   fail "--allow-large --dry-run: $(cat err.txt)"
@@ -52,13 +54,7 @@ grep -q "polygons, .* beams; run.dt" out.txt || fail "--dry-run did not print th
 timeout 120 "$fragsim" run explosion --set solid.diameter=1000 --set run.t_max=1e-5 --quiet --threads 1 --out build > /dev/null 2> err.txt &
 pid=$!
 sleep 2
-start=$(date +%s%N)
-kill -TERM "$pid"
-wait "$pid"
-rc=$?
-elapsed_ms=$(( ($(date +%s%N) - start) / 1000000 ))
-[ "$rc" -eq 130 ] || fail "SIGTERM during the lattice build: exit $rc, expected 130"
-[ "$elapsed_ms" -le 1000 ] || fail "SIGTERM during the lattice build took $elapsed_ms ms"
+signal_within "the lattice build" TERM "$pid"
 grep -q "interrupted while the run was being set up" err.txt || fail "SIGTERM during set-up: $(cat err.txt)"
 [ -e build/summary.json ] && fail "SIGTERM during set-up left a summary.json"
 
@@ -79,8 +75,4 @@ expect_refusal stiff-exit 2 "run.dt = 1e-06 s is unstable" run explosion --set s
 # A scene name that does not exist lists the scenes (it named a path inside the asset folder).
 expect_refusal unknown-scene 2 "no scene named 'nosuch'; the scenes are explosion, impact, uniaxial" run nosuch
 
-if [ "$failures" -ne 0 ]; then
-  echo "cli_reliability: $failures failures"
-  exit 1
-fi
-echo "cli_reliability: all cases behave"
+finish cli_reliability "all cases behave"

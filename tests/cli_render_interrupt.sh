@@ -6,15 +6,7 @@
 # "interrupted" and "frames_drawn" equal to the PNG files and frames.csv rows kept. (The third
 # phase ended with exit 0 and "complete": true over a truncated sequence before.)
 # usage: cli_render_interrupt.sh FRAGSIM WORKDIR
-set -u
-fragsim=$1
-work=$2
-rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-# wait_for FILE: up to 60 s.
-wait_for() { for _ in $(seq 1 6000); do [ -e "$1" ] && return 0; sleep 0.01; done; return 1; }
+source "$(dirname "$0")/cli_common.sh" "$1" "$2"
 
 # interrupt PHASE DIR PID: SIGINT, then exit 130 and (unless set-up) an honest summary.json.
 interrupt() {
@@ -59,8 +51,4 @@ pid=$!
 wait_for after/summary.json || fail "after: no summary.json"
 interrupt after-simulation after "$pid"
 
-if [ "$failures" -ne 0 ]; then
-  echo "cli_render_interrupt: $failures failures"
-  exit 1
-fi
-echo "cli_render_interrupt: every phase ends with exit 130 and an incomplete summary"
+finish cli_render_interrupt "every phase ends with exit 130 and an incomplete summary"

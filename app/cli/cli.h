@@ -46,7 +46,9 @@ std::vector<Command> add_commands(CLI::App& app);
 // Set by SIGINT/SIGTERM once install_signal_handlers() ran: the run ends after the current step
 // and writes its outputs, incomplete. A second signal ends the process at once.
 extern volatile std::sig_atomic_t g_interrupt;
-void install_signal_handlers();
+// While g_run_setting_up is set, a signal ends the process at once with exit 130, printing
+// setup_message (a string that lives for the program; default: the run's "nothing was written").
+void install_signal_handlers(const char* setup_message = nullptr);
 
 // resolve_scene_path, but a name that is no shipped scene is refused listing the scenes there are
 // (instead of "cannot open" a path inside the asset folder). Throws ConfigError.

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // What several subcommands share: signal handling, the --out validator, running a config.
+#include <atomic>
 #include <cerrno>
 #include <climits>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -30,11 +32,17 @@ volatile std::sig_atomic_t g_interrupt = 0;
 
 namespace {
 
+const char kRunSetUpMessage[] = "interrupted while the run was being set up: nothing was written\n";
+// What the handler says when it ends the process at once (set before it is installed).
+std::atomic<const char*> g_setup_message{kRunSetUpMessage};
+static_assert(std::atomic<const char*>::is_always_lock_free, "read in a signal handler");
+
 extern "C" void on_signal(int sig) {
   if (g_run_setting_up.load(std::memory_order_relaxed)) {
-    // Building the lattice or estimating stability: nothing polls, nothing is written yet.
-    static const char message[] = "interrupted while the run was being set up: nothing was written\n";
-    [[maybe_unused]] const ssize_t written = write(STDERR_FILENO, message, sizeof message - 1);
+    // Building the lattice or estimating stability (or a sweep planning or pooling): nothing
+    // polls, and nothing is half-written if the process ends now.
+    const char* message = g_setup_message.load(std::memory_order_relaxed);
+    [[maybe_unused]] const ssize_t written = write(STDERR_FILENO, message, std::strlen(message));
     _exit(130);
   }
   g_interrupt = 1;
@@ -141,7 +149,8 @@ Verbosity OutputArgs::verbosity() const {
   return quiet ? Verbosity::kQuiet : summary ? Verbosity::kSummary : Verbosity::kProgress;
 }
 
-void install_signal_handlers() {
+void install_signal_handlers(const char* setup_message) {
+  g_setup_message.store(setup_message ? setup_message : kRunSetUpMessage, std::memory_order_relaxed);
   g_run_setting_up.store(true, std::memory_order_relaxed);
   struct sigaction action {};
   action.sa_handler = on_signal;

@@ -46,14 +46,24 @@ Command add_sweep(CLI::App& app) {
   sweep->add_option("--only-seed", o.only_seed, "run only this seed's runs (one task of a job array)");
   sweep->add_flag("--merge", o.merge, "run nothing: pool the finished runs and write the report");
   sweep->add_flag("--quiet", args->quiet, "no per-run progress lines");
+  sweep->add_flag("--allow-large", o.allow_large,
+                  "run even when the parallel runs' memory estimate exceeds the available memory");
   return {sweep, [args] {
+            // Planning and pooling end at once on a signal (nothing there is half-written); the
+            // runs end after their current step, and the sweep says what it kept.
+            install_signal_handlers(
+                "interrupted while the sweep was planning or pooling: the finished runs are kept in DIR/runs/, no "
+                "report was written; the same command continues\n");
             SweepOptions options = args->options;
+            options.interrupt = &g_interrupt;
             options.progress = !args->quiet;
             SweepDef def = load_sweep(sweep_path(args->file));
             def.given = args->file;
             check_distinct_points(def);
             if (options.out_dir.empty()) options.out_dir = "out/sweep-" + def.title;
-            return run_sweep(def, options) ? 1 : 0;
+            const int missing = run_sweep(def, options);
+            if (g_interrupt) return 130;
+            return missing ? 1 : 0;
           }};
 }
 

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/lib/resources.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "app/lib/format.h"
@@ -48,6 +50,29 @@ void check_memory(const Config& config, int runs, bool allow_large) {
     << format_bytes(needed) << " of memory" << (runs > 1 ? " for " + std::to_string(runs) + " runs at once" : "")
     << ", more than the " << format_bytes(available) << " available: check "
     << (disc ? "solid.diameter" : "solid.width and solid.height") << " and solid.cell, or pass --allow-large";
+  throw ConfigError(m.str());
+}
+
+void check_memory(const std::vector<const Config*>& configs, int parallel, bool allow_large,
+                  const std::string& source) {
+  if (allow_large || configs.empty()) return;
+  const double available = available_memory();
+  if (!(available > 0)) return;  // unknown: nothing to compare with
+  std::vector<std::pair<double, const Config*>> by_size;
+  for (const Config* c : configs) by_size.emplace_back(estimate_memory(c->scene).bytes, c);
+  std::sort(by_size.begin(), by_size.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  const size_t at_once = std::min(by_size.size(), static_cast<size_t>(std::max(1, parallel)));
+  double needed = 0;
+  for (size_t k = 0; k < at_once; ++k) needed += by_size[k].first;
+  if (needed <= available) return;
+  const Config& largest = *by_size.front().second;
+  const bool disc = largest.scene.lattice.shape == SolidShape::kDisc;
+  std::ostringstream m;
+  m << source << ": " << at_once << " runs at once (--threads " << at_once << ") need about " << format_bytes(needed)
+    << " of memory (the largest solid has about " << format_general(estimate_memory(largest.scene).polygons, 3)
+    << " polygons, " << format_bytes(by_size.front().first) << "), more than the " << format_bytes(available)
+    << " available: pass a smaller --threads, check " << (disc ? "solid.diameter" : "solid.width and solid.height")
+    << " and solid.cell, or pass --allow-large";
   throw ConfigError(m.str());
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "app/lib/config.h"
 
@@ -28,6 +29,9 @@ double available_memory();
 // Throws ConfigError when `runs` runs at once would need more memory than is available, naming
 // the estimate, the limit and the keys to change; allow_large (--allow-large) skips the check.
 void check_memory(const Config& config, int runs, bool allow_large);
+// The same for a sweep: its `parallel` largest runs at once (each estimated on its own solid),
+// naming --threads as the knob besides the solid's keys; `source` (the sweep file) leads the message.
+void check_memory(const std::vector<const Config*>& configs, int parallel, bool allow_large, const std::string& source);
 
 // "1.5 GB", "320 MB".
 std::string format_bytes(double bytes);

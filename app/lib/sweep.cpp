@@ -20,6 +20,7 @@
 #include "app/lib/format.h"
 #include "app/lib/mpi_dispatch.h"
 #include "app/lib/output.h"
+#include "app/lib/resources.h"
 #include "app/lib/run.h"
 #include "app/lib/statistics.h"
 #include "app/lib/sweep_report.h"
@@ -324,45 +325,112 @@ std::string workers_text(int threads) {
   return std::to_string(threads) + (threads == 1 ? " thread" : " threads");
 }
 
-// One run, on a worker: "" or its error message.
-std::string execute_run(const PlannedRun& r) {
+// What an interrupted run's or an unstarted run's error says.
+constexpr const char* kInterruptedRun = "interrupted";
+
+bool interrupted(const SweepOptions& options) { return options.interrupt && *options.interrupt; }
+
+// One run, on a worker: "" or its error message; after an interrupt none starts.
+std::string execute_run(const PlannedRun& r, const SweepOptions& options) {
+  if (interrupted(options)) return kInterruptedRun;
   try {
     RunOptions o;
     o.out_dir = r.dir;
     o.bootstrap = 50;  // per-run fits are indicative; the pooled fit is the result
-    run_headless(r.config, o);
+    o.interrupt = options.interrupt;
+    o.allow_large = options.allow_large;
+    if (!run_headless(r.config, o).complete) return kInterruptedRun;
   } catch (const std::exception& e) {
     return e.what();
   }
   return "";
 }
 
+// The progress of a sweep: the runs and points finished, and the time left at the pace so far.
+class SweepProgress {
+ public:
+  SweepProgress(const SweepDef& def, const std::vector<PlannedRun>& runs, const std::vector<size_t>& todo)
+      : runs_(runs), todo_(todo.size()), start_(std::chrono::steady_clock::now()) {
+    for (size_t k : todo) pending_.insert(runs[k].dir);
+    for (size_t s = 0; s < def.series.size(); ++s)
+      for (size_t v = 0; v < def.series[s].values.size(); ++v) points_.push_back({s, v});
+  }
+
+  void finished(size_t k, bool ok) {
+    ++done_;
+    pending_.erase(runs_[k].dir);
+    if (!ok) failed_.insert(runs_[k].dir);
+  }
+
+  // A point is finished when none of its runs is still to run or failed.
+  size_t points_finished() const {
+    size_t n = 0;
+    for (const auto& [s, v] : points_) {
+      bool complete = true;
+      for (const PlannedRun& r : runs_)
+        if (r.series == static_cast<int>(s) && r.value == static_cast<int>(v) &&
+            (pending_.count(r.dir) || failed_.count(r.dir)))
+          complete = false;
+      n += complete;
+    }
+    return n;
+  }
+  size_t points() const { return points_.size(); }
+  size_t done() const { return done_; }
+
+  // "[3/12] DIR, 1 of 4 points finished, 12 s elapsed, ETA 36 s"
+  std::string line(size_t k) const {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double eta = done_ > 0 ? elapsed * static_cast<double>(todo_ - done_) / static_cast<double>(done_) : 0;
+    return "[" + std::to_string(done_) + "/" + std::to_string(todo_) + "] " + runs_[k].dir + ", " +
+           std::to_string(points_finished()) + " of " + std::to_string(points_.size()) + " points finished, " +
+           format_general(elapsed, 3) + " s elapsed, ETA " + format_general(eta, 3) + " s";
+  }
+
+ private:
+  const std::vector<PlannedRun>& runs_;
+  size_t todo_, done_ = 0;
+  std::chrono::steady_clock::time_point start_;
+  std::set<std::string> pending_, failed_;
+  std::vector<std::pair<size_t, size_t>> points_;
+};
+
 struct Dispatched {
   JobFailures failed;             // run index -> error message
   std::vector<std::string> lost;  // the ledger's
+  size_t interrupted = 0;         // runs ended early or never started after an interrupt
+  size_t points_finished = 0, points = 0;
 };
 
 // Runs todo on the workers (threads, or MPI ranks), keeping the ledger and the progress lines.
 // nullopt on an MPI worker rank, whose runs are written.
-std::optional<Dispatched> dispatch(const std::vector<PlannedRun>& runs, const std::vector<size_t>& todo,
-                                   const SweepOptions& options, int threads) {
+std::optional<Dispatched> dispatch(const SweepDef& def, const std::vector<PlannedRun>& runs,
+                                   const std::vector<size_t>& todo, const SweepOptions& options, int threads) {
   std::optional<Ledger> ledger;  // rank 0's: the callbacks below run there (worker_pool.h)
   if (mpi_rank() == 0) ledger.emplace(options.out_dir + "/ledger.csv");
-  size_t done = 0;
+  SweepProgress progress(def, runs, todo);
   Jobs jobs;
   jobs.todo = todo;
-  jobs.execute = [&](size_t k) { return execute_run(runs[k]); };
-  jobs.on_start = [&](size_t k) { ledger->started(runs[k].dir); };
+  jobs.execute = [&](size_t k) { return execute_run(runs[k], options); };
+  jobs.on_start = [&](size_t k) {
+    if (!interrupted(options)) ledger->started(runs[k].dir);
+  };
   jobs.on_finish = [&](size_t k, const std::string& error) {
+    if (error == kInterruptedRun) return;  // not run, or ended early: neither finished nor failed
     ledger->finished(runs[k].dir, error.empty());
-    ++done;
+    progress.finished(k, error.empty());
     if (options.progress)
-      std::fprintf(stderr, "  [%zu/%zu] %s%s\n", done, todo.size(), runs[k].dir.c_str(),
-                   error.empty() ? "" : (": FAILED: " + error).c_str());
+      std::fprintf(stderr, "  %s%s\n", progress.line(k).c_str(), error.empty() ? "" : (": FAILED: " + error).c_str());
   };
   std::optional<JobFailures> failed = run_jobs(jobs, threads);
   if (!failed) return std::nullopt;
-  return Dispatched{std::move(*failed), ledger->lost()};
+  Dispatched d{std::move(*failed), ledger->lost(), 0, progress.points_finished(), progress.points()};
+  for (auto it = d.failed.begin(); it != d.failed.end();)
+    if (it->second == kInterruptedRun)
+      ++d.interrupted, it = d.failed.erase(it);
+    else
+      ++it;
+  return d;
 }
 
 // ---------------------------------------------------------------- pooling
@@ -532,10 +600,17 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
   tally.start = std::chrono::steady_clock::now();
   // Plan: every config checked before any folder is made.
   const std::vector<PlannedRun> runs = plan_or_withdraw_report(def, options);
-  prepare_output_dir(options.out_dir);
-  remove_output(options.out_dir, "report.md");
   const std::vector<size_t> todo = runs_to_do(runs, options);
   const int threads = worker_threads(options.threads, todo.size());
+  // The runs in flight together need memory each: the largest `threads` of them at once (an MPI
+  // worker runs one at a time, on a machine of its own).
+  {
+    std::vector<const Config*> configs;
+    for (size_t k : todo) configs.push_back(&runs[k].config);
+    if (mpi_size() == 1) check_memory(configs, threads, options.allow_large, def.source);
+  }
+  prepare_output_dir(options.out_dir);
+  remove_output(options.out_dir, "report.md");
   tally.workers = workers_text(threads);
   if (mpi_rank() == 0) {
     std::printf("sweep %s: %zu runs, %zu to run now on %s (the others are done or shared)\n", def.title.c_str(),
@@ -543,8 +618,24 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
     std::fflush(stdout);
   }
   // Dispatch.
-  const std::optional<Dispatched> dispatched = dispatch(runs, todo, options, threads);
+  const std::optional<Dispatched> dispatched = dispatch(def, runs, todo, options, threads);
   if (!dispatched) return 0;  // an MPI worker: its runs are written; rank 0 pools and reports
+  // Pooling reads the runs and writes each table whole (write_file_atomic), report.md last: a
+  // signal from here on may end the process at once (app/cli/common.cpp), as in a run's set-up.
+  g_run_setting_up.store(true, std::memory_order_relaxed);
+  if (interrupted(options)) {
+    size_t complete = 0;
+    std::set<std::string> dirs;
+    for (const PlannedRun& r : runs)
+      if (dirs.insert(r.dir).second) complete += finished(r);
+    std::printf(
+        "sweep %s interrupted: %zu of %zu runs complete (their summary.json says so; %zu ended early or never "
+        "started), %zu of %zu points complete, in %s/runs/; no report written. The same command continues: it "
+        "runs only what is not complete\n",
+        def.title.c_str(), complete, dirs.size(), dispatched->interrupted, dispatched->points_finished,
+        dispatched->points, options.out_dir.c_str());
+    return static_cast<int>(dirs.size() - complete);
+  }
   // Pool.
   const std::vector<PooledPoint> points = pool_points(def, runs, dispatched->failed, options.threads, &tally.missing);
   // Report.

@@ -7,6 +7,7 @@
 // paper's Table 2.
 #pragma once
 
+#include <csignal>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,9 +46,16 @@ struct SweepOptions {
   bool progress = false;
   std::optional<int> only_seed;  // run only this seed's runs (one task of a job array)
   bool merge = false;            // run nothing: pool and report what is finished
+  bool allow_large = false;      // skip the memory check (--allow-large)
+  // Set (by a signal handler) to stop the sweep: the runs in flight end after their current step
+  // (written "complete": false), no further run starts, nothing is pooled.
+  const volatile std::sig_atomic_t* interrupt = nullptr;
 };
 
 // Runs (or resumes) the sweep and writes DIR/report.md, DIR/results.csv and DIR/pooled/*.csv.
+// Refused (ConfigError) when its parallel runs together would need more memory than is available
+// (resources.h). Interrupted (options.interrupt), it says which runs and points are complete and
+// writes no report.
 // Under mpirun (app/lib/mpi_dispatch.h) rank 0 hands the runs to the other ranks and reports.
 // Returns the number of runs that failed or are missing (listed in the report).
 int run_sweep(const SweepDef& def, const SweepOptions& options);
