@@ -116,6 +116,10 @@ add_test(NAME cli.render_interrupt COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_
   ${CMAKE_CURRENT_BINARY_DIR}/cli_render_interrupt)
 set_tests_properties(cli.render_interrupt PROPERTIES TIMEOUT 300)
 
+# fragsim render's views: fit never zooms back; initial says when polygons leave it, and which view holds them.
+add_test(NAME cli.render_view COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_view.py
+  $<TARGET_FILE:fragsim> ${CMAKE_CURRENT_BINARY_DIR}/cli_render_view)
+set_tests_properties(cli.render_view PROPERTIES TIMEOUT 300)
 # SIGINT/SIGTERM while a sweep plans, runs and pools and while the renderer starts: exit 130 within
 # 1 s, nothing half-written; an interrupted sweep says what it kept and the same command finishes it.
 add_test(NAME cli.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals.sh $<TARGET_FILE:fragsim>

@@ -129,6 +129,18 @@ int render_command(const RenderArgs& args) {
       "total %.2f s [%s]\n",
       r.run.wall_s, r.simulation_blocked_s, 1e3 * r.draw_s / frames, 1e3 * r.encode_s / frames, r.wall_s,
       r.renderer.c_str());
+  if (r.first_frame_outside >= 0) {
+    // The view is fixed: what left it cannot be kept in it; say where, and the view that holds it.
+    const ViewRect& e = r.extent;
+    const double mx = 0.03 * (e.x1 - e.x0), my = 0.03 * (e.y1 - e.y0);
+    std::fprintf(stderr,
+                 "warning: --view %s cannot keep every polygon in the frame: from frame %d (t = %.4g s) polygons "
+                 "leave it; --view fit follows them, or --view %s holds every frame\n",
+                 args.view.c_str(), r.first_frame_outside, r.first_time_outside,
+                 (format_general(e.x0 - mx, 4) + "," + format_general(e.y0 - my, 4) + "," +
+                  format_general(e.x1 + mx, 4) + "," + format_general(e.y1 + my, 4))
+                     .c_str());
+  }
   if (!r.run.complete) {
     std::fprintf(stderr,
                  "interrupted: the %d frames drawn are kept and indexed in %s/frames.csv; summary.json says "

@@ -204,6 +204,10 @@ void simulate(const Config& config, const SequenceSettings& settings, SnapshotQu
   result->vtk_files = vtk ? vtk->written() : 0;
 }
 
+bool contains(const ViewRect& outer, const ViewRect& inner) {
+  return inner.x0 >= outer.x0 && inner.y0 >= outer.y0 && inner.x1 <= outer.x1 && inner.y1 <= outer.y1;
+}
+
 // The drawing thread's part: pops snapshots until the queue closes, draws each offscreen and
 // hands the pixels to the PNG encoder; returns frames.csv's text. Interrupted, it drops the
 // frames still queued (the run ends after its step).
@@ -219,13 +223,27 @@ std::string draw_frames(const Config& config, const SequenceSettings& settings, 
     if (first) {
       if (settings.view.kind == ViewChoice::kInitial) draw.view = model_bounds(*s->model, 0.06);
       if (settings.view.kind == ViewChoice::kFixed) draw.view = settings.view.rect;
-      if (settings.view.kind == ViewChoice::kFit) draw.view = ViewRect{};
       first = false;
+    }
+    // Every polygon's box (centroid +- bounding radius) in this frame: O(polygons), small beside
+    // the drawing.
+    const ViewRect extent = snapshot_bounds(*s, 0);
+    result->extent = union_of(result->extent, extent);
+    if (settings.view.kind == ViewChoice::kFit) {
+      // The fit view only grows: the union of every frame's extent so far, so the picture does
+      // not zoom back and forth between frames (and a fragment that came back stays in view).
+      draw.view = union_of(draw.view, snapshot_bounds(*s, 0.03));
+    } else if (result->first_frame_outside < 0 && !contains(draw.view, extent)) {
+      result->first_frame_outside = result->frames;
+      result->first_time_outside = s->time;
     }
     PngEncoderQueue::Job job;
     job.name = frame_name(result->frames);
     renderer->render(*s, draw, &job.image);
     job.text = frame_metadata(*s, config, colour_mode_name(draw.mode), hash);
+    // The region drawn (cm: x0,y0,x1,y1; a wider or taller frame shows more around it).
+    job.text.emplace_back("view_cm", format_exact(draw.view.x0) + "," + format_exact(draw.view.y0) + "," +
+                                         format_exact(draw.view.x1) + "," + format_exact(draw.view.y1));
     result->draw_s += seconds_since(t0);
     index += std::to_string(result->frames) + "," + job.name + "," + std::to_string(s->step) + "," +
              format_exact(s->time) + "\n";

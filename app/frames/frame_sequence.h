@@ -72,6 +72,11 @@ struct SequenceResult {
   double draw_blocked_s = 0;        // s, the renderer waited for the encoder
   std::string renderer;             // GL renderer description
   int vtk_files = 0;                // times written to fragsim.pvd
+  // A fixed view (--view initial or X0,Y0,X1,Y1) that polygons left: the first frame (and its
+  // time, s) where a polygon's box is not inside the view; -1 when every frame holds them all.
+  int first_frame_outside = -1;
+  double first_time_outside = 0;
+  ViewRect extent;  // cm, every polygon's box over every frame drawn
 };
 
 // Runs the scene with run_headless on its own thread and writes frame_000000.png, ... (tEXt:
