@@ -120,6 +120,12 @@ set_tests_properties(cli.render_interrupt PROPERTIES TIMEOUT 300)
 add_test(NAME cli.render_view COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_view.py
   $<TARGET_FILE:fragsim> ${CMAKE_CURRENT_BINARY_DIR}/cli_render_view)
 set_tests_properties(cli.render_view PROPERTIES TIMEOUT 300)
+# fragsim-gui's bad options: exit 2 in one line before a window opens (no display needed).
+if(TARGET fragsim-gui)
+  add_test(NAME cli.gui_options COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_gui_options.py
+    $<TARGET_FILE:fragsim-gui>)
+  set_tests_properties(cli.gui_options PROPERTIES TIMEOUT 120)
+endif()
 # SIGINT/SIGTERM while a sweep plans, runs and pools and while the renderer starts: exit 130 within
 # 1 s, nothing half-written; an interrupted sweep says what it kept and the same command finishes it.
 add_test(NAME cli.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals.sh $<TARGET_FILE:fragsim>

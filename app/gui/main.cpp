@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -25,6 +26,7 @@
 
 #include "app/gui/gui_app.h"
 #include "app/lib/build_info.h"
+#include "app/lib/config.h"
 #include "render/font.h"
 #include "render/frame_geometry.h"
 
@@ -148,6 +150,31 @@ bool check_options(const CLI::App& cli, const fragsim::GuiOptions& options, Wind
     return refuse("--select-polygon " + std::to_string(options.select_polygon) + ": expected a polygon id, 0 or more");
   if (cli.count("--select-beam") && options.select_beam < 0)
     return refuse("--select-beam " + std::to_string(options.select_beam) + ": expected a beam id, 0 or more");
+  // Counts and times: in range and finite (tests/cli_gui_options.py).
+  const auto in_range = [&](const char* name, double v, double low, double high, const char* what) {
+    return !cli.count(name) || (v >= low && v <= high && std::isfinite(v))
+               ? true
+               : refuse(std::string(name) + " " + cli.get_option(name)->as<std::string>() + ": expected " + what);
+  };
+  if (!in_range("--threads", options.threads, 0, 4096, "0 (cores - 1) or a number of threads up to 4096") ||
+      !in_range("--sim-nice", options.sim_nice, 0, 19, "a nice increment from 0 to 19") ||
+      !in_range("--steps-per-frame", options.steps_per_frame, 1, 1e6, "a number of steps from 1 to 1000000") ||
+      !in_range("--samples", options.samples, 0, 16, "0 (none) to 16 samples") ||
+      !in_range("--max-fps", window->max_fps, 1, 1000, "a frame rate from 1 to 1000 per second") ||
+      !in_range("--settle", options.settle, 0, 3600, "seconds from 0 to 3600") ||
+      !in_range("--measure-fps", options.measure_seconds, 0, 3600, "seconds from 0 to 3600") ||
+      !in_range("--timeout", options.timeout, 0, 1e6, "seconds, 0 (never) or more"))
+    return false;
+  for (const char* name : {"--out", "--screenshot", "--record"})
+    if (cli.count(name) && cli.get_option(name)->as<std::string>().empty())
+      return refuse(std::string(name) + ": expected a path, not an empty string");
+  // The config and its --set overrides, as fragsim run checks them: a bad one is refused here,
+  // before a window opens, with the same message.
+  try {
+    (void)fragsim::load_config(fragsim::resolve_scene_path(options.config), options.sets);
+  } catch (const std::exception& e) {
+    return refuse(e.what());
+  }
   int& width = window->width;
   int& height = window->height;
   if (std::sscanf(window->size.c_str(), "%dx%d", &width, &height) != 2 || width < 640 || height < 480 || width > 8192 ||
