@@ -41,7 +41,9 @@ wait "$launcher"
 rc=$?
 set -e
 echo "killed worker $victim; mpirun exit code $rc"
-finished_before=$( (ls "$work"/killed/runs/*/summary.json 2> /dev/null || true) | wc -l)
+# Complete runs only: mpirun ends the other ranks with SIGTERM, and their runs in flight end
+# after their step with a summary.json that says "complete": false.
+finished_before=$( (grep -l '"complete": true' "$work"/killed/runs/*/summary.json 2> /dev/null || true) | wc -l)
 [ "$finished_before" -ge 1 ] || { echo "FAIL: no finished run was kept"; exit 1; }
 [ "$finished_before" -lt 6 ] || { echo "FAIL: every run finished before the kill; make them longer"; exit 1; }
 # The next attempt (serial here, any mode works) reports what the killed attempt held.

@@ -14,8 +14,9 @@ rm -rf "$work"
 mkdir -p "$work"
 # 175 polygons, ~80 fragments at the end; 1500 steps (the stop rule would end it at ~2300).
 small=(explosion --set solid.diameter=16 --set explosion.energy=1e9 --set run.t_max=1.5e-3 --quiet)
+# (--summary where a line of the result is read: --quiet prints nothing but errors.)
 
-"$fragsim" run "${small[@]}" --vtk-every 100 --out "$work/plain" > "$work/plain.log"
+"$fragsim" run "${small[@]/--quiet/--summary}" --vtk-every 100 --out "$work/plain" > "$work/plain.log"
 grep -q "VTK: 16 times in $work/plain/fragsim.pvd" "$work/plain.log" ||
   { echo "FAIL: the run did not report its VTK series:"; cat "$work/plain.log"; exit 1; }
 $check "$work/plain" --every 100
