@@ -350,7 +350,7 @@ std::string execute_run(const PlannedRun& r, const SweepOptions& options) {
 class SweepProgress {
  public:
   SweepProgress(const SweepDef& def, const std::vector<PlannedRun>& runs, const std::vector<size_t>& todo)
-      : runs_(runs), todo_(todo.size()), start_(std::chrono::steady_clock::now()) {
+      : def_(def), runs_(runs), todo_(todo.size()), start_(std::chrono::steady_clock::now()) {
     for (size_t k : todo) pending_.insert(runs[k].dir);
     for (size_t s = 0; s < def.series.size(); ++s)
       for (size_t v = 0; v < def.series[s].values.size(); ++v) points_.push_back({s, v});
@@ -363,17 +363,26 @@ class SweepProgress {
   }
 
   // A point is finished when none of its runs is still to run or failed.
+  bool point_finished(size_t s, size_t v) const {
+    for (const PlannedRun& r : runs_)
+      if (r.series == static_cast<int>(s) && r.value == static_cast<int>(v) &&
+          (pending_.count(r.dir) || failed_.count(r.dir)))
+        return false;
+    return true;
+  }
   size_t points_finished() const {
     size_t n = 0;
-    for (const auto& [s, v] : points_) {
-      bool complete = true;
-      for (const PlannedRun& r : runs_)
-        if (r.series == static_cast<int>(s) && r.value == static_cast<int>(v) &&
-            (pending_.count(r.dir) || failed_.count(r.dir)))
-          complete = false;
-      n += complete;
-    }
+    for (const auto& [s, v] : points_) n += point_finished(s, v);
     return n;
+  }
+  // "E: material.E = 4e+09, ...": the finished points by series and value.
+  std::string finished_point_names() const {
+    std::string names;
+    for (const auto& [s, v] : points_)
+      if (point_finished(s, v))
+        names += (names.empty() ? "" : ", ") + def_.series[s].name + ": " + def_.series[s].vary + " = " +
+                 format_general(def_.series[s].values[v]);
+    return names;
   }
   size_t points() const { return points_.size(); }
   size_t done() const { return done_; }
@@ -388,6 +397,7 @@ class SweepProgress {
   }
 
  private:
+  const SweepDef& def_;
   const std::vector<PlannedRun>& runs_;
   size_t todo_, done_ = 0;
   std::chrono::steady_clock::time_point start_;
@@ -400,6 +410,7 @@ struct Dispatched {
   std::vector<std::string> lost;  // the ledger's
   size_t interrupted = 0;         // runs ended early or never started after an interrupt
   size_t points_finished = 0, points = 0;
+  std::string finished_points;  // their names (SweepProgress::finished_point_names)
 };
 
 // Runs todo on the workers (threads, or MPI ranks), keeping the ledger and the progress lines.
@@ -424,7 +435,8 @@ std::optional<Dispatched> dispatch(const SweepDef& def, const std::vector<Planne
   };
   std::optional<JobFailures> failed = run_jobs(jobs, threads);
   if (!failed) return std::nullopt;
-  Dispatched d{std::move(*failed), ledger->lost(), 0, progress.points_finished(), progress.points()};
+  Dispatched d{std::move(*failed),         ledger->lost(),    0,
+               progress.points_finished(), progress.points(), progress.finished_point_names()};
   for (auto it = d.failed.begin(); it != d.failed.end();)
     if (it->second == kInterruptedRun)
       ++d.interrupted, it = d.failed.erase(it);
@@ -630,10 +642,11 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
       if (dirs.insert(r.dir).second) complete += finished(r);
     std::printf(
         "sweep %s interrupted: %zu of %zu runs complete (their summary.json says so; %zu ended early or never "
-        "started), %zu of %zu points complete, in %s/runs/; no report written. The same command continues: it "
-        "runs only what is not complete\n",
+        "started), %zu of %zu points complete%s%s%s, in %s/runs/; no report written. The same command continues: "
+        "it runs only what is not complete\n",
         def.title.c_str(), complete, dirs.size(), dispatched->interrupted, dispatched->points_finished,
-        dispatched->points, options.out_dir.c_str());
+        dispatched->points, dispatched->finished_points.empty() ? "" : " (", dispatched->finished_points.c_str(),
+        dispatched->finished_points.empty() ? "" : ")", options.out_dir.c_str());
     return static_cast<int>(dirs.size() - complete);
   }
   // Pool.
