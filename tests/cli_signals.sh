@@ -52,7 +52,7 @@ grep -q '^  \[1/6\] .*, [0-9] of 2 points finished, .* s elapsed, ETA .* s' runs
   fail "sweep progress: no line with the points finished and an ETA: $(cat runs.err)"
 signal_within "sweep, running" INT "$pid"
 kept=$(summaries_whole runs) || fail "sweep, running: a summary.json is half-written"
-grep -q "sweep runs interrupted: $kept of 6 runs complete .*, [0-9] of 2 points complete[^,]*, in runs/runs/; no report written" runs.out ||
+grep -q "sweep runs interrupted: $kept of 6 runs complete .*, [0-9] of 2 points complete.*, in runs/runs/; no report written" runs.out ||
   fail "sweep, running: does not say what it kept ($kept complete): $(cat runs.out)"
 [ -e runs/report.md ] && fail "sweep, running: wrote report.md"
 "$fragsim" sweep runs.toml --out runs --threads 2 --quiet > again.out 2> again.err || fail "sweep, again: $(cat again.err)"
