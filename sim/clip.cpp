@@ -186,13 +186,6 @@ bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap*
   if (!(area > area_tolerance)) return false;
   out->area = area;
   out->centroid = o + moment / (3.0 * twice_area);
-  for (int i = 0; area_gradient && i < n; ++i) {
-    if (v[i].tag >= 0) continue;  // on A's boundary
-    const Vec2 p = v[i].p, q = v[i + 1 == n ? 0 : i + 1].p;
-    const Vec2 normal_ds(q.y() - p.y(), p.x() - q.x());  // outward (the overlap is CCW)
-    out->b_normal_sum += normal_ds;
-    out->b_moment += cross(0.5 * (p + q) - out->centroid, normal_ds);
-  }
 
   // Crossings: where the boundary switches between A and B. Vertex i starts an A-portion when
   // its outgoing segment is on A and the one before it on B; it ends one in the opposite case.
@@ -215,6 +208,15 @@ bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap*
       }
     }
     previous_on_a = on_a;
+  }
+  // The area's gradient: asked for, or with more than two crossings, where both contact laws
+  // put the force on its line (the rare case; two crossings under the paper's law do without).
+  for (int i = 0; (area_gradient || out->crossing_count > 2) && i < n; ++i) {
+    if (v[i].tag >= 0) continue;  // on A's boundary
+    const Vec2 p = v[i].p, q = v[i + 1 == n ? 0 : i + 1].p;
+    const Vec2 normal_ds(q.y() - p.y(), p.x() - q.x());  // outward (the overlap is CCW)
+    out->b_normal_sum += normal_ds;
+    out->b_moment += cross(0.5 * (p + q) - out->centroid, normal_ds);
   }
   if (out->crossing_count == 0) return true;
   out->chord_sum = chord_sum;

@@ -37,7 +37,8 @@ struct ConvexOverlap {
 // along a side or at a point. Overlaps with area <= area_tolerance are treated as touching.
 // first_edge: the edge of b to clip by first (the one facing a makes the rest cheaper); any
 // choice gives the same overlap up to round-off.
-// area_gradient: also fill b_normal_sum and b_moment (the potential contact law needs them).
+// area_gradient: also fill b_normal_sum and b_moment (the potential contact law needs them); they
+// are filled whenever there are more than two crossings, where both laws use them.
 // first_edge_reach: edge_reach(b, nb, first_edge) below, when the caller keeps it (it does not
 // change as b moves rigidly, so it can come from b's body frame); NaN: computed here. It must be
 // that value up to round-off: it is trusted, and a larger one can skip an edge that cuts, giving

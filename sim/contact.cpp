@@ -88,8 +88,16 @@ bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec
     chord_length = chord.norm();
     out->kind = ContactKind::kTwoCrossings;
   } else if (overlap.crossing_count > 2) {
+    // With two crossings, the perpendicular to P1P2 through its midpoint is the line of action of
+    // the area's gradient; with more, the force acts on that line too (the gradient is
+    // perpendicular to the chord sum): at its point nearest the overlap centroid.
     normal = perp(overlap.chord_sum);
     point = overlap.centroid;
+    const double gradient_length = overlap.b_normal_sum.norm();
+    if (gradient_length > 1e-12 * (ra + rb)) {
+      const Vec2 gradient_normal = -overlap.b_normal_sum / gradient_length;
+      point -= (overlap.b_moment / gradient_length) * Vec2(gradient_normal.y(), -gradient_normal.x());
+    }
     chord_length = overlap.chord_sum.norm();
     out->kind = ContactKind::kManyCrossings;
   } else {

@@ -131,6 +131,52 @@ TEST(Contact, ManyCrossings) {
   EXPECT_NEAR(c.stiffness, kY * 0.25 * 5.0 / 12.0, 1e-12 * kY);
 }
 
+// Rigid motion of a polygon: rotation by phi about `about`, then translation by shift.
+Polygon moved(const Polygon& p, const Vec2& shift, double phi, const Vec2& about) {
+  Polygon out;
+  for (const Vec2& v : p) {
+    const Vec2 r = v - about;
+    out.push_back(about + shift + Vec2(std::cos(phi) * r.x() - std::sin(phi) * r.y(),
+                                       std::sin(phi) * r.x() + std::cos(phi) * r.y()));
+  }
+  return out;
+}
+
+TEST(Contact, ManyCrossingsActOnTheAreaGradientLine) {
+  // An asymmetric four-crossing overlap: B = (-1,0.5), (3,0.2), (3,1.9), (-1,1.4) through
+  // A = [0,2]^2. The force on B acts along the area's gradient line (docs/model.md#contacts):
+  // with n = -dA/dx_B / |dA/dx_B|, cross(point - O, n) = -(dA/dphi_B about O) / |dA/dx_B|.
+  // Reference: central differences of the exact overlap area (convex_overlap_area), step 1e-6,
+  // whose truncation error is ~1e-12 relative here (the area is smooth in the motion while
+  // the crossings stay on the same edges); 1e-7 leaves room for the differences' round-off.
+  const Body a = body(rectangle(0, 0, 2, 2));
+  const Polygon b_shape = {Vec2(-1, 0.5), Vec2(3, 0.2), Vec2(3, 1.9), Vec2(-1, 1.4)};
+  const Body b = body(b_shape);
+  for (const ContactLaw law : {ContactLaw::kPaper, ContactLaw::kPotential}) {
+    Contact c;
+    const double min_area = std::min(a.properties.area, b.properties.area);
+    ASSERT_TRUE(compute_contact(a.vertices.data(), 4, a.properties.centroid, 2.0, b.vertices.data(), 4,
+                                b.properties.centroid, 3.0, min_area, kY, &c, -1, law));
+    EXPECT_EQ(c.kind, ContactKind::kManyCrossings);
+    const Vec2 origin(0.3, -0.7);  // any point: the torque balance holds about every one
+    const double h = 1e-6;
+    auto area = [&](const Vec2& shift, double phi) {
+      const Polygon q = moved(b_shape, shift, phi, origin);
+      return convex_overlap_area(a.vertices.data(), 4, q.data(), 4);
+    };
+    const Vec2 d_dx((area(Vec2(h, 0), 0) - area(Vec2(-h, 0), 0)) / (2 * h),
+                    (area(Vec2(0, h), 0) - area(Vec2(0, -h), 0)) / (2 * h));
+    const double d_dphi = (area(Vec2::Zero(), h) - area(Vec2::Zero(), -h)) / (2 * h);
+    const Vec2 n = -d_dx / d_dx.norm();
+    expect_vec_near(c.normal, n, 1e-7, "normal along minus the area gradient");
+    EXPECT_NEAR(cross(c.point - origin, n), -d_dphi / d_dx.norm(), 1e-7) << "force on the gradient line";
+    // The line is not through the overlap centroid here (the old rule's point): 0.02 cm off.
+    ConvexOverlap overlap;
+    ASSERT_TRUE(convex_overlap(a.vertices.data(), 4, b.vertices.data(), 4, &overlap));
+    EXPECT_GT(std::abs(cross(overlap.centroid - c.point, n)), 1e-3);
+  }
+}
+
 TEST(Contact, ContainedUsesTheCentreLine) {
   // B = [1,2]x[1,3] (centroid (1.5,2)) inside A = [0,4]^2 (centroid (2,2)): no crossing.
   // Normal along the centre line i -> j: (-1, 0); point: the overlap (= B) centroid (1.5, 2);
