@@ -127,34 +127,41 @@ nlohmann::ordered_json elastic_summary(const std::vector<ModulusRun>& runs, cons
   return result;
 }
 
-// The paper's Figs. 3-5 with gnuplot: stress against strain at E = 5e9, K and nu against E.
+// The paper's Figs. 3-5 with gnuplot: stress against strain at E = 5e9, K and nu against E. Each
+// PNG is drawn by a script beside it (fig3_stress_strain.gp, ...) that names its CSVs relative to
+// `out`, so that it runs from there wherever the folder is.
 void plot_elastic(const std::string& out, const std::string stress_curves[2]) {
-  const std::string common =
-      "set terminal pngcairo size 900,650 enhanced font 'DejaVu Sans,11'\n"
-      "set datafile separator ','\nset grid\nset key top left\n";
-  run_gnuplot(common + "set output '" + out + "/fig3_stress_strain.png'\n" +
-              "set xlabel 'strain {/Symbol e} = {/Symbol D}L/L'\nset ylabel 'stress {/Symbol s} = F/S (dyn/cm^2)'\n"
-              "set title 'Uniaxial loading, E = 5e9, Y = 1e10 dyn/cm^2 (paper Fig. 3)'\n"
-              "plot '" +
-              stress_curves[0] + "' every ::1 using 18:17 with lines lw 2 title 'elongation', '" + stress_curves[1] +
-              "' every ::1 using 18:17 with lines lw 2 title 'compression'\n");
+  const std::string axes = "set grid\nset key inside top left opaque box lc rgb '#bbbbbb'\n";
+  const auto line = [](size_t k) { return std::string(" lw 2 lc rgb '") + kPalette[k] + "'"; };
+  draw_plot(out, "fig3_stress_strain",
+            script_preamble("fig3_stress_strain.png", "900,650",
+                            "Stress against strain at E = 5e9 dyn/cm^2, from two runs' series.csv") +
+                axes +
+                "set xlabel 'strain {/Symbol e} = {/Symbol D}L/L'\nset ylabel 'stress {/Symbol s} = F/S (dyn/cm^2)'\n"
+                "set title 'Uniaxial loading, E = 5e9, Y = 1e10 dyn/cm^2 (paper Fig. 3)'\n"
+                "plot " +
+                gnuplot_quoted(path_relative_to(out, stress_curves[0])) + " every ::1 using 18:17 with lines" +
+                line(0) + " title 'elongation', " + gnuplot_quoted(path_relative_to(out, stress_curves[1])) +
+                " every ::1 using 18:17 with lines" + line(1) + " title 'compression'\n");
   // Figs. 4 and 5: a column of elastic.csv against E, elongation and compression with contacts,
-  // and the pure beam lattice under elongation.
-  const std::string e = out + "/elastic.csv";
-  auto against_E = [&](const char* file, const char* scale, const char* ylabel, const char* title, const char* column,
+  // and the pure beam lattice under elongation; grep picks one kind of run's rows.
+  auto against_E = [&](const char* name, const char* scale, const char* ylabel, const char* title, const char* column,
                        const char* beams_only) {
     auto select = [&](const char* contacts, const char* mode) {
-      return "'< grep \"," + std::string(contacts) + "," + mode + ",\" " + e + "' using 1:" + column;
+      return "'< grep \"," + std::string(contacts) + "," + mode + ",\" elastic.csv' using 1:" + column;
     };
-    run_gnuplot(common + "set output '" + out + "/" + file + "'\nset logscale " + scale + "\n" +
-                "set xlabel 'beam Young modulus E (dyn/cm^2)'\nset ylabel '" + ylabel + "'\nset title '" + title +
-                "'\nplot " + select("on", "elongation") + " with linespoints lw 2 title 'elongation', " +
-                select("on", "compression") + " with linespoints lw 2 title 'compression', " +
-                select("off", "elongation") + " with linespoints dt 2 title '" + beams_only + "'\n");
+    draw_plot(out, name,
+              script_preamble(std::string(name) + ".png", "900,650",
+                              std::string(title) + ", from elastic.csv (column " + column + ")") +
+                  axes + "set logscale " + scale + "\nset xlabel 'beam Young modulus E (dyn/cm^2)'\nset ylabel '" +
+                  ylabel + "'\nset title '" + title + "'\nplot " + select("on", "elongation") + " with linespoints" +
+                  line(0) + " pt 7 title 'elongation', " + select("on", "compression") + " with linespoints" + line(1) +
+                  " pt 5 title 'compression', " + select("off", "elongation") + " with linespoints" + line(2) +
+                  " dt 2 pt 9 title '" + beams_only + "'\n");
   };
-  against_E("fig4_K_vs_E.png", "xy", "effective Young modulus K (dyn/cm^2)",
+  against_E("fig4_K_vs_E", "xy", "effective Young modulus K (dyn/cm^2)",
             "K against E, Y = 1e10 dyn/cm^2 (paper Fig. 4)", "5", "pure beam lattice, elongation");
-  against_E("fig5_nu_vs_E.png", "x", "Poisson ratio {/Symbol n}", "Poisson ratio against E (paper Fig. 5)", "8",
+  against_E("fig5_nu_vs_E", "x", "Poisson ratio {/Symbol n}", "Poisson ratio against E (paper Fig. 5)", "8",
             "pure beam lattice");
 }
 

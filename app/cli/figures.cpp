@@ -94,59 +94,77 @@ void remove_old_panels(const std::string& dir, const std::string& id) {
     if (std::regex_match(entry.path().filename().string(), pattern)) fs::remove(entry.path(), ec);
 }
 
-// Energies against time from series.csv (columns: app/run.cpp), with gnuplot's pngcairo. The
-// script is kept beside the plot (energies.gp) so that it can be edited and rerun.
-// F(m) of the run's fragments at its end (the last panel) with the fitted power law (and the exponential when beams
-// also break in compression, where the paper finds one), and p(s/l), from the run's outputs.
+// A number of summary.json's fragments, NaN where it is null or missing.
+double number_or_nan(const nlohmann::json& f, const char* key) {
+  return f.contains(key) && f[key].is_number() ? f[key].get<double>() : NAN;
+}
+
+// The run's power-law fit as summary.json's fragments give it.
+PowerLawFit fit_from_summary(const nlohmann::json& f) {
+  PowerLawFit fit;
+  fit.beta = number_or_nan(f, "beta_mle");
+  fit.xmin = number_or_nan(f, "xmin");
+  fit.valid = std::isfinite(fit.beta) && fit.xmin > 0;
+  fit.tail = f.value("tail", 0);
+  fit.exp_lambda = std::isfinite(number_or_nan(f, "exp_lambda_per_g")) ? number_or_nan(f, "exp_lambda_per_g") : 0;
+  return fit;
+}
+
+// The exponents the plots draw for a run, each keyed with its value, error and method. Another
+// estimate (beta_large) is one more entry here.
+std::vector<ExponentLine> plotted_exponents(const nlohmann::json& f) {
+  return {mle_exponent_line(fit_from_summary(f), f.value("count", 0), number_or_nan(f, "largest_mass_g"),
+                            number_or_nan(f, "beta_mle_err"))};
+}
+
+// F(m) of the run's fragments at its end (the last panel) with the fitted power law, its local
+// slope (local_slope.csv), p(s/l), and, when beams also break in compression (where the paper finds
+// an exponential), the exponential on F(m) and the semi-log F(m) of the paper's Fig. 9b. Each PNG
+// is drawn by a script beside it that names the CSVs relative to the folder.
 void plot_fragment_statistics(const std::string& dir, const std::string& title, const SceneDef& scene) {
   std::ifstream in(dir + "/summary.json");
   const auto summary = nlohmann::json::parse(in);
   const auto& f = summary["fragments"];
+  write_file_atomic(dir, "local_slope.csv",
+                    local_slope_csv(local_slopes(read_multi_histogram(dir + "/histogram.csv"))));
   PlotCurve curve;
-  curve.csv = dir + "/histogram.csv";
   // The figure runs end at their last panel's time, by run.t_max, not by the stop rule.
-  char label[96];
-  std::snprintf(label, sizeof label, "fragments at t = %g ms (2+ polygons)", 1e3 * summary.value("sim_time_s", 0.0));
-  curve.label = label;
-  curve.beta = f["beta_mle"].is_null() ? NAN : f["beta_mle"].get<double>();
-  curve.xmin = f["xmin"].is_null() ? 0 : f["xmin"].get<double>();
-  curve.tail_fraction = tail_share(f["tail"].get<int>(), f["count"].get<int>());
-  if (f.contains("largest_mass_g") && f["largest_mass_g"].is_number()) curve.xmax = f["largest_mass_g"];
-  if (scene.physics.break_mode == BreakMode::kAll && !f["exp_lambda_per_g"].is_null())
-    curve.exp_lambda = f["exp_lambda_per_g"];
-  if (plot_mass_histograms({curve}, dir + "/mass_histogram.png", title + ": F(m)"))
-    std::printf("wrote %s/mass_histogram.png\n", dir.c_str());
-  if (plot_broken_fractions({{dir + "/broken_fraction.csv", "broken beams", NAN, 0, 1, 0}},
-                            dir + "/broken_fraction.png", title + ": p(s/l)"))
-    std::printf("wrote %s/broken_fraction.png\n", dir.c_str());
+  curve.label = "fragments at t = " + format_general(1e3 * summary.value("sim_time_s", 0.0)) + " ms (2+ polygons)";
+  curve.csv = "histogram.csv";
+  curve.slope_csv = "local_slope.csv";
+  curve.exponents = plotted_exponents(f);
+  const bool compression = scene.physics.break_mode == BreakMode::kAll;
+  if (compression)
+    curve.exponential = exponential_line(fit_from_summary(f), f.value("count", 0), number_or_nan(f, "largest_mass_g"));
+  const auto report = [&](bool drawn, const char* name) {
+    if (drawn) std::printf("wrote %s/%s.png\n", dir.c_str(), name);
+  };
+  report(draw_mass_histograms({curve}, dir, "mass_histogram", title + ": F(m)"), "mass_histogram");
+  report(draw_local_slopes({curve}, dir, "local_slope", title + ": local slope of F(m)"), "local_slope");
+  if (compression)
+    report(draw_semilog_histograms({curve}, dir, "mass_histogram_semilog", title + ": F(m), semi-log (paper Fig. 9b)"),
+           "mass_histogram_semilog");
+  PlotCurve broken;
+  broken.label = "broken beams";
+  broken.csv = "broken_fraction.csv";
+  report(draw_broken_fractions({broken}, dir, "broken_fraction", title + ": p(s/l)"), "broken_fraction");
 }
 
+// Energies against time from series.csv (columns: app/run.cpp), drawn by energies.gp beside it.
 bool plot_energies(const std::string& dir, const std::string& title) {
-  const std::string absolute = fs::absolute(dir).string();
-  const auto quoted = [](const std::string& s) {
-    std::string out = "'";
-    for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-    return out + "'";
-  };
-  std::ostringstream script;
-  script << "# Energies against time, from series.csv (written by fragsim figures; rerun: gnuplot energies.gp)\n"
-         << "set terminal pngcairo size 1200,800 enhanced font 'DejaVu Sans,16' linewidth 2\n"
-         << "set output " << quoted(absolute + "/energies.png") << "\n"
-         << "set datafile separator ','\n"
-         << "set title " << quoted(title) << " noenhanced\n"
-         << "set xlabel 'time t (ms)'\n"
-         << "set ylabel 'energy (10^9 erg)'\n"
-         << "set key outside right top\n"
-         << "set grid\n"
-         << "set autoscale xfix\n"
-         << "csv = " << quoted(absolute + "/series.csv") << "\n"
-         << "plot csv skip 1 using ($2*1e3):($3/1e9) with lines title 'kinetic', \\\n"
-         << "     csv skip 1 using ($2*1e3):($6/1e9) with lines title 'beams (elastic)', \\\n"
-         << "     csv skip 1 using ($2*1e3):($7/1e9) with lines title 'contact work', \\\n"
-         << "     csv skip 1 using ($2*1e3):($8/1e9) with lines title 'broken beams', \\\n"
-         << "     csv skip 1 using ($2*1e3):($9/1e9) with lines dashtype 2 lc rgb 'black' title 'total'\n";
-  write_file_atomic(dir, "energies.gp", script.str());
-  return run_gnuplot(script.str());
+  std::string script = script_preamble("energies.png", "1100,800", "Energies against time, from series.csv") +
+                       "set title " + gnuplot_quoted(title) +
+                       " noenhanced\n"
+                       "set xlabel 'time t (ms)'\nset ylabel 'energy (10^9 erg)'\n"
+                       "set key below horizontal maxcols 3\nset grid\nset autoscale xfix\n"
+                       "csv = 'series.csv'\n";
+  const char* const columns[][2] = {
+      {"3", "kinetic"}, {"6", "beams (elastic)"}, {"7", "contact work"}, {"8", "broken beams"}};
+  for (size_t k = 0; k < 4; ++k)
+    script += std::string(k ? ", \\\n     " : "plot ") + "csv skip 1 using ($2*1e3):($" + columns[k][0] +
+              "/1e9) with lines lw 2 lc rgb '" + kPalette[k] + "' title '" + columns[k][1] + "'";
+  script += ", \\\n     csv skip 1 using ($2*1e3):($9/1e9) with lines lw 2 dashtype 2 lc rgb 'black' title 'total'\n";
+  return draw_plot(dir, "energies", script);
 }
 
 int figures_command(const FiguresArgs& args) {

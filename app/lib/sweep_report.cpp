@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "app/lib/build_info.h"
+#include "app/lib/config.h"
 #include "app/lib/format.h"
 #include "app/lib/output.h"
 #include "app/lib/plots.h"
@@ -307,10 +308,9 @@ std::string difference_lines(const SweepDef& def, const PooledPoint& point) {
 
 // ---------------------------------------------------------------- plots
 
-// DIR/pooled/s<series>_v<value>_<table>.csv.
-std::string pooled_csv(const std::string& out_dir, const PooledPoint& point, const char* table) {
-  return out_dir + "/pooled/s" + std::to_string(point.series) + "_v" + std::to_string(point.value) + "_" + table +
-         ".csv";
+// pooled/s<series>_v<value>_<table>.csv: relative to the sweep's folder, as its plots name it.
+std::string pooled_csv(const PooledPoint& point, const char* table) {
+  return "pooled/s" + std::to_string(point.series) + "_v" + std::to_string(point.value) + "_" + table + ".csv";
 }
 
 void write_pooled_tables(const std::vector<PooledPoint>& points, const std::string& out_dir) {
@@ -319,34 +319,72 @@ void write_pooled_tables(const std::vector<PooledPoint>& points, const std::stri
   for (const PooledPoint& point : points) {
     if (!point.pooled) continue;
     const FragmentAnalysis& a = point.pooled->fragments;
-    write_file_atomic(dir, fs::path(pooled_csv(out_dir, point, "histogram")).filename().string(),
-                      histogram_csv(a.histogram_all, a.histogram_multi));
-    write_file_atomic(dir, fs::path(pooled_csv(out_dir, point, "broken_fraction")).filename().string(),
-                      broken_fraction_csv(point.pooled->broken));
+    const auto name = [&](const char* table) { return fs::path(pooled_csv(point, table)).filename().string(); };
+    write_file_atomic(dir, name("histogram"), histogram_csv(a.histogram_all, a.histogram_multi));
+    write_file_atomic(dir, name("local_slope"), local_slope_csv(local_slopes(a.histogram_multi)));
+    write_file_atomic(dir, name("broken_fraction"), broken_fraction_csv(point.pooled->broken));
   }
 }
 
-// Draws F(m) and p(s/l) of each series (when gnuplot is there) and returns the Markdown that
-// shows them.
+// The exponents the plots draw for a point, each keyed with its value, error and method. Another
+// estimate (beta_large) is one more entry here.
+std::vector<ExponentLine> plotted_exponents(const Pooled& p) {
+  const FragmentAnalysis& a = p.fragments;
+  const std::optional<BetaError> error = reported_error(p);
+  return {mle_exponent_line(a.mle, a.fragments, a.largest_mass, error ? error->value : NAN)};
+}
+
+// Whether the point's runs break beams in compression too (breaking.mode = "all"), from its
+// first run's resolved config; false where that cannot be read.
+bool breaks_in_compression(const Pooled& p) {
+  if (p.run_info.empty()) return false;
+  try {
+    return load_config(p.run_info.front().dir + "/config.toml").scene.physics.break_mode == BreakMode::kAll;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// Draws each series' F(m), its local slope, p(s/l) and, where beams break in compression too, the
+// semi-log F(m) of the paper's Fig. 9b (when gnuplot is there; each PNG beside its .gp script),
+// and returns the Markdown that shows them.
 std::string draw_plots(const SweepDef& def, const std::vector<PooledPoint>& points, const std::string& out_dir) {
   if (!gnuplot_available()) return "";
   std::string markdown;
+  const auto show = [&](bool drawn, const std::string& what, const std::string& name, const std::string& file) {
+    if (drawn) markdown += "![" + what + ", " + name + "](" + file + ".png)\n\n";
+  };
   for (size_t s = 0; s < def.series.size(); ++s) {
     std::vector<PlotCurve> curves, fraction_curves;
+    bool compression = false;
     for (const PooledPoint& point : points) {
       if (point.series != s || !point.pooled) continue;
-      const FragmentAnalysis& a = point.pooled->fragments;
-      const std::string label = point_label(def, point);
-      curves.push_back({pooled_csv(out_dir, point, "histogram"), label, a.mle.valid ? a.mle.beta : NAN,
-                        a.mle.valid ? a.mle.xmin : NAN, tail_share(a.mle.tail, a.fragments), 0.0, a.largest_mass});
-      fraction_curves.push_back({pooled_csv(out_dir, point, "broken_fraction"), label, NAN, NAN, 1.0});
+      const Pooled& p = *point.pooled;
+      PlotCurve curve;
+      curve.label = point_label(def, point);
+      curve.csv = pooled_csv(point, "histogram");
+      curve.slope_csv = pooled_csv(point, "local_slope");
+      curve.exponents = plotted_exponents(p);
+      curve.paper_beta = paper_beta(def, point).value_or(NAN);
+      if (breaks_in_compression(p)) {
+        compression = true;
+        curve.exponential = exponential_line(p.fragments.mle, p.fragments.fragments, p.fragments.largest_mass);
+      }
+      curves.push_back(curve);
+      fraction_curves.push_back({curve.label, pooled_csv(point, "broken_fraction"), "", {}, {}, NAN});
     }
     if (curves.empty()) continue;
     const std::string name = def.series[s].name, prefix = "series" + std::to_string(s);
-    if (plot_mass_histograms(curves, out_dir + "/" + prefix + "_mass_histogram.png", name))
-      markdown += "![F(m), " + name + "](" + prefix + "_mass_histogram.png)\n\n";
-    if (plot_broken_fractions(fraction_curves, out_dir + "/" + prefix + "_broken_fraction.png", name))
-      markdown += "![p(s/l), " + name + "](" + prefix + "_broken_fraction.png)\n\n";
+    show(draw_mass_histograms(curves, out_dir, prefix + "_mass_histogram", name), "F(m)", name,
+         prefix + "_mass_histogram");
+    show(draw_local_slopes(curves, out_dir, prefix + "_local_slope", name + ": local slope of F(m)"),
+         "local slope of F(m)", name, prefix + "_local_slope");
+    if (compression)
+      show(draw_semilog_histograms(curves, out_dir, prefix + "_mass_histogram_semilog",
+                                   name + ": F(m) on semi-log axes (paper Fig. 9b)"),
+           "F(m), semi-log", name, prefix + "_mass_histogram_semilog");
+    show(draw_broken_fractions(fraction_curves, out_dir, prefix + "_broken_fraction", name), "p(s/l)", name,
+         prefix + "_broken_fraction");
   }
   return markdown;
 }
