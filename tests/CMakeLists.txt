@@ -14,6 +14,7 @@ add_executable(fragsim_tests
   test_scene.cpp
   test_fragments.cpp
   test_statistics.cpp
+  test_plots.cpp
   test_sweep.cpp
   test_sweep_report.cpp
   test_worker_pool.cpp

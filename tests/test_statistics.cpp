@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Fragment statistics (app/statistics.h) on samples with known distributions.
-#include "app/lib/plots.h"
 #include "app/lib/statistics.h"
 
 #include <gtest/gtest.h>
@@ -359,29 +358,6 @@ TEST(Statistics, AnalysisExcludesSingles) {
   const double share = tail_share(a.mle.tail, a.fragments);
   EXPECT_LE(above, share + 1e-12);
   EXPECT_GE(reaching, share - 1e-12);
-}
-
-// The fit lines of a mass histogram plot span x_min .. the largest fragment only (a steep fit
-// drawn over the whole axis fell to 1e-12 far beyond any data), and without a largest mass they
-// keep the old open end.
-TEST(Plots, FitLinesEndAtTheLargestFragment) {
-  PlotCurve c;
-  c.csv = "histogram.csv";
-  c.label = "run";
-  c.beta = 2.5;
-  c.xmin = 12.5;
-  c.exp_lambda = 0.01;
-  c.xmax = 3456.75;
-  const std::string script = mass_histogram_script({c}, "out.png", "t");
-  EXPECT_NE(script.find("x >= 12.5 && x <= 3456.75 ? "), std::string::npos) << script;
-  EXPECT_NE(script.find("**(-2.5)"), std::string::npos) << script;
-  EXPECT_NE(script.find("exp(-0.01 * (x - 12.5))"), std::string::npos) << script;
-  size_t ends = 0;
-  for (size_t at = script.find("x <= 3456.75"); at != std::string::npos; at = script.find("x <= 3456.75", at + 1))
-    ++ends;
-  EXPECT_EQ(ends, 2u) << "both fit lines (power law and exponential) end there";
-  c.xmax = INFINITY;
-  EXPECT_NE(mass_histogram_script({c}, "out.png", "t").find("x <= 1e+300"), std::string::npos);
 }
 
 }  // namespace

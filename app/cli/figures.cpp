@@ -125,8 +125,8 @@ void plot_fragment_statistics(const std::string& dir, const std::string& title, 
   std::ifstream in(dir + "/summary.json");
   const auto summary = nlohmann::json::parse(in);
   const auto& f = summary["fragments"];
-  write_file_atomic(dir, "local_slope.csv",
-                    local_slope_csv(local_slopes(read_multi_histogram(dir + "/histogram.csv"))));
+  const std::vector<LocalSlope> slopes = local_slopes(read_multi_histogram(dir + "/histogram.csv"));
+  write_file_atomic(dir, "local_slope.csv", local_slope_csv(slopes));
   PlotCurve curve;
   // The figure runs end at their last panel's time, by run.t_max, not by the stop rule.
   curve.label = "fragments at t = " + format_general(1e3 * summary.value("sim_time_s", 0.0)) + " ms (2+ polygons)";
@@ -140,7 +140,8 @@ void plot_fragment_statistics(const std::string& dir, const std::string& title, 
     if (drawn) std::printf("wrote %s/%s.png\n", dir.c_str(), name);
   };
   report(draw_mass_histograms({curve}, dir, "mass_histogram", title + ": F(m)"), "mass_histogram");
-  report(draw_local_slopes({curve}, dir, "local_slope", title + ": local slope of F(m)"), "local_slope");
+  if (!slopes.empty())
+    report(draw_local_slopes({curve}, dir, "local_slope", title + ": local slope of F(m)"), "local_slope");
   if (compression)
     report(draw_semilog_histograms({curve}, dir, "mass_histogram_semilog", title + ": F(m), semi-log (paper Fig. 9b)"),
            "mass_histogram_semilog");
@@ -156,7 +157,7 @@ bool plot_energies(const std::string& dir, const std::string& title) {
                        "set title " + gnuplot_quoted(title) +
                        " noenhanced\n"
                        "set xlabel 'time t (ms)'\nset ylabel 'energy (10^9 erg)'\n"
-                       "set key below horizontal maxcols 3\nset grid\nset autoscale xfix\n"
+                       "set key below horizontal maxcols 3 Left reverse\nset grid\nset autoscale xfix\n"
                        "csv = 'series.csv'\n";
   const char* const columns[][2] = {
       {"3", "kinetic"}, {"6", "beams (elastic)"}, {"7", "contact work"}, {"8", "broken beams"}};

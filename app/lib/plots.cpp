@@ -148,7 +148,10 @@ std::string shell_quoted(const std::string& s) {
 bool draw_plot(const std::string& dir, const std::string& name, const std::string& script) {
   write_file_atomic(dir, name + ".gp", script);
   const std::string command = "cd " + shell_quoted(dir) + " && gnuplot " + shell_quoted(name + ".gp") + " 2> /dev/null";
-  return std::system(command.c_str()) == 0;
+  if (std::system(command.c_str()) == 0) return true;
+  std::error_code ec;  // no script is kept without its PNG
+  fs::remove(fs::path(dir) / (name + ".gp"), ec);
+  return false;
 }
 
 std::string gnuplot_quoted(const std::string& s) {

@@ -93,7 +93,8 @@ struct PlotCurve {
 std::string path_relative_to(const std::string& dir, const std::string& path);
 
 bool gnuplot_available();
-// Writes DIR/NAME.gp and runs `gnuplot NAME.gp` in DIR (its output file lands there).
+// Writes DIR/NAME.gp and runs `gnuplot NAME.gp` in DIR (its output file lands there); where
+// gnuplot fails, removes the script again and returns false.
 bool draw_plot(const std::string& dir, const std::string& name, const std::string& script);
 
 // F(m) of fragments of 2+ polygons on log-log axes, with the fitted lines.

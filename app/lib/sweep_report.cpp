@@ -355,7 +355,7 @@ std::string draw_plots(const SweepDef& def, const std::vector<PooledPoint>& poin
     if (drawn) markdown += "![" + what + ", " + name + "](" + file + ".png)\n\n";
   };
   for (size_t s = 0; s < def.series.size(); ++s) {
-    std::vector<PlotCurve> curves, fraction_curves;
+    std::vector<PlotCurve> curves, slope_curves, fraction_curves;  // points with fragments of 2+ polygons, slopes
     bool compression = false;
     for (const PooledPoint& point : points) {
       if (point.series != s || !point.pooled) continue;
@@ -370,16 +370,19 @@ std::string draw_plots(const SweepDef& def, const std::vector<PooledPoint>& poin
         compression = true;
         curve.exponential = exponential_line(p.fragments.mle, p.fragments.fragments, p.fragments.largest_mass);
       }
-      curves.push_back(curve);
+      const bool any_multi = std::any_of(p.fragments.histogram_multi.begin(), p.fragments.histogram_multi.end(),
+                                         [](const HistogramBin& b) { return b.count > 0; });
+      if (any_multi) curves.push_back(curve);
+      if (!local_slopes(p.fragments.histogram_multi).empty()) slope_curves.push_back(curve);
       fraction_curves.push_back({curve.label, pooled_csv(point, "broken_fraction"), "", {}, {}, NAN});
     }
-    if (curves.empty()) continue;
+    if (fraction_curves.empty()) continue;
     const std::string name = def.series[s].name, prefix = "series" + std::to_string(s);
     show(draw_mass_histograms(curves, out_dir, prefix + "_mass_histogram", name), "F(m)", name,
          prefix + "_mass_histogram");
-    show(draw_local_slopes(curves, out_dir, prefix + "_local_slope", name + ": local slope of F(m)"),
+    show(draw_local_slopes(slope_curves, out_dir, prefix + "_local_slope", name + ": local slope of F(m)"),
          "local slope of F(m)", name, prefix + "_local_slope");
-    if (compression)
+    if (compression && !curves.empty())
       show(draw_semilog_histograms(curves, out_dir, prefix + "_mass_histogram_semilog",
                                    name + ": F(m) on semi-log axes (paper Fig. 9b)"),
            "F(m), semi-log", name, prefix + "_mass_histogram_semilog");
