@@ -341,7 +341,7 @@ std::string broken_fraction_script(const std::vector<PlotCurve>& curves, const s
   return panels(curves, png, title,
                 "p(s/l), normalised so that it integrates to the broken fraction p0, with binomial standard errors "
                 "(columns 3, 7, 8 of the broken-fraction CSV)",
-                "set grid\nset xlabel 's/l (beam section / length)'\nset ylabel 'p(s/l), integral = p_0'\n",
+                "set grid\nset xlabel 's/l (beam section / length)'\nset ylabel 'p(s/l), integral = p_0'\nset yrange [0:*]\n",
                 "inside top right",
                 shared_range(files, "$7 + $8", "y") + "set xrange [0:*]\nset yrange [0 : y_hi * 1.1]\n",
                 "p(s/l) ± binomial error",
