@@ -338,14 +338,14 @@ std::string local_slope_script(const std::vector<PlotCurve>& curves, const std::
 std::string broken_fraction_script(const std::vector<PlotCurve>& curves, const std::string& png,
                                    const std::string& title) {
   const std::vector<std::string> files = files_of(curves, false);
-  return panels(curves, png, title,
-                "p(s/l), normalised so that it integrates to the broken fraction p0, with binomial standard errors "
-                "(columns 3, 7, 8 of the broken-fraction CSV)",
-                "set grid\nset xlabel 's/l (beam section / length)'\nset ylabel 'p(s/l), integral = p_0'\nset yrange [0:*]\n",
-                "inside top right",
-                shared_range(files, "$7 + $8", "y") + "set xrange [0:*]\nset yrange [0 : y_hi * 1.1]\n",
-                "p(s/l) ± binomial error",
-                [](const PlotCurve& c, size_t k, const std::string& t) { return broken_fraction_terms(c, k, t); });
+  return panels(
+      curves, png, title,
+      "p(s/l), normalised so that it integrates to the broken fraction p0, with binomial standard errors "
+      "(columns 3, 7, 8 of the broken-fraction CSV)",
+      "set grid\nset xlabel 's/l (beam section / length)'\nset ylabel 'p(s/l), integral = p_0'\nset yrange [0:*]\n",
+      "inside top right", shared_range(files, "$7 + $8", "y") + "set xrange [0:*]\nset yrange [0 : y_hi * 1.1]\n",
+      "p(s/l) ± binomial error",
+      [](const PlotCurve& c, size_t k, const std::string& t) { return broken_fraction_terms(c, k, t); });
 }
 
 namespace {
