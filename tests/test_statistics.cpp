@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "sim/random.h"
@@ -359,6 +361,160 @@ TEST(Statistics, AnalysisExcludesSingles) {
   const double share = tail_share(a.mle.tail, a.fragments);
   EXPECT_LE(above, share + 1e-12);
   EXPECT_GE(reaching, share - 1e-12);
+}
+
+// ---------------------------------------------------------------- beta_large (broken power law)
+
+// A continuous broken power law, p(x) ~ (x / m_b)^-low on [x0, m_b), (x / m_b)^-high above (high > 1):
+// the share below the break, and samples drawn by inverse CDF, segment by segment.
+struct BrokenLaw {
+  double low, high, x0, mb;
+  // integral of u^-a over [r, 1] (in u = x / m_b), a != 1
+  double lower_integral() const { return (1 - std::pow(x0 / mb, 1 - low)) / (1 - low); }
+  double below_share() const { return lower_integral() / (lower_integral() + 1 / (high - 1)); }
+};
+std::vector<double> broken_power_law_sample(const BrokenLaw& law, int n, uint64_t seed) {
+  Random rng(seed);
+  const double r = law.x0 / law.mb, w = law.below_share();
+  std::vector<double> x(n);
+  for (double& v : x) {
+    const double pick = rng.uniform(), u = rng.uniform();
+    if (pick < w)  // lower segment: u^(1-low) runs linearly from r^(1-low) to 1
+      v = law.mb * std::pow(std::pow(r, 1 - law.low) + u * (1 - std::pow(r, 1 - law.low)), 1 / (1 - law.low));
+    else
+      v = law.mb * std::pow(1 - u, -1 / (law.high - 1));
+  }
+  return x;
+}
+
+// Asymptotic standard errors of (low, high, ln m_b) for n data from the law (x0 known): the
+// inverse of n times its Fisher information. The density is exp(-a(x) ln(x/m_b)) / (m_b Z), so the
+// scores are those of (-ln u 1[u<1], -ln u 1[u>=1], a(x)) less their means, and the information
+// is their covariance (the third: d ln p / d ln m_b = a(x) + const). Moments in t = ln u by
+// Simpson's rule on the lower segment (density ~ e^((1-low) t) on [ln r, 0)) and exactly above
+// (an exponential of rate high - 1). The model is regular (continuous at the break), so these are
+// the errors of the maximum-likelihood fit as n grows.
+std::array<double, 3> broken_law_errors(const BrokenLaw& law, double n) {
+  const double w = law.below_share(), t0 = std::log(law.x0 / law.mb);
+  double norm = 0, m1 = 0, m2 = 0;
+  const int steps = 20000;  // even
+  for (int k = 0; k <= steps; ++k) {
+    const double t = t0 * (1 - static_cast<double>(k) / steps), weight = (k == 0 || k == steps) ? 1 : (k % 2 ? 4 : 2);
+    const double d = weight * std::exp((1 - law.low) * t);
+    norm += d, m1 += d * t, m2 += d * t * t;
+  }
+  const double lower_t = m1 / norm, lower_t2 = m2 / norm;                                       // E[t], E[t^2] below
+  const double upper_t = 1 / (law.high - 1), upper_t2 = 2 / ((law.high - 1) * (law.high - 1));  // above
+  // f1 = -t 1[t<0], f2 = -t 1[t>=0], f3 = a(t)
+  const double e1 = -w * lower_t, e2 = -(1 - w) * upper_t, e3 = w * law.low + (1 - w) * law.high;
+  double info[3][3];
+  info[0][0] = w * lower_t2 - e1 * e1;
+  info[1][1] = (1 - w) * upper_t2 - e2 * e2;
+  info[2][2] = w * law.low * law.low + (1 - w) * law.high * law.high - e3 * e3;
+  info[0][1] = info[1][0] = -e1 * e2;  // E[f1 f2] = 0
+  info[0][2] = info[2][0] = -w * law.low * lower_t - e1 * e3;
+  info[1][2] = info[2][1] = -(1 - w) * law.high * upper_t - e2 * e3;
+  // Diagonal of the inverse by cofactors.
+  const double det = info[0][0] * (info[1][1] * info[2][2] - info[1][2] * info[1][2]) -
+                     info[0][1] * (info[0][1] * info[2][2] - info[1][2] * info[0][2]) +
+                     info[0][2] * (info[0][1] * info[1][2] - info[1][1] * info[0][2]);
+  const double c0 = (info[1][1] * info[2][2] - info[1][2] * info[1][2]) / det;
+  const double c1 = (info[0][0] * info[2][2] - info[0][2] * info[0][2]) / det;
+  const double c2 = (info[0][0] * info[1][1] - info[0][1] * info[0][1]) / det;
+  return {std::sqrt(c0 / n), std::sqrt(c1 / n), std::sqrt(c2 / n)};
+}
+
+// The fit recovers both exponents and the break of known broken power laws, to 4 asymptotic
+// standard errors each (broken_law_errors: the inverse Fisher information at this n; a normal
+// estimate lies beyond 4 of them with probability 6e-5). The laws: steeper below, as the
+// simulations' F(m) (a crossover near 30-40 g, docs/model.md#beta-large); flatter below; and a
+// large difference. x_min is given as the smallest datum (the sample's lower end, known here).
+// Checked once over 40 other seeds of the first and the last law: the mean deviations were within
+// 0.3 of these errors and their RMS 0.9 (the errors are right; the fit is not biased beyond that).
+// For seed 41 the first law's beta and break lie 2.7 and 2.4 errors off (correlated: a higher
+// break, a flatter upper segment), the others within 0.7.
+// Also a check of the errors themselves: for a single power law above a known break the error
+// of the exponent is (high - 1) / sqrt(n above) (Clauset et al. eq. 3.2), and the broken law's,
+// with the break unknown, can be no smaller (it comes out equal: above the break the law is a
+// Pareto whose shape does not depend on where the break is).
+TEST(Statistics, BrokenPowerLawRecoversBothExponentsAndTheBreak) {
+  struct Case {
+    BrokenLaw law;
+    int n;
+    uint64_t seed;
+  };
+  for (const Case& c : {Case{{2.5, 2.0, 10, 35}, 5000, 41}, Case{{1.5, 2.5, 1, 20}, 5000, 42},
+                        Case{{3.0, 1.8, 5, 50}, 10000, 43}, Case{{2.2, 1.9, 10, 40}, 20000, 44}}) {
+    const std::vector<double> x = broken_power_law_sample(c.law, c.n, c.seed);
+    const BrokenPowerLawFit fit = fit_broken_power_law(x, *std::min_element(x.begin(), x.end()));
+    const std::array<double, 3> err = broken_law_errors(c.law, c.n);
+    SCOPED_TRACE(testing::Message() << "law " << c.law.low << "/" << c.law.high << " break " << c.law.mb << ": errors "
+                                    << err[0] << " " << err[1] << " " << err[2]);
+    ASSERT_TRUE(fit.valid);
+    EXPECT_GE(err[1], (1 - 1e-9) * (c.law.high - 1) / std::sqrt(c.n * (1 - c.law.below_share())));
+    EXPECT_NEAR(fit.beta_low, c.law.low, 4 * err[0]);
+    EXPECT_NEAR(fit.beta, c.law.high, 4 * err[1]);
+    EXPECT_NEAR(std::log(fit.break_mass), std::log(c.law.mb), 4 * err[2]);
+    EXPECT_EQ(fit.below + fit.above, c.n);
+    EXPECT_EQ(fit.largest, *std::max_element(x.begin(), x.end()));
+    EXPECT_GE(std::log10(fit.largest / fit.break_mass), kMinUpperDecades);
+  }
+}
+
+// A pure power law has no break: the fit puts one where the likelihood happens to gain most, and
+// both segments then estimate the one exponent. Its bootstrap (the whole fit redone, x_min and
+// break included) measures that selection too, so beta_large lies within 3 of its bootstrap
+// errors, and that error is at least 0.8 times that of a power law fitted above a known break,
+// (alpha - 1) / sqrt(n above) (0.8: the bootstrap's own scatter at 100 resamples is ~7 %).
+TEST(Statistics, BetaLargeOfAPurePowerLaw) {
+  const double alpha = 2.2;
+  const TailFits fits = fit_tails(power_law_sample(alpha, 3.0, 2000, 45), 10, 100);
+  ASSERT_TRUE(fits.mle.valid);
+  ASSERT_TRUE(fits.large.valid);
+  EXPECT_EQ(fits.large.xmin, fits.mle.xmin);
+  EXPECT_EQ(fits.large.bootstrap, 100);
+  EXPECT_GE(fits.large.beta_err, 0.8 * (alpha - 1) / std::sqrt(fits.large.above));
+  EXPECT_NEAR(fits.large.beta, alpha, 3 * fits.large.beta_err);
+  EXPECT_NEAR(fits.large.beta_low, alpha, 4 * (alpha - 1) / std::sqrt(fits.large.below) + 3 * fits.large.beta_err);
+  // fit_power_law's results are those of fit_tails (one bootstrap serves both).
+  const std::vector<double> small = power_law_sample(alpha, 3.0, 500, 49);
+  const PowerLawFit mle = fit_power_law(small, 10, 20);
+  EXPECT_EQ(mle.beta, fit_tails(small, 10, 20).mle.beta);
+  EXPECT_EQ(mle.beta_err, fit_tails(small, 10, 20).mle.beta_err);
+}
+
+// Too few data for two segments of kMinSegment, or less than kMinUpperDecades of mass above any
+// break: no fit (valid = false), never a number.
+TEST(Statistics, BetaLargeNeedsEnoughFragments) {
+  const std::vector<double> few = power_law_sample(2.0, 1.0, 2 * kMinSegment - 1, 46);
+  EXPECT_FALSE(fit_broken_power_law(few, 1.0).valid);
+  std::vector<double> narrow;  // 200 data spread over less than a decade
+  for (int k = 0; k < 200; ++k) narrow.push_back(10 + 0.4 * k);
+  EXPECT_FALSE(fit_broken_power_law(narrow, 10).valid);
+  EXPECT_FALSE(fit_broken_power_law({}, 1).valid);
+  EXPECT_FALSE(fit_broken_power_law(power_law_sample(2.0, 1.0, 500, 47), 0).valid);  // x_min must be > 0
+  const TailFits none = fit_tails(few, 10, 20);
+  EXPECT_FALSE(none.large.valid);
+  EXPECT_EQ(none.large.bootstrap, 0);
+  // Data below x_min are left out.
+  std::vector<double> x = power_law_sample(2.0, 5.0, 1000, 48);
+  const BrokenPowerLawFit clean = fit_broken_power_law(x, 5.0);
+  for (int k = 0; k < 300; ++k) x.push_back(1 + 0.01 * k);
+  const BrokenPowerLawFit mixed = fit_broken_power_law(x, 5.0);
+  EXPECT_EQ(mixed.beta, clean.beta);
+  EXPECT_EQ(mixed.break_mass, clean.break_mass);
+}
+
+// The bootstrap by runs measures beta_large's spread too; one run has none; deterministic.
+TEST(Statistics, BootstrapByRunsOfBetaLarge) {
+  std::vector<std::vector<double>> runs;
+  for (int r = 0; r < 8; ++r) runs.push_back(broken_power_law_sample({2.5, 2.0, 10, 35}, 300, 500 + r));
+  const GroupBootstrap by_run = group_bootstrap(runs, 10, 50);
+  EXPECT_EQ(by_run.large_resamples, 50);
+  EXPECT_GT(by_run.beta_large_err, 0);
+  EXPECT_GT(by_run.beta_large_half68, 0);
+  EXPECT_EQ(group_bootstrap(runs, 10, 10, 9).beta_large_err, group_bootstrap(runs, 10, 10, 9).beta_large_err);
+  EXPECT_NEAR(group_bootstrap({runs[0]}, 10, 20).beta_large_err, 0.0, 1e-12);
 }
 
 // The fit lines of a mass histogram plot span x_min .. the largest fragment only (a steep fit

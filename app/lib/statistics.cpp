@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Sections: histograms | slope fit | maximum likelihood | broken fraction | CSV.
+// Sections: histograms | slope fit | maximum likelihood | broken power law | bootstrap | broken fraction | CSV.
 #include "app/lib/statistics.h"
 
 #include <algorithm>
@@ -169,6 +169,140 @@ LikelihoodRatio compare_tails(const std::vector<double>& data, size_t start) {
 
 }  // namespace
 
+// ---------------------------------------------------------------- broken power law
+
+namespace {
+
+// phi_k(z) = integral over u in [0, 1] of u^k e^(z u), k = 0, 1, 2: the segments' normalising
+// integrals and their derivatives in the exponent, integral_0^H s^k e^(c s) ds = H^(k+1) phi_k(c H).
+// Its series sum_j z^j / (j! (j + k + 1)) where |z| < 1 (the closed forms cancel there).
+double phi(int k, double z) {
+  if (std::abs(z) < 1) {
+    double term = 1, sum = 0;  // term = z^j / j!
+    for (int j = 0; j < 30; ++j) sum += term / (j + k + 1), term *= z / (j + 1);
+    return sum;
+  }
+  const double e = std::exp(z);
+  if (k == 0) return std::expm1(z) / z;
+  if (k == 1) return (e * (z - 1) + 1) / (z * z);
+  return (e * (z * z - 2 * z + 2) - 2) / (z * z * z);
+}
+
+// The broken power law's sufficient statistics for one break m_b: counts and sums of ln(x / m_b)
+// below and above it, and the segments' lengths in ln x.
+struct BreakStatistics {
+  double below = 0, above = 0;            // data in [x_min, m_b), [m_b, largest]
+  double log_below = 0, log_above = 0;    // their sums of ln(x / m_b) (<= 0, >= 0)
+  double lower_span = 0, upper_span = 0;  // ln(m_b / x_min), ln(largest / m_b)
+};
+
+// ln Z and its gradient and Hessian in (beta_low, beta): Z = integral of (x / m_b)^-beta(x) d(x / m_b).
+struct Normaliser {
+  double log_z, d1, d2, d11, d22, d12;
+};
+Normaliser normaliser(const BreakStatistics& s, double beta_low, double beta) {
+  const double lo = s.lower_span, hi = s.upper_span;
+  const double zl = -(1 - beta_low) * lo, zu = (1 - beta) * hi;  // the lower segment in s = -ln(x / m_b)
+  const double z = lo * phi(0, zl) + hi * phi(0, zu);
+  const double z1 = lo * lo * phi(1, zl), z2 = -hi * hi * phi(1, zu);
+  const double z11 = lo * lo * lo * phi(2, zl), z22 = hi * hi * hi * phi(2, zu);
+  return {std::log(z),         z1 / z, z2 / z, z11 / z - (z1 / z) * (z1 / z), z22 / z - (z2 / z) * (z2 / z),
+          -(z1 / z) * (z2 / z)};
+}
+
+// The log-likelihood less the constant -n ln m_b.
+double break_log_likelihood(const BreakStatistics& s, double beta_low, double beta) {
+  return -(s.below + s.above) * normaliser(s, beta_low, beta).log_z - beta_low * s.log_below - beta * s.log_above;
+}
+
+// Both exponents at their maximum likelihood for one break: Newton's method, halving a step that
+// does not raise the likelihood (it is concave: ln Z is a log-sum-exp of a linear function of
+// them). Exponents are kept within +-kExponentBound (beyond, e^(z) overflows nowhere: |z| < 400).
+constexpr double kExponentBound = 20;
+struct BreakExponents {
+  double beta_low, beta, log_likelihood;
+  bool converged;
+};
+BreakExponents break_exponents(const BreakStatistics& s, double start) {
+  const double n = s.below + s.above;
+  double a = start, b = start, ll = break_log_likelihood(s, a, b);
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    const Normaliser z = normaliser(s, a, b);
+    const double g1 = -n * z.d1 - s.log_below, g2 = -n * z.d2 - s.log_above;
+    const double h11 = -n * z.d11, h22 = -n * z.d22, h12 = -n * z.d12;
+    const double det = h11 * h22 - h12 * h12;
+    if (!(det > 0) || !(h11 < 0)) break;  // not negative definite: the data leave an exponent free
+    const double da = -(h22 * g1 - h12 * g2) / det, db = -(h11 * g2 - h12 * g1) / det;
+    double step = 1;
+    for (; step > 1e-6; step *= 0.5) {
+      const double na = std::clamp(a + step * da, -kExponentBound, kExponentBound);
+      const double nb = std::clamp(b + step * db, -kExponentBound, kExponentBound);
+      const double nll = break_log_likelihood(s, na, nb);
+      if (nll >= ll) {
+        a = na, b = nb, ll = nll;
+        break;
+      }
+    }
+    if (step <= 1e-6 || std::max(std::abs(da), std::abs(db)) * step < 1e-10)
+      return {a, b, ll, std::abs(a) < kExponentBound && std::abs(b) < kExponentBound};
+  }
+  return {a, b, ll, false};
+}
+
+// The fit on sorted, positive, finite data.
+BrokenPowerLawFit broken_fit_sorted(const std::vector<double>& x, double xmin, int min_segment,
+                                    double min_upper_decades) {
+  BrokenPowerLawFit fit;
+  fit.xmin = xmin;
+  const size_t first = static_cast<size_t>(std::lower_bound(x.begin(), x.end(), xmin) - x.begin());
+  const size_t n = x.size();
+  if (min_segment < 2 || !(xmin > 0) || n < first + 2 * static_cast<size_t>(min_segment)) return fit;
+  const double largest = x.back();
+  // Prefix sums of ln x over the tail, for each break's statistics in O(1).
+  std::vector<double> prefix(n + 1, 0.0);
+  for (size_t k = first; k < n; ++k) prefix[k + 1] = prefix[k] + std::log(x[k]);
+  const double tail_log_sum = prefix[n] - prefix[first];
+  const double single = 1 + static_cast<double>(n - first) / (tail_log_sum - (n - first) * std::log(xmin));
+  double best = -INFINITY;
+  for (size_t j = first + min_segment; j + min_segment <= n; ++j) {
+    if (x[j] == x[j - 1]) continue;  // a break at the first of equal data: they lie above it
+    const double mb = x[j];
+    if (!(mb > xmin) || std::log10(largest / mb) < min_upper_decades) continue;
+    const double log_mb = std::log(mb);
+    BreakStatistics s;
+    s.below = static_cast<double>(j - first), s.above = static_cast<double>(n - j);
+    s.log_below = (prefix[j] - prefix[first]) - s.below * log_mb;
+    s.log_above = (prefix[n] - prefix[j]) - s.above * log_mb;
+    s.lower_span = std::log(mb / xmin), s.upper_span = std::log(largest / mb);
+    ++fit.candidates;
+    const BreakExponents e = break_exponents(s, std::isfinite(single) ? single : 2.0);
+    const double ll = e.log_likelihood - (s.below + s.above) * log_mb;
+    if (!e.converged || !(ll > best)) continue;
+    best = ll;
+    fit.valid = true;
+    fit.beta_low = e.beta_low, fit.beta = e.beta, fit.log_likelihood = ll;
+    fit.break_mass = mb, fit.largest = largest;
+    fit.below = static_cast<int>(j - first), fit.above = static_cast<int>(n - j);
+  }
+  return fit;
+}
+
+std::vector<double> positive_sorted(std::vector<double> data) {
+  data.erase(std::remove_if(data.begin(), data.end(), [](double v) { return !(v > 0) || !std::isfinite(v); }),
+             data.end());
+  std::sort(data.begin(), data.end());
+  return data;
+}
+
+}  // namespace
+
+BrokenPowerLawFit fit_broken_power_law(std::vector<double> data, double xmin, int min_segment,
+                                       double min_upper_decades) {
+  return broken_fit_sorted(positive_sorted(std::move(data)), xmin, min_segment, min_upper_decades);
+}
+
+// ---------------------------------------------------------------- bootstrap
+
 double half_range68(std::vector<double> v) {
   if (v.size() < 2) return 0;
   std::sort(v.begin(), v.end());
@@ -180,27 +314,40 @@ double half_range68(std::vector<double> v) {
   return 0.5 * (quantile(0.84134) - quantile(0.15866));
 }
 
-// The exponents of `bootstrap` resamples, each drawn by draw(resample), sorted and fitted whole
-// (x_min included); resamples that cannot be fitted are skipped.
+namespace {
+
+// The exponents of the resamples that could be fitted: beta_mle, and beta_large of those whose
+// broken power law could be fitted too.
+struct BootstrapExponents {
+  std::vector<double> mle, large;
+};
+
+// `bootstrap` resamples, each drawn by draw(resample), sorted and fitted whole (x_min, then the
+// break); resamples that cannot be fitted are skipped.
 template <typename Draw>
-std::vector<double> bootstrap_exponents(int bootstrap, int min_tail, Draw draw) {
-  std::vector<double> estimates, resample;
+BootstrapExponents bootstrap_exponents(int bootstrap, int min_tail, Draw draw) {
+  BootstrapExponents out;
+  std::vector<double> resample;
   for (int b = 0; b < bootstrap; ++b) {
     draw(resample);
     std::sort(resample.begin(), resample.end());
     const TailFit r = best_tail(resample, min_tail);
-    if (std::isfinite(r.ks)) estimates.push_back(r.alpha);
+    if (!std::isfinite(r.ks)) continue;
+    out.mle.push_back(r.alpha);
+    const BrokenPowerLawFit large = broken_fit_sorted(resample, r.xmin, kMinSegment, kMinUpperDecades);
+    if (large.valid) out.large.push_back(large.beta);
   }
-  return estimates;
+  return out;
 }
 
-PowerLawFit fit_power_law(std::vector<double> data, int min_tail, int bootstrap, uint64_t seed) {
-  PowerLawFit fit;
-  data.erase(std::remove_if(data.begin(), data.end(), [](double v) { return !(v > 0) || !std::isfinite(v); }),
-             data.end());
-  std::sort(data.begin(), data.end());
+}  // namespace
+
+TailFits fit_tails(std::vector<double> data, int min_tail, int bootstrap, uint64_t seed) {
+  TailFits fits;
+  PowerLawFit& fit = fits.mle;
+  data = positive_sorted(std::move(data));
   const TailFit t = best_tail(data, min_tail);
-  if (!std::isfinite(t.ks)) return fit;
+  if (!std::isfinite(t.ks)) return fits;
   fit.valid = true;
   fit.beta = t.alpha;
   fit.xmin = t.xmin;
@@ -219,16 +366,27 @@ PowerLawFit fit_power_law(std::vector<double> data, int min_tail, int bootstrap,
   fit.llr_full = full.llr;
   fit.llr_full_p = full.p;
 
+  fits.large = broken_fit_sorted(data, t.xmin, kMinSegment, kMinUpperDecades);
+
   // Bootstrap: resample the whole data set, redo the whole fit (x_min included).
   Random rng(seed);
-  const std::vector<double> estimates = bootstrap_exponents(bootstrap, min_tail, [&](std::vector<double>& resample) {
+  const BootstrapExponents estimates = bootstrap_exponents(bootstrap, min_tail, [&](std::vector<double>& resample) {
     resample.resize(data.size());
     for (double& v : resample) v = data[static_cast<size_t>(rng.uniform() * static_cast<double>(data.size()))];
   });
-  fit.bootstrap = static_cast<int>(estimates.size());
-  fit.beta_half68 = half_range68(estimates);
-  fit.beta_err = standard_deviation(estimates);
-  return fit;
+  fit.bootstrap = static_cast<int>(estimates.mle.size());
+  fit.beta_half68 = half_range68(estimates.mle);
+  fit.beta_err = standard_deviation(estimates.mle);
+  if (fits.large.valid) {
+    fits.large.bootstrap = static_cast<int>(estimates.large.size());
+    fits.large.beta_err = standard_deviation(estimates.large);
+    fits.large.beta_half68 = half_range68(estimates.large);
+  }
+  return fits;
+}
+
+PowerLawFit fit_power_law(std::vector<double> data, int min_tail, int bootstrap, uint64_t seed) {
+  return fit_tails(std::move(data), min_tail, bootstrap, seed).mle;
 }
 
 GroupBootstrap group_bootstrap(const std::vector<std::vector<double>>& groups, int min_tail, int bootstrap,
@@ -240,16 +398,19 @@ GroupBootstrap group_bootstrap(const std::vector<std::vector<double>>& groups, i
     for (double v : groups[g])
       if (v > 0 && std::isfinite(v)) clean[g].push_back(v);
   Random rng(seed);
-  const std::vector<double> estimates = bootstrap_exponents(bootstrap, min_tail, [&](std::vector<double>& pooled) {
+  const BootstrapExponents estimates = bootstrap_exponents(bootstrap, min_tail, [&](std::vector<double>& pooled) {
     pooled.clear();
     for (size_t k = 0; k < clean.size(); ++k) {
       const auto& g = clean[static_cast<size_t>(rng.uniform() * static_cast<double>(clean.size()))];
       pooled.insert(pooled.end(), g.begin(), g.end());
     }
   });
-  out.resamples = static_cast<int>(estimates.size());
-  out.beta_err = standard_deviation(estimates);
-  out.beta_half68 = half_range68(estimates);
+  out.resamples = static_cast<int>(estimates.mle.size());
+  out.beta_err = standard_deviation(estimates.mle);
+  out.beta_half68 = half_range68(estimates.mle);
+  out.large_resamples = static_cast<int>(estimates.large.size());
+  out.beta_large_err = standard_deviation(estimates.large);
+  out.beta_large_half68 = half_range68(estimates.large);
   return out;
 }
 
@@ -373,7 +534,9 @@ FragmentAnalysis analyse_fragments(const std::vector<double>& masses, const std:
   // F(m) of the fragments of 2+ polygons is normalised by all fragments, singles included
   // (docs/model.md#statistics: singles are left out of the fits, not out of the count).
   a.histogram_multi = histogram(multi, edges, static_cast<double>(masses.size()));
-  a.mle = fit_power_law(multi, 10, bootstrap);
+  const TailFits fits = fit_tails(multi, 10, bootstrap);
+  a.mle = fits.mle;
+  a.large = fits.large;
   if (a.mle.valid) {
     const double largest_multi = *std::max_element(multi.begin(), multi.end());
     a.slope = fit_slope(a.histogram_multi, a.mle.xmin, largest_multi);

@@ -3,7 +3,8 @@
 // paper's slope fit, the maximum-likelihood power-law exponent with x_min chosen by the
 // Kolmogorov-Smirnov distance and a bootstrap uncertainty (Clauset, Shalizi & Newman 2009,
 // SIAM Review 51, 661), an exponential fit of the same tail and the log-likelihood ratio
-// between the two (Vuong's test), and the broken-beam fraction p(s/l).
+// between the two (Vuong's test), the large-fragment exponent beta_large (the upper segment of a
+// broken power law fitted above that x_min), and the broken-beam fraction p(s/l).
 #pragma once
 
 #include <cstdint>
@@ -61,6 +62,43 @@ inline constexpr double kXminScanBudget = 2e8;
 // leaving at least `min_tail` points. `bootstrap` resamples with a fixed seed (deterministic).
 PowerLawFit fit_power_law(std::vector<double> data, int min_tail = 10, int bootstrap = 200, uint64_t seed = 1);
 
+// The large-fragment exponent (docs/model.md#beta-large): a continuous broken power law fitted by
+// maximum likelihood to the data in [x_min, largest],
+//   p(x) = C (x / m_b)^-beta_low  for x_min <= x < m_b,   C (x / m_b)^-beta  for m_b <= x <= largest,
+// truncated at the largest datum (the maximum-likelihood upper end), continuous at the break m_b.
+// For each candidate break (a distinct datum leaving at least kMinSegment data on each side and
+// at least kMinUpperDecades decades of mass above it) both exponents are fitted by Newton's method
+// (the log-likelihood is concave in them); the break with the largest likelihood wins (ties: the
+// smaller). beta, the upper exponent, is beta_large; [m_b, largest] its range. The rule and both
+// constants were fixed before the fit was run on any simulation (docs/model.md#beta-large).
+inline constexpr int kMinSegment = 10;           // data in each segment (the x_min scan's min_tail)
+inline constexpr double kMinUpperDecades = 1.0;  // log10(largest / m_b) at least: an exponent over a decade
+struct BrokenPowerLawFit {
+  bool valid = false;
+  double beta = 0;           // exponent above the break: beta_large
+  double beta_low = 0;       // exponent below it
+  double beta_err = 0;       // bootstrap standard deviation of beta (0 without a bootstrap)
+  double beta_half68 = 0;    // half the 16 - 84 % range of the resamples' beta
+  int bootstrap = 0;         // resamples fitted
+  double xmin = 0;           // g, the lower end of the lower segment
+  double break_mass = 0;     // g, m_b: the lower end of the large-fragment range
+  double largest = 0;        // g, the upper end (the largest datum)
+  int below = 0, above = 0;  // data in [x_min, m_b) and in [m_b, largest]
+  int candidates = 0;        // breaks tried
+  double log_likelihood = 0;
+};
+// The fit on the data >= xmin (any order; data <= 0 or not finite are left out); no bootstrap.
+BrokenPowerLawFit fit_broken_power_law(std::vector<double> data, double xmin, int min_segment = kMinSegment,
+                                       double min_upper_decades = kMinUpperDecades);
+
+// fit_power_law and, above its x_min, fit_broken_power_law, with one bootstrap for both: each
+// resample redoes the x_min scan and then the break scan.
+struct TailFits {
+  PowerLawFit mle;
+  BrokenPowerLawFit large;
+};
+TailFits fit_tails(std::vector<double> data, int min_tail = 10, int bootstrap = 200, uint64_t seed = 1);
+
 // A bootstrap whose standard deviation exceeds this many times the half 16 - 84 % range of its
 // resamples (equal for a normal spread) is heavy-tailed: a few resamples fell far off, on another
 // KS minimum of x_min, and its standard deviation depends on how many happen to (the resampling's
@@ -77,9 +115,12 @@ double half_range68(std::vector<double> values);
 // resampling runs does not assume they are (a cluster bootstrap). Data <= 0 or not finite are left
 // out, as in fit_power_law; resamples that cannot be fitted are skipped.
 struct GroupBootstrap {
-  int resamples = 0;       // resamples fitted
-  double beta_err = 0;     // standard deviation of their exponents (0 with fewer than 2)
-  double beta_half68 = 0;  // half the 16 - 84 % range of their exponents
+  int resamples = 0;             // resamples fitted
+  double beta_err = 0;           // standard deviation of their exponents (0 with fewer than 2)
+  double beta_half68 = 0;        // half the 16 - 84 % range of their exponents
+  int large_resamples = 0;       // of them, those whose broken power law could be fitted
+  double beta_large_err = 0;     // standard deviation of their beta_large (0 with fewer than 2)
+  double beta_large_half68 = 0;  // half the 16 - 84 % range of their beta_large
 };
 GroupBootstrap group_bootstrap(const std::vector<std::vector<double>>& groups, int min_tail = 10, int bootstrap = 200,
                                uint64_t seed = 2);
@@ -126,6 +167,7 @@ struct FragmentAnalysis {
   double largest_mass = 0;                                   // g
   std::vector<HistogramBin> histogram_all, histogram_multi;  // same edges
   PowerLawFit mle;                                           // on the masses of fragments of 2+ polygons
+  BrokenPowerLawFit large;                                   // beta_large: its upper segment, above mle.xmin
   SlopeFit slope;                                            // the paper's fit of F_multi over [x_min, largest]
   double tail_decades = 0;                                   // log10(largest / x_min): the range the power law covers
 };
