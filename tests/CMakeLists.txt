@@ -42,6 +42,19 @@ include(GoogleTest)
 gtest_discover_tests(fragsim_tests DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(fragsim_tests_cgal DISCOVERY_TIMEOUT 60)
 
+# beta_mle against Debian's plfit (libplfit-dev), where it is installed (.ci/install-deps installs it).
+find_path(PLFIT_INCLUDE_DIR plfit.h PATH_SUFFIXES plfit)
+find_library(PLFIT_LIBRARY plfit)
+if(PLFIT_INCLUDE_DIR AND PLFIT_LIBRARY)
+  add_executable(fragsim_tests_plfit test_plfit.cpp)
+  target_include_directories(fragsim_tests_plfit PRIVATE ${PLFIT_INCLUDE_DIR})
+  target_link_libraries(fragsim_tests_plfit PRIVATE fragsim_app ${PLFIT_LIBRARY} GTest::gtest_main)
+  target_compile_definitions(fragsim_tests_plfit PRIVATE FRAGSIM_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  gtest_discover_tests(fragsim_tests_plfit DISCOVERY_TIMEOUT 60)
+else()
+  message(STATUS "plfit not found: the plfit cross-check (tests/test_plfit.cpp) is not built")
+endif()
+
 # End-to-end tests of the command-line tool.
 add_test(NAME cli.version COMMAND fragsim --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^fragsim [0-9]+\\.[0-9]+\\.[0-9]+, commit ([0-9a-f]+(-dirty\\??)?|unknown)\n$")

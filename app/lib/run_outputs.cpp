@@ -235,6 +235,14 @@ nlohmann::ordered_json fragment_json(const FragmentAnalysis& a) {
   j["tail"] = a.mle.tail;
   j["tail_decades"] = a.tail_decades;
   j["bootstrap"] = a.mle.bootstrap;
+  // beta_large: the upper segment of a broken power law above x_min (docs/model.md#beta-large).
+  const bool large = a.large.valid, large_bootstrapped = large && a.large.bootstrap > 1;
+  j["beta_large"] = number_or_null(large, a.large.beta);
+  j["beta_large_err"] = number_or_null(large_bootstrapped, a.large.beta_err);
+  j["beta_large_half68"] = number_or_null(large_bootstrapped, a.large.beta_half68);
+  j["large_range_g"] = large ? Json::array({a.large.break_mass, a.large.largest}) : Json(nullptr);
+  j["large_fragments"] = large ? a.large.above : 0;
+  j["beta_below_break"] = number_or_null(large, a.large.beta_low);
   j["beta_slope"] = number_or_null(a.slope.valid, a.slope.beta);
   j["beta_slope_err"] = number_or_null(a.slope.valid, a.slope.beta_err);
   j["slope_range_g"] = {a.slope.low, a.slope.high};

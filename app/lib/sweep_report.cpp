@@ -28,6 +28,15 @@ constexpr const char* kHeader =
     "Each point pools the fragments of {seeds} seeds (solid.seed = {first_seed} .. {last_seed}). "
     "Base scene: {scene}.\n\n";
 
+constexpr const char* kLargeMethod =
+    "- beta_large: the exponent of the large fragments, the one judged against the paper's (its beta holds \"in "
+    "the limit of large fragments\"): the upper segment of a continuous broken power law fitted by maximum "
+    "likelihood to the masses of fragments of 2+ polygons in [x_min, largest], x_min that of beta_mle; the break "
+    "is the mass of largest likelihood that leaves at least {segment} fragments on each side and at least "
+    "{decades} decade of mass above it (docs/model.md#beta-large). Its range (g) is [break, largest]; its ± is "
+    "a bootstrap as beta_mle's below (by runs or by fragments alike), the whole fit redone in each resample. It "
+    "agrees with the paper's value within 1 or within 2 standard errors, or differs (more than 2; a "
+    "heavy-tailed bootstrap is judged by its 16-84 % half-range, the smaller).\n";
 constexpr const char* kMleMethod =
     "- beta_mle: maximum-likelihood exponent of the masses of fragments of 2+ polygons, x_min by the KS "
     "distance over every distinct mass that leaves at least 10 fragments (Clauset, Shalizi & Newman 2009), ";
@@ -51,10 +60,10 @@ constexpr const char* kOtherColumns =
     "of s/l, b such that its integral is p0.\n\n";
 
 constexpr const char* kTableHeader =
-    "| series | value | seeds | fragments (2+ polygons) | singles | beta_mle | bootstrap by runs / by fragments "
-    "| x_min (g) | tail | decades | beta_slope | LLR at x_min (p) | LLR full range (p) | p0 | ended at t_max "
-    "| paper beta |\n"
-    "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    "| series | value | seeds | fragments (2+ polygons) | singles | beta_large | large range (g) | beta_mle "
+    "| bootstrap by runs / by fragments | x_min (g) | tail | decades | beta_slope | LLR at x_min (p) "
+    "| LLR full range (p) | p0 | ended at t_max | paper beta |\n"
+    "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 constexpr const char* kIncomplete = "incomplete: failed or missing runs, see below";  // a point's row
 
 constexpr const char* kTrends =
@@ -67,17 +76,28 @@ constexpr const char* kRise =
     "{starts} {low_p} ± {low_err} at s/l = {low_at}{then} {rise_p} ± {rise_err} at s/l = {rise_at} ({sigmas} "
     "standard errors; the bins beyond s/l = {low_at} hold {share} % of the beams)";
 
+constexpr const char* kAgreement =
+    "## Agreement with the paper's beta\n\nJudged by beta_large and its bootstrap error; beta_mle beside it.\n\n";
+constexpr const char* kAgrees =
+    "beta_large = {beta} ± {error}{mark} over {range} g against the paper's {paper}: {verdict} (beta_mle = "
+    "{mle}).\n";
+constexpr const char* kAgreementUnjudged =
+    "beta_large = {beta} over {range} g against the paper's {paper}: not judged, no uncertainty ({why}) "
+    "(beta_mle = {mle}).\n";
+constexpr const char* kNoLargeFit =
+    "beta_large could not be fitted (fewer than {least} fragments above x_min, or less than {decades} decade of "
+    "mass above every break): not judged (beta_mle = {mle}, the paper's {paper}).\n";
 constexpr const char* kDifferences = "## Where ours differs from the paper\n\n";
 constexpr const char* kNoDifferences =
-    "No point with a paper value differs by more than two standard errors (or, without an uncertainty, by 0.005 "
-    "or more).\n";
+    "No point with a paper value has a beta_large more than two standard errors from it (or, without an "
+    "uncertainty, 0.005 or more from it).\n";
 constexpr const char* kRiseDiffers = "p(s/l) {rise}, where the paper's decreases monotonically.\n";
 constexpr const char* kDiffersUnjudged =
-    "beta_mle = {beta} against the paper's {paper} (no uncertainty to judge the difference by: {why}).\n";
+    "{name} = {beta} against the paper's {paper} (no uncertainty to judge the difference by: {why}).\n";
 constexpr const char* kDiffersHeavyTailed =
-    "beta_mle = {beta} ± {error}{mark} against the paper's {paper} ({deviations} standard deviations, "
+    "{name} = {beta} ± {error}{mark} against the paper's {paper} ({deviations} standard deviations, "
     "{half_ranges}).\n";
-constexpr const char* kDiffers = "beta_mle = {beta} ± {error} against the paper's {paper} ({apart}).\n";
+constexpr const char* kDiffers = "{name} = {beta} ± {error} against the paper's {paper} ({apart}).\n";
 constexpr const char* kHeavyTailMark = " (heavy-tailed bootstrap: 16-84 % half-range {half68})";
 
 constexpr const char* kFailedRuns = "## Failed runs\n\n";
@@ -118,6 +138,22 @@ std::optional<BetaError> reported_error(const Pooled& p) {
     return BetaError{p.by_run.beta_err, "runs", p.by_run.beta_half68};
   if (fit.bootstrap > 1) return BetaError{fit.beta_err, "fragments", fit.beta_half68};
   return std::nullopt;
+}
+
+// The same for beta_large: its bootstrap by runs (the same resamples as beta_mle's) from
+// kMinRunsForRunBootstrap runs, else by fragments.
+std::optional<BetaError> reported_large_error(const Pooled& p) {
+  const BrokenPowerLawFit& fit = p.fragments.large;
+  if (!fit.valid) return std::nullopt;
+  if (p.runs >= kMinRunsForRunBootstrap && p.by_run.large_resamples > 1)
+    return BetaError{p.by_run.beta_large_err, "runs", p.by_run.beta_large_half68};
+  if (fit.bootstrap > 1) return BetaError{fit.beta_err, "fragments", fit.beta_half68};
+  return std::nullopt;
+}
+
+// "[35.2, 643]": beta_large's mass range (g).
+std::string large_range_text(const BrokenPowerLawFit& fit) {
+  return "[" + format_general(fit.break_mass, 3) + ", " + format_general(fit.largest, 3) + "]";
 }
 
 // The mark of a heavy-tailed bootstrap (statistics.h), whose standard deviation is not a stable figure.
@@ -180,6 +216,15 @@ auto result_columns(const SweepDef& def) {
     r("beta_mle_err_runs", number_or_empty(mle && p.by_run.resamples > 1, p.by_run.beta_err));
     r("beta_mle_err_fragments", number_or_empty(mle && a.mle.bootstrap > 1, a.mle.beta_err));
     r("beta_mle_half68", number_or_empty(error.has_value(), error ? error->half68 : 0));
+    const std::optional<BetaError> large_error = reported_large_error(p);
+    const bool large = a.large.valid;
+    r("beta_large", number_or_empty(large, a.large.beta));
+    r("beta_large_err", number_or_empty(large_error.has_value(), large_error ? large_error->value : 0));
+    r("beta_large_err_by", large_error ? large_error->by : "");
+    r("beta_large_half68", number_or_empty(large_error.has_value(), large_error ? large_error->half68 : 0));
+    r("large_range_low_g", number_or_empty(large, a.large.break_mass));
+    r("large_range_high_g", number_or_empty(large, a.large.largest));
+    r("large_fragments", large ? std::to_string(a.large.above) : "");
   };
 }
 
@@ -218,9 +263,16 @@ std::string table_row(const SweepDef& def, const PooledPoint& point) {
   const auto fit_and_p = [&](double llr, double llr_p) {
     return a.mle.valid ? format_fixed(llr, 1) + " (" + format_general(llr_p, 3) + ")" : "-";
   };
+  const std::optional<BetaError> large_error = reported_large_error(p);
+  const std::string large_text =
+      !a.large.valid ? "-"
+                     : format_fixed(a.large.beta, 2) +
+                           (large_error ? " ± " + format_fixed(large_error->value, 2) + heavy_tail_mark(large_error)
+                                        : std::string(" (no bootstrap)"));
   return table_row(
       {name, value_text(def, point), std::to_string(p.runs), std::to_string(a.fragments - a.singles),
-       std::to_string(a.singles), a.mle.valid ? format_fixed(a.mle.beta, 2) + error_text : "-", both_errors,
+       std::to_string(a.singles), large_text, a.large.valid ? large_range_text(a.large) : "-",
+       a.mle.valid ? format_fixed(a.mle.beta, 2) + error_text : "-", both_errors,
        a.mle.valid ? format_general(a.mle.xmin, 3) : "-", std::to_string(a.mle.tail), format_fixed(a.tail_decades, 2),
        a.slope.valid ? format_fixed(a.slope.beta, 2) + " ± " + format_fixed(a.slope.beta_err, 2) : "-",
        fit_and_p(a.mle.llr, a.mle.llr_p), fit_and_p(a.mle.llr_full, a.mle.llr_full_p), format_fixed(p.p0, 3),
@@ -251,19 +303,19 @@ std::string trend_line(const SweepDef& def, const PooledPoint& point) {
          fill(kDecreasing, {{"bins", std::to_string(trend.bins)}, {"last", format_fixed(trend.last_s_over_l, 2)}});
 }
 
-// How beta_mle differs from the paper's, where it differs by more than its uncertainty says it
-// may; "" where it does not.
-std::string beta_difference(const SweepDef& def, const Pooled& p, double paper) {
-  const PowerLawFit& fit = p.fragments.mle;
-  const std::optional<BetaError> error = reported_error(p);
-  const double d = std::abs(fit.beta - paper);
-  const std::string beta = format_fixed(fit.beta, 2), paper_text = format_fixed(paper, 2);
+// How an exponent (beta_large) differs from the paper's, where it differs by more than its
+// uncertainty says it may; "" where it does not.
+std::string beta_difference(const SweepDef& def, const char* name, double value, const std::optional<BetaError>& error,
+                            double paper) {
+  const double d = std::abs(value - paper);
+  const std::string beta = format_fixed(value, 2), paper_text = format_fixed(paper, 2);
   const std::string bootstrap = std::to_string(def.bootstrap);
   // Comparisons written so that a NaN lists nothing.
   if (!error) {
     if (!(d >= 0.005)) return "";
     return fill(kDiffersUnjudged,
-                {{"beta", beta},
+                {{"name", name},
+                 {"beta", beta},
                  {"paper", paper_text},
                  {"why", def.bootstrap > 1 ? "fewer than 2 of the " + bootstrap + " resamples could be fitted"
                                            : "sweep.bootstrap = " + bootstrap}});
@@ -274,7 +326,8 @@ std::string beta_difference(const SweepDef& def, const Pooled& p, double paper) 
     // puts the paper's value more than two away.
     if (!(d > 2 * error->half68)) return "";
     return fill(kDiffersHeavyTailed,
-                {{"beta", beta},
+                {{"name", name},
+                 {"beta", beta},
                  {"error", error_text},
                  {"mark", heavy_tail_mark(error)},
                  {"paper", paper_text},
@@ -283,7 +336,8 @@ std::string beta_difference(const SweepDef& def, const Pooled& p, double paper) 
                                                    : "a half-range of 0"}});
   }
   if (!(error->value > 0 ? d > 2 * error->value : d >= 0.005)) return "";
-  return fill(kDiffers, {{"beta", beta},
+  return fill(kDiffers, {{"name", name},
+                         {"beta", beta},
                          {"error", error_text},
                          {"paper", paper_text},
                          {"apart", error->value > 0 ? format_fixed(d / error->value, 1) + " standard errors apart"
@@ -298,11 +352,58 @@ std::string difference_lines(const SweepDef& def, const PooledPoint& point) {
   std::string lines;
   const BrokenFractionTrend trend = broken_fraction_trend(point.pooled->broken);
   if (trend.rises) lines += start + fill(kRiseDiffers, {{"rise", rise_text(trend)}});
-  if (point.pooled->fragments.mle.valid) {
-    const std::string beta = beta_difference(def, *point.pooled, *paper);
+  const Pooled& p = *point.pooled;
+  if (p.fragments.large.valid) {
+    const std::string beta =
+        beta_difference(def, "beta_large", p.fragments.large.beta, reported_large_error(p), *paper);
     if (!beta.empty()) lines += start + beta;
   }
   return lines;
+}
+
+// beta_mle as the agreement line shows it beside beta_large: "2.11 ± 0.03", "-" without a fit.
+std::string mle_text(const Pooled& p) {
+  if (!p.fragments.mle.valid) return "-";
+  const std::optional<BetaError> error = reported_error(p);
+  return format_fixed(p.fragments.mle.beta, 2) + (error ? " ± " + format_fixed(error->value, 2) : "");
+}
+
+// The point's line under "Agreement with the paper's beta" (none without a paper value): within
+// 1 or 2 standard errors of beta_large, or how far apart. A heavy-tailed bootstrap is judged by
+// its half 16-84 % range (the smaller), as beta_difference does.
+std::string agreement_line(const SweepDef& def, const PooledPoint& point) {
+  const std::optional<double> paper = paper_beta(def, point);
+  if (!paper) return "";
+  const Pooled& p = *point.pooled;
+  const BrokenPowerLawFit& large = p.fragments.large;
+  const std::string start = "- " + def.series[point.series].name + ", " + point_label(def, point) + ": ";
+  const std::string paper_text = format_fixed(*paper, 2);
+  if (!large.valid)
+    return start + fill(kNoLargeFit, {{"least", std::to_string(2 * kMinSegment)},
+                                      {"decades", format_general(kMinUpperDecades, 3)},
+                                      {"mle", mle_text(p)},
+                                      {"paper", paper_text}});
+  const std::optional<BetaError> error = reported_large_error(p);
+  if (!error)
+    return start +
+           fill(kAgreementUnjudged, {{"beta", format_fixed(large.beta, 2)},
+                                     {"range", large_range_text(large)},
+                                     {"paper", paper_text},
+                                     {"why", def.bootstrap > 1 ? "fewer than 2 resamples could be fitted"
+                                                               : "sweep.bootstrap = " + std::to_string(def.bootstrap)},
+                                     {"mle", mle_text(p)}});
+  const double sigma = heavy_tailed(error->value, error->half68) ? error->half68 : error->value;
+  const double apart = sigma > 0 ? std::abs(large.beta - *paper) / sigma : INFINITY;
+  const std::string verdict = apart <= 1   ? "agrees within 1 standard error"
+                              : apart <= 2 ? "agrees within 2 standard errors"
+                                           : "differs, " + format_fixed(apart, 1) + " standard errors apart";
+  return start + fill(kAgrees, {{"beta", format_fixed(large.beta, 2)},
+                                {"error", format_fixed(error->value, 2)},
+                                {"mark", heavy_tail_mark(error)},
+                                {"range", large_range_text(large)},
+                                {"paper", paper_text},
+                                {"verdict", verdict},
+                                {"mle", mle_text(p)}});
 }
 
 // ---------------------------------------------------------------- plots
@@ -370,6 +471,8 @@ std::string report_header(const SweepDef& def, const SweepOptions& options) {
                         {"first_seed", std::to_string(def.first_seed)},
                         {"last_seed", std::to_string(def.first_seed + seeds - 1)},
                         {"scene", scene}}) +
+         fill(kLargeMethod,
+              {{"segment", std::to_string(kMinSegment)}, {"decades", format_general(kMinUpperDecades, 3)}}) +
          kMleMethod +
          (def.bootstrap > 1 ? fill(kMleBootstrap, {{"bootstrap", bootstrap},
                                                    {"min_runs", std::to_string(kMinRunsForRunBootstrap)},
@@ -430,16 +533,17 @@ std::string run_time(const std::vector<PooledPoint>& points, const SweepTally& t
 
 std::string report_markdown(const SweepDef& def, const SweepOptions& options, const std::vector<PooledPoint>& points,
                             const SweepTally& tally, const std::string& plots, double wall_s) {
-  std::string table = kTableHeader, trends, differences;
+  std::string table = kTableHeader, trends, agreement, differences;
   for (const PooledPoint& point : points) {
     table += table_row(def, point);
     if (!point.pooled) continue;
     trends += trend_line(def, point);
+    agreement += agreement_line(def, point);
     differences += difference_lines(def, point);
   }
-  return report_header(def, options) + table + "\n" + kTrends + trends + "\n" + kDifferences +
-         (differences.empty() ? kNoDifferences : differences) + "\n" + (plots.empty() ? "" : "## Plots\n\n" + plots) +
-         run_problems(options, tally) + run_time(points, tally, wall_s);
+  return report_header(def, options) + table + "\n" + (agreement.empty() ? "" : kAgreement + agreement + "\n") +
+         kTrends + trends + "\n" + kDifferences + (differences.empty() ? kNoDifferences : differences) + "\n" +
+         (plots.empty() ? "" : "## Plots\n\n" + plots) + run_problems(options, tally) + run_time(points, tally, wall_s);
 }
 
 }  // namespace

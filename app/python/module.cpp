@@ -818,7 +818,7 @@ Data <= 0 or not finite are left out; fewer than min_tail points give valid = Fa
         return json_to_python(text);
       },
       "masses"_a, "polygons"_a, "bootstrap"_a = 200,
-      R"(summary.json's "fragments" block (count, singles, beta_mle, xmin, beta_slope, ...) for these
+      R"(summary.json's "fragments" block (count, singles, beta_large, beta_mle, xmin, beta_slope, ...) for these
 fragments: their masses (g) and polygon counts, e.g. of World.fragments(). The fits leave out
 fragments of one polygon.)");
   m.def("render", &render, "world"_a, "mode"_a = "ratio", "size"_a = std::pair<int, int>(800, 800),
