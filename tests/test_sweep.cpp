@@ -220,8 +220,8 @@ TEST(Sweep, AnUndefinedFitLeavesItsCellsEmpty) {
 }
 
 // sweep.bootstrap = 0: the exponent has no uncertainty, so results.csv leaves beta_mle_err empty
-// (never 0), the table says "(no bootstrap)" and a difference from the paper is listed without a
-// count of standard errors.
+// (never 0), the table says "(no bootstrap)" and the comparison with the paper has no count of
+// standard errors.
 TEST(Sweep, WithoutABootstrapTheExponentHasNoUncertainty) {
   const OnePointSweep sweep =
       run_one_point_sweep("noboot",
@@ -242,9 +242,11 @@ TEST(Sweep, WithoutABootstrapTheExponentHasNoUncertainty) {
   const std::string& report = sweep.report;
   EXPECT_NE(report.find(" (no bootstrap) |"), std::string::npos) << report;
   EXPECT_EQ(report.find("± 0.00"), std::string::npos) << report;
-  EXPECT_NE(report.find("against the paper's 9.50 (no uncertainty to judge the difference by: sweep.bootstrap = 0)"),
-            std::string::npos)
-      << report;
+  // The paper is judged by beta_large, which this small run has too few fragments for: said so,
+  // with beta_mle beside it, no uncertainty.
+  EXPECT_NE(report.find("beta_large could not be fitted"), std::string::npos) << report;
+  EXPECT_NE(report.find("not judged (beta_mle = "), std::string::npos) << report;
+  EXPECT_NE(report.find(", the paper's 9.50)."), std::string::npos) << report;
   EXPECT_NE(report.find("without an uncertainty (sweep.bootstrap = 0"), std::string::npos) << report;
   fs::remove_all(sweep.dir);
 }

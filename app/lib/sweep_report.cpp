@@ -541,9 +541,10 @@ std::string report_markdown(const SweepDef& def, const SweepOptions& options, co
     agreement += agreement_line(def, point);
     differences += difference_lines(def, point);
   }
-  return report_header(def, options) + table + "\n" + (agreement.empty() ? "" : kAgreement + agreement + "\n") +
-         kTrends + trends + "\n" + kDifferences + (differences.empty() ? kNoDifferences : differences) + "\n" +
-         (plots.empty() ? "" : "## Plots\n\n" + plots) + run_problems(options, tally) + run_time(points, tally, wall_s);
+  return report_header(def, options) + table + "\n" + kTrends + trends + "\n" +
+         (agreement.empty() ? "" : kAgreement + agreement + "\n") + kDifferences +
+         (differences.empty() ? kNoDifferences : differences) + "\n" + (plots.empty() ? "" : "## Plots\n\n" + plots) +
+         run_problems(options, tally) + run_time(points, tally, wall_s);
 }
 
 }  // namespace
