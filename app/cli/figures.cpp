@@ -110,11 +110,25 @@ PowerLawFit fit_from_summary(const nlohmann::json& f) {
   return fit;
 }
 
-// The exponents the plots draw for a run, each keyed with its value, error and method. Another
-// estimate (beta_large) is one more entry here.
-std::vector<ExponentLine> plotted_exponents(const nlohmann::json& f) {
+// beta_large's fit as summary.json gives it (not valid where it is null).
+BrokenPowerLawFit large_fit_from_summary(const nlohmann::json& f) {
+  BrokenPowerLawFit fit;
+  fit.beta = number_or_nan(f, "beta_large");
+  const auto range = f.find("large_range_g");
+  if (range != f.end() && range->is_array() && range->size() == 2 && (*range)[0].is_number() &&
+      (*range)[1].is_number()) {
+    fit.break_mass = (*range)[0].get<double>();
+    fit.largest = (*range)[1].get<double>();
+  }
+  fit.valid = std::isfinite(fit.beta) && fit.break_mass > 0;
+  return fit;
+}
+
+// The exponents the plots draw for a run, each keyed with its value, error and method.
+std::vector<ExponentLine> plotted_exponents(const nlohmann::json& f, const std::vector<HistogramBin>& multi) {
   return {mle_exponent_line(fit_from_summary(f), f.value("count", 0), number_or_nan(f, "largest_mass_g"),
-                            number_or_nan(f, "beta_mle_err"))};
+                            number_or_nan(f, "beta_mle_err")),
+          large_exponent_line(large_fit_from_summary(f), multi, number_or_nan(f, "beta_large_err"))};
 }
 
 // F(m) of the run's fragments at its end (the last panel) with the fitted power law, its local
@@ -125,14 +139,15 @@ void plot_fragment_statistics(const std::string& dir, const std::string& title, 
   std::ifstream in(dir + "/summary.json");
   const auto summary = nlohmann::json::parse(in);
   const auto& f = summary["fragments"];
-  const std::vector<LocalSlope> slopes = local_slopes(read_multi_histogram(dir + "/histogram.csv"));
+  const std::vector<HistogramBin> multi = read_multi_histogram(dir + "/histogram.csv");
+  const std::vector<LocalSlope> slopes = local_slopes(multi);
   write_file_atomic(dir, "local_slope.csv", local_slope_csv(slopes));
   PlotCurve curve;
   // The figure runs end at their last panel's time, by run.t_max, not by the stop rule.
   curve.label = "fragments at t = " + format_general(1e3 * summary.value("sim_time_s", 0.0)) + " ms (2+ polygons)";
   curve.csv = "histogram.csv";
   curve.slope_csv = "local_slope.csv";
-  curve.exponents = plotted_exponents(f);
+  curve.exponents = plotted_exponents(f, multi);
   const bool compression = scene.physics.break_mode == BreakMode::kAll;
   if (compression)
     curve.exponential = exponential_line(fit_from_summary(f), f.value("count", 0), number_or_nan(f, "largest_mass_g"));

@@ -39,6 +39,19 @@ ExponentLine mle_exponent_line(const PowerLawFit& fit, int fragments, double lar
   return line;
 }
 
+ExponentLine large_exponent_line(const BrokenPowerLawFit& fit, const std::vector<HistogramBin>& bins, double error) {
+  ExponentLine line;
+  line.name = "beta_large";
+  line.method = "broken power law, above " + format_general(fit.break_mass, 3) + " g";
+  if (!fit.valid || !(fit.break_mass > 0)) return line;
+  line.beta = fit.beta;
+  line.error = error;
+  line.low = fit.break_mass;
+  line.high = fit.largest > fit.break_mass ? fit.largest : INFINITY;
+  line.amplitude = anchored_amplitude(bins, fit.beta, line.low, line.high);
+  return line;
+}
+
 double anchored_amplitude(const std::vector<HistogramBin>& bins, double beta, double low, double high) {
   double sum = 0;  // of ln F + beta ln c: ln A for each bin
   int n = 0;

@@ -44,6 +44,10 @@ std::string exponent_label(const ExponentLine& line);
 // beta_mle's line: the tail's fitted density, tail_share (beta-1)/x_min (m/x_min)^-beta, from
 // x_min to the largest fragment; `error` as reported (NaN: none).
 ExponentLine mle_exponent_line(const PowerLawFit& fit, int fragments, double largest_mass, double error);
+// beta_large's line: the upper segment of the broken power law, over [m_b, largest], anchored on
+// the histogram's bins there (the fit's own normalisation is that of the truncated tail); `error`
+// as reported (NaN: none).
+ExponentLine large_exponent_line(const BrokenPowerLawFit& fit, const std::vector<HistogramBin>& bins, double error);
 // The amplitude of F(m) = A m^-beta closest, in least squares of ln F, to the non-empty bins
 // whose centres lie in [low, high], for an estimate that fits a slope but no normalisation
 // (NaN without such a bin).
