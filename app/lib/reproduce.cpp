@@ -65,8 +65,38 @@ std::vector<Sweep> load_sweeps(const ReproduceOptions& options) {
   return sweeps;
 }
 
+// Copies a plot into figure_dir/NAME/ (NAME: the sweep's) with what redraws it there: its gnuplot
+// script (PLOT.gp beside PLOT.png) and every file of the sweep folder that the script names in
+// quotes (the pooled CSVs), at the same relative paths, so that `cd` there and `gnuplot PLOT.gp`
+// draws it again. Returns whether the PNG was copied.
+bool copy_plot(const fs::path& sweep_dir, const std::string& png, const fs::path& target) {
+  std::error_code ec;
+  const auto copy = [&](const std::string& file) {
+    fs::create_directories((target / file).parent_path(), ec);
+    fs::copy_file(sweep_dir / file, target / file, fs::copy_options::overwrite_existing, ec);
+    return !ec;
+  };
+  if (!copy(png)) return false;
+  const std::string script = fs::path(png).replace_extension(".gp").string();
+  std::ifstream in(sweep_dir / script);
+  if (!in || !copy(script)) return true;
+  for (std::string line; std::getline(in, line);) {
+    for (size_t open = line.find('\''); open != std::string::npos; open = line.find('\'', open + 1)) {
+      const size_t close = line.find('\'', open + 1);
+      if (close == std::string::npos) break;
+      const std::string named = line.substr(open + 1, close - open - 1);
+      if (!named.empty() && named != png && fs::path(named).is_relative() &&
+          fs::is_regular_file(sweep_dir / named, ec))
+        copy(named);
+      open = close;
+    }
+  }
+  return true;
+}
+
 // A sweep's report.md as a section of the document: its title replaced by "Sweep `NAME`", its
-// headings one level down, its plots copied into figure_dir and pointed at there.
+// headings one level down, its plots (with their scripts and data) copied into figure_dir/NAME/ and
+// pointed at there.
 std::string sweep_section(const Sweep& sweep, const fs::path& doc, const fs::path& figure_dir) {
   std::ifstream in(sweep.options.out_dir + "/report.md");
   std::string line;
@@ -76,10 +106,8 @@ std::string sweep_section(const Sweep& sweep, const fs::path& doc, const fs::pat
     const size_t open = line.find("](");
     if (line.rfind("![", 0) == 0 && open != std::string::npos && line.back() == ')') {
       const std::string file = line.substr(open + 2, line.size() - open - 3);
-      const std::string copy = sweep.name + "_" + file;
-      std::error_code ec;
-      fs::copy_file(sweep.options.out_dir + "/" + file, figure_dir / copy, fs::copy_options::overwrite_existing, ec);
-      if (!ec) line = line.substr(0, open + 2) + (fs::path(doc.stem()) / copy).string() + ")";
+      if (copy_plot(sweep.options.out_dir, file, figure_dir / sweep.name))
+        line = line.substr(0, open + 2) + (fs::path(doc.stem()) / sweep.name / file).string() + ")";
     }
     if (line.rfind("## ", 0) == 0) line = "#" + line;
     section += line + "\n";
