@@ -42,6 +42,7 @@ add_library(fragsim_sim STATIC
   sim/lattice.cpp
   sim/model.cpp
   sim/contact.cpp
+  sim/plate.cpp
   sim/broad_phase.cpp
   sim/world.cpp
   sim/scene.cpp

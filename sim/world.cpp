@@ -183,6 +183,11 @@ void World::apply_driving() {
   }
 }
 
+void World::set_plate(const Plate& plate) {
+  plate_ = plate;
+  plate_->normal.normalize();
+}
+
 void World::set_physics(const PhysicsDef& def) {
   // Rescale the Gear derivatives when the step changes: r_k ~ dt^k.
   if (def.dt != state_.dt && state_.dt > 0) {
@@ -331,6 +336,15 @@ void World::evaluate_forces() {
     profile_.beams += seconds_since(t0);
   }
   force_pass();
+  if (plate_) {
+    const auto t0 = Clock::now();
+    const PlatePass plate = add_plate_forces(model_, state_, def_, *plate_, &plate_candidates_, force_x_.data(),
+                                             force_y_.data(), torque_.data());
+    plate_contacts_ = plate.contacts;
+    contact_count_ += plate.contacts;
+    contact_power_ += plate.power;
+    profile_.contacts += seconds_since(t0);
+  }
 }
 
 // Polygons [begin, end): reads predicted x, y, phi; writes cos and sin of phi, the world-frame
@@ -789,8 +803,13 @@ Energies World::energies() const {
 
 double World::contact_energy() const {
   if (def_.contact_law != ContactLaw::kPotential) return NAN;
-  if (!def_.contacts_enabled) return 0;
   double energy = 0;
+  if (plate_) {
+    std::vector<int> candidates;
+    std::vector<double> fx(model_.polygon_count), fy(model_.polygon_count), torque(model_.polygon_count);
+    energy += add_plate_forces(model_, state_, def_, *plate_, &candidates, fx.data(), fy.data(), torque.data()).energy;
+  }
+  if (!def_.contacts_enabled) return energy;
   Vec2 a[kMaxPolygonVertices], b[kMaxPolygonVertices];
   for (size_t p = 0; p < pairs_.size(); ++p) {  // the Verlet list holds every pair within its margin
     const int i = pairs_[p].i, j = pairs_[p].j, beam = pair_beam_[p];
@@ -853,6 +872,10 @@ Stability World::stability() const {
     element_max = std::max(element_max, lambda);
     node_sum[i] += lambda;
     node_sum[j] += lambda;
+  }
+  if (plate_) {  // a polygon's side resting on the plate
+    const std::vector<double> plate = plate_stability(model_, def_.contact_law);
+    for (int k = 0; k < n; ++k) element_max = std::max(element_max, plate[k]), node_sum[k] += plate[k];
   }
   Stability s;
   s.dt = state_.dt;

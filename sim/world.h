@@ -11,6 +11,8 @@
 //   beams       reads predicted x, y, phi and beam_intact; writes each beam's force/torques,
 //               strain, angles and breaking ratio; breaks beams (if enabled)
 //   accumulate  sums each polygon's pair and beam forces in a fixed order
+//   plate       (when set) reads predicted x, y, phi and velocities; adds the plate's contact
+//               forces to the sums, polygon by polygon in id order (sim/plate.h)
 //   correct     reads forces; writes the Gear derivatives (corrector)
 // Geometry (with contacts on), contacts, beams and accumulate run as one pass, interleaved block
 // by block of polygons (see force_pass in world.cpp), so that a block's data is still in the
@@ -22,6 +24,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +33,7 @@
 #include "sim/contact.h"
 #include "sim/gear.h"
 #include "sim/model.h"
+#include "sim/plate.h"
 
 namespace fragsim {
 
@@ -142,7 +146,13 @@ class World {
   // counted_ratio in sim/beam.h).
   const std::vector<double>& beam_ratio() const { return beam_ratio_; }
   int intact_beam_count() const { return intact_beams_; }
-  int contact_count() const { return contact_count_; }
+  int contact_count() const { return contact_count_; }  // pairs and polygons on the plate
+  // The rigid frictionless plate (sim/plate.h), a contact partner of every polygon whether or not
+  // contacts.enabled (which switches the pairs); none by default. Its work counts in contact_work,
+  // its energy in contact_energy(), its contacts in contact_count() and the stability estimate.
+  void set_plate(const Plate& plate);
+  const std::optional<Plate>& plate() const { return plate_; }
+  int plate_contact_count() const { return plate_contacts_; }
   int thread_count() const;
   // Loops with fewer items than this per thread run on one thread (tests lower it to exercise
   // the threads on small solids).
@@ -261,6 +271,9 @@ class World {
   void apply_driving();
   int intact_beams_ = 0;
   int contact_count_ = 0;
+  std::optional<Plate> plate_;
+  std::vector<int> plate_candidates_;  // scratch of the plate pass
+  int plate_contacts_ = 0;
   double contact_power_ = 0;  // erg/s, power of overlap forces at the last evaluation
   double contact_work_ = 0;   // erg
   double broken_energy_ = 0;  // erg

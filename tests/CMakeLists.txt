@@ -7,6 +7,7 @@ add_executable(fragsim_tests
   test_clip.cpp
   test_lattice.cpp
   test_contact.cpp
+  test_plate.cpp
   test_beam.cpp
   test_gear.cpp
   test_world.cpp
@@ -25,7 +26,10 @@ add_executable(fragsim_tests
   test_assets.cpp
   test_vtk_writer.cpp
 )
-target_link_libraries(fragsim_tests PRIVATE fragsim_app GTest::gtest_main)
+# GMP's C++ rationals: the exact half-plane clip that test_plate.cpp checks the plate against.
+find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+target_link_libraries(fragsim_tests PRIVATE fragsim_app GTest::gtest_main ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(fragsim_tests PRIVATE FRAGSIM_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # The CGAL cross-check of the clipper lives in its own executable (CGAL is slow to compile).
