@@ -14,6 +14,7 @@ add_library(fragsim_app STATIC
   lib/run.cpp
   lib/run_record.cpp
   lib/run_outputs.cpp
+  lib/order_parameters.cpp
   lib/resources.cpp
   lib/run_rules.cpp
   lib/output.cpp

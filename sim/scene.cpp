@@ -85,6 +85,8 @@ void check_initial_state(const World& world, const SceneDef& def, double input_e
     refuse("explosion.energy", def.explosion.energy, "erg", "gives initial speeds or accelerations that overflow");
   if (def.kind == SceneKind::kImpact)
     refuse("impact.speed", def.impact.speed, "cm/s", "gives an initial energy or accelerations that overflow");
+  if (def.kind == SceneKind::kPlate)
+    refuse("plate.speed", def.plate.speed, "cm/s", "gives an initial energy or accelerations that overflow");
   refuse("uniaxial.speed", def.uniaxial.speed, "cm/s", "gives an initial state that overflows");
 }
 
@@ -150,6 +152,26 @@ Scene build_scene(const SceneDef& def, int threads) {
     const double v = def.uniaxial.compression ? -def.uniaxial.speed : def.uniaxial.speed;
     world.drive_y(scene.bottom, -v, def.uniaxial.ramp_time);
     world.drive_y(scene.top, v, def.uniaxial.ramp_time);
+  } else if (def.kind == SceneKind::kPlate) {
+    // The plate's surface through the lowest vertex (touching, no overlap); the whole solid
+    // moves towards it.
+    Vec2 lowest(0, std::numeric_limits<double>::infinity());
+    for (int k = 0; k < m.polygon_count; ++k)
+      for (int v = m.vertex_begin[k]; v < m.vertex_begin[k + 1]; ++v) {
+        const Vec2 p = m.initial_position[k] + m.local_vertices[v];
+        if (p.y() < lowest.y()) lowest = p;
+      }
+    Plate plate;
+    plate.point = lowest;
+    plate.normal = Vec2(0, 1);
+    world.set_plate(plate);
+    const Vec2 velocity = def.plate.speed * Vec2(std::sin(def.plate.angle), -std::cos(def.plate.angle));
+    for (int k = 0; k < m.polygon_count; ++k) {
+      world.set_velocity(k, velocity, 0);
+      scene.kicked.push_back(k);
+    }
+    scene.source = lowest;
+    scene.input_energy = 0.5 * m.total_mass() * def.plate.speed * def.plate.speed;
   } else {
     // The boundary polygon nearest the middle of the lower side moves into the block.
     const double half_height =

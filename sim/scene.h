@@ -13,7 +13,7 @@
 
 namespace fragsim {
 
-enum class SceneKind { kExplosion, kImpact, kUniaxial };
+enum class SceneKind { kExplosion, kImpact, kUniaxial, kPlate };
 
 struct MaterialDef {
   double density = 5.0;  // g/cm^3, rho
@@ -41,6 +41,15 @@ struct UniaxialDef {
   double layer = 1.0;       // cm, thickness of each driven layer
 };
 
+// A disc on a hard plate (Behera, Kun, McNamara & Herrmann 2005; docs/plate.md): the rigid
+// frictionless plate (sim/plate.h) lies below the solid, its surface touching the solid's lowest
+// vertex; every polygon starts with the same velocity, `speed` at `angle` from the plate's
+// normal, towards the plate (the tangential part along +x).
+struct PlateDef {
+  double speed = 1e4;  // cm/s (100 m/s)
+  double angle = 0;    // rad, from the normal
+};
+
 struct SceneDef {
   SceneKind kind = SceneKind::kExplosion;
   LatticeDef lattice;
@@ -49,11 +58,12 @@ struct SceneDef {
   ExplosionDef explosion;  // read when kind is kExplosion
   ImpactDef impact;        // kImpact
   UniaxialDef uniaxial;    // kUniaxial
+  PlateDef plate;          // kPlate
 };
 
 struct Scene {
   std::unique_ptr<World> world;
-  Vec2 source = Vec2::Zero();  // cm, explosion centre or impact point
+  Vec2 source = Vec2::Zero();  // cm, explosion centre or impact point (plate: the first point of contact)
   int driven_polygon = -1;     // the projectile (impact); -1 for the explosion
   std::vector<int> kicked;     // polygons given the initial velocity
   double input_energy = 0;     // erg, kinetic energy given at t = 0

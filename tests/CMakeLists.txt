@@ -8,6 +8,7 @@ add_executable(fragsim_tests
   test_lattice.cpp
   test_contact.cpp
   test_plate.cpp
+  test_order_parameters.cpp
   test_beam.cpp
   test_gear.cpp
   test_world.cpp

@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 namespace fragsim {
 namespace {
 
@@ -59,6 +63,33 @@ TEST(Scene, SameSeedSameSolid) {
   def.lattice.seed = 2;
   Scene c = build_scene(def);
   EXPECT_NE(a.world->model().local_vertices, c.world->model().local_vertices);
+}
+
+// docs/plate.md: the plate's surface touches the disc's lowest vertex (no overlap at t = 0) and
+// every polygon moves with the same velocity, speed at the angle from the normal towards the
+// plate; the input energy is 1/2 M v^2.
+TEST(Scene, PlateTouchesTheLowestVertexAndTheDiscMovesAsOne) {
+  SceneDef def;
+  def.kind = SceneKind::kPlate;
+  def.lattice.diameter = 12;
+  def.plate.speed = 2500;
+  def.plate.angle = 30 * M_PI / 180;
+  Scene scene = build_scene(def);
+  const World& w = *scene.world;
+  ASSERT_TRUE(w.plate().has_value());
+  const Plate& plate = *w.plate();
+  double lowest = INFINITY;
+  std::vector<Vec2> v(kMaxPolygonVertices);
+  for (int k = 0; k < w.model().polygon_count; ++k) {
+    w.world_vertices(k, v.data());
+    for (int q = 0; q < w.model().vertex_count(k); ++q) lowest = std::min(lowest, plate.height(v[q]));
+    EXPECT_LT((w.velocity(k) - 2500 * Vec2(0.5, -std::sqrt(3) / 2)).norm(), 1e-9);
+  }
+  EXPECT_EQ(lowest, 0);  // touching: the surface goes through the lowest vertex
+  EXPECT_EQ(plate.height(scene.source), 0);
+  EXPECT_EQ(w.plate_contact_count(), 0);
+  EXPECT_NEAR(scene.input_energy, 0.5 * w.model().total_mass() * 2500 * 2500, 1e-12 * scene.input_energy);
+  EXPECT_EQ(static_cast<int>(scene.kicked.size()), w.model().polygon_count);
 }
 
 }  // namespace

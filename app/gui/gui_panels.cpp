@@ -116,12 +116,14 @@ bool input_scaled(const char* label, double* value, double factor, const char* f
 // the solid to about 1e3, 1e4 or 3e4 polygons.
 bool edit_solid(Config& d) {
   bool edited = false;
-  const char* kinds[] = {"explosion", "impact", "uniaxial"};
+  const char* kinds[] = {"explosion", "impact", "uniaxial", "plate"};  // SceneKind's order
   int kind = static_cast<int>(d.scene.kind);
   field_label("scene");
-  if (ImGui::Combo("##kind", &kind, kinds, 3)) {
+  if (ImGui::Combo("##kind", &kind, kinds, 4)) {
     d.scene.kind = static_cast<SceneKind>(kind);
-    d.scene.lattice.shape = d.scene.kind == SceneKind::kExplosion ? SolidShape::kDisc : SolidShape::kBlock;
+    d.scene.lattice.shape = d.scene.kind == SceneKind::kExplosion || d.scene.kind == SceneKind::kPlate
+                                ? SolidShape::kDisc
+                                : SolidShape::kBlock;
     edited = true;
   }
   const char* shapes[] = {"disc", "block"};
@@ -180,6 +182,10 @@ bool edit_drive(Config& d) {
   if (d.scene.kind == SceneKind::kExplosion)
     edited |= input_number("explosion energy (erg)", &d.scene.explosion.energy);
   if (d.scene.kind == SceneKind::kImpact) edited |= input_scaled("impact speed (m/s)", &d.scene.impact.speed, 0.01);
+  if (d.scene.kind == SceneKind::kPlate) {
+    edited |= input_scaled("plate speed (m/s)", &d.scene.plate.speed, 0.01);
+    edited |= input_scaled("angle from normal (deg)", &d.scene.plate.angle, kRadToDeg);
+  }
   if (d.scene.kind == SceneKind::kUniaxial) {
     int compression = d.scene.uniaxial.compression ? 1 : 0;
     const char* ways[] = {"elongation", "compression"};

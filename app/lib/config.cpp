@@ -175,11 +175,12 @@ const std::vector<Key>& keys() {
       enum_key(
           "scene.kind",
           "initial condition: \"explosion\" (disc blown from inside), \"impact\" (block hit from below) or "
-          "\"uniaxial\" (block pulled or pushed, elastic moduli)",
+          "\"uniaxial\" (block pulled or pushed, elastic moduli) or \"plate\" (disc thrown onto a hard plate)",
           [](Config& c) -> SceneKind& { return c.scene.kind; },
           std::vector<std::pair<const char*, SceneKind>>{{"explosion", SceneKind::kExplosion},
                                                          {"impact", SceneKind::kImpact},
-                                                         {"uniaxial", SceneKind::kUniaxial}}),
+                                                         {"uniaxial", SceneKind::kUniaxial},
+                                                         {"plate", SceneKind::kPlate}}),
       enum_key(
           "solid.shape", "\"disc\" (default for explosion) or \"block\" (default for impact and uniaxial)",
           [](Config& c) -> SolidShape& { return c.scene.lattice.shape; },
@@ -243,6 +244,17 @@ const std::vector<Key>& keys() {
                  [](Config& c) -> double& { return c.scene.explosion.energy; }),
       number_key("impact.speed", "cm/s", "speed of the projectile polygon (4e4 cm/s = 400 m/s)",
                  [](Config& c) -> double& { return c.scene.impact.speed; }),
+      number_key(
+          "plate.speed", "cm/s", "speed of the whole solid towards the plate (1e4 cm/s = 100 m/s)",
+          [](Config& c) -> double& { return c.scene.plate.speed; }, below_light),
+      {"plate.angle_deg", Type::kNumber, "deg", "angle of the velocity from the plate's normal, in [0, 90)",
+       [](Config& d, const Value& v) {
+         const double x = std::get<double>(v);
+         if (!(x >= 0 && x < 90)) return std::string("must be a number in [0, 90)");
+         d.scene.plate.angle = x * M_PI / 180.0;
+         return std::string();
+       },
+       [](const Config& d) { return Value(d.scene.plate.angle * 180.0 / M_PI); }},
       enum_key(
           "uniaxial.mode", "\"elongation\" (layers pulled apart) or \"compression\" (pushed together)",
           [](Config& c) -> bool& { return c.scene.uniaxial.compression; },
@@ -282,6 +294,7 @@ Config defaults_for(SceneKind kind) {
     d.name = "impact";
     d.scene.lattice.shape = SolidShape::kBlock;
   }
+  if (kind == SceneKind::kPlate) d.name = "plate";
   if (kind == SceneKind::kUniaxial) {
     d.name = "uniaxial";
     d.scene.lattice.shape = SolidShape::kBlock;

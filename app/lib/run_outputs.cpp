@@ -8,6 +8,7 @@
 
 #include "app/lib/build_info.h"
 #include "app/lib/format.h"
+#include "app/lib/order_parameters.h"
 #include "app/lib/output.h"
 #include "app/lib/uniaxial.h"
 #include "sim/fragments.h"
@@ -267,6 +268,27 @@ void write_run_outputs(const FinishedRun& run, RunResult* result) {
   }
   const FinalFragments final = final_fragments(world, run.options.bootstrap);
   summary["fragments"] = fragment_json(final.analysis);
+  {  // the order parameters of the damage-fragmentation transition (app/lib/order_parameters.h)
+    const OrderParameters p = order_parameters(final.fragments, model.beam_count, world.intact_beam_count());
+    Json& f = summary["fragments"];
+    f["largest_fraction"] = p.largest_fraction;
+    f["second_largest_fraction"] = p.second_largest_fraction;
+    f["mean_mass_ratio"] = p.mean_mass_ratio;
+    f["damage"] = p.damage;
+  }
+  if (scene.kind == SceneKind::kPlate) {
+    const DamageProfile d = damage_profile(model, world.state().beam_intact, run.scene.source);
+    Json fractions = Json::array();
+    for (double v : d.broken_fraction) fractions.push_back(number_or_null(std::isfinite(v), v));
+    summary["plate"] = {{"speed_cm_per_s", scene.plate.speed},
+                        {"angle_deg", scene.plate.angle * 180 / M_PI},
+                        {"normal_speed_cm_per_s", scene.plate.speed * std::cos(scene.plate.angle)},
+                        {"impact_x_cm", run.scene.source.x()},
+                        {"impact_y_cm", run.scene.source.y()},
+                        {"damage_depth_cm", d.depth_cm},
+                        {"shell_outer_radius_cm", d.shell_outer_cm},
+                        {"shell_broken_fraction", fractions}};
+  }
   const std::vector<BeamRow> beams = beam_rows(world);
   summary["broken_fraction_p0"] =
       model.beam_count ? (model.beam_count - world.intact_beam_count()) / static_cast<double>(model.beam_count) : 0.0;
