@@ -83,8 +83,8 @@ expect_refusal() {  # expect_refusal PATTERN ARGS...
   [ "$rc" -eq 2 ] && [ "$(grep -c . "$work/err.txt")" -eq 1 ] && grep -q -- "$pattern" "$work/err.txt" ||
     { echo "FAIL: $* gave exit $rc: $(cat "$work/err.txt")"; exit 1; }
 }
-expect_refusal "a resumed run can change only run.t_max and run.quiet_steps" resume "$work/extended" --set material.E=1e9
-expect_refusal "a resumed run can change only run.t_max and run.quiet_steps" resume "$work/extended" --set run.series_every=5
+expect_refusal "a resumed run can change only run.t_max, run.quiet_time and run.quiet_steps" resume "$work/extended" --set material.E=1e9
+expect_refusal "a resumed run can change only run.t_max, run.quiet_time and run.quiet_steps" resume "$work/extended" --set run.series_every=5
 mkdir -p "$work/nocheckpoint"
 expect_refusal "checkpoint.bin does not exist: .*--checkpoint-every" resume "$work/nocheckpoint"
 echo "resume refusals: one line, exit 2"

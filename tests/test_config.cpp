@@ -34,7 +34,8 @@ TEST(Config, ExplosionSceneHasPaperParameters) {
   EXPECT_EQ(c.scene.explosion.energy, 5e9);
   EXPECT_EQ(c.scene.physics.t_eps, 0.03);
   EXPECT_NEAR(c.scene.physics.t_theta, 4 * M_PI / 180, 1e-15);
-  EXPECT_EQ(c.run.quiet_steps, 300);
+  EXPECT_EQ(c.run.quiet_time, 3e-4);  // s: the paper's 300 steps of 1e-6 s (docs/model.md#stopping)
+  EXPECT_EQ(c.run.quiet_steps, 0);    // unset: run.quiet_time is the rule
   EXPECT_EQ(c.name, "explosion");
 }
 
@@ -77,8 +78,8 @@ TEST(Config, ImpossibleValuesAreRejected) {
   for (const char* text :
        {"[material]\nE = -5e9\n", "[material]\nY = 0\n", "[material]\ndensity = 0.0\n", "[run]\ndt = 0\n",
         "[run]\ndt = -1e-6\n", "[breaking]\nt_eps = 0\n", "[breaking]\nt_theta_deg = 0\n", "[solid]\ndisorder = 1.5\n",
-        "[solid]\ncell = 100\n", "[run]\nquiet_steps = 0\n", "[scene]\nkind = \"implosion\"\n",
-        "[breaking]\nmode = \"shear\"\n", "[solid]\ndiameter = nan\n"}) {
+        "[solid]\ncell = 100\n", "[run]\nquiet_steps = -1\n", "[run]\nquiet_time = 0.0\n",
+        "[scene]\nkind = \"implosion\"\n", "[breaking]\nmode = \"shear\"\n", "[solid]\ndiameter = nan\n"}) {
     const std::string e = error_of(text);
     EXPECT_FALSE(e.empty()) << text;
     EXPECT_NE(e.find("test.toml"), std::string::npos) << e;

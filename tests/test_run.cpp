@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -178,6 +180,52 @@ TEST(Run, CorruptCheckpointIsAnError) {
   EXPECT_THROW(read_checkpoint(dir + "/other.bin"), OutputError);
   EXPECT_THROW(read_checkpoint(dir + "/missing.bin"), OutputError);
   fs::remove_all(dir);
+}
+
+// run.quiet_time counted in steps (run.h quiet_steps_for): the paper's 3e-4 s at its 1e-6 s is
+// 300 steps exactly although 3e-4 / 1e-6 is not 300 in floating point; a ratio that is not whole
+// rounds up (3e-4 / 7e-7 = 428.57: 429 steps); run.quiet_steps, where set, replaces the time.
+TEST(Run, QuietTimeIsCountedInWholeSteps) {
+  RunDef run;  // defaults: quiet_time 3e-4 s, quiet_steps 0 (unset)
+  EXPECT_EQ(quiet_steps_for(run, 1e-6), 300);
+  EXPECT_EQ(quiet_steps_for(run, 5e-7), 600);
+  EXPECT_EQ(quiet_steps_for(run, 7e-7), 429);
+  EXPECT_EQ(quiet_steps_for(run, 1e-3), 1);  // a span shorter than a step: one quiet step
+  run.quiet_steps = 300;
+  EXPECT_EQ(quiet_steps_for(run, 5e-7), 300);
+  run.quiet_steps = 0;
+  run.quiet_time = 1e300;  // beyond any run: never
+  EXPECT_EQ(quiet_steps_for(run, 1e-6), std::numeric_limits<int64_t>::max());
+}
+
+// The stop rule in time hardly moves when dt halves. A 16 cm disc (about 180 polygons) under
+// both contact laws, dt = 1e-6 s and 5e-7 s: the stop times must agree within a quarter of
+// run.quiet_time (75 us). The scale: a rule of 300 steps shortens the quiet span alone by half of
+// it (150 us) when dt halves; a quarter leaves room for the last break moving with the
+// trajectory, and is still half of what the step count moves by construction. The same runs with
+// run.quiet_steps = 300 are the control: their stops move by more than that tolerance
+// (measured when the test was written: 551 us under the paper's law, 166 us under the potential).
+TEST(Run, StopTimeHardlyMovesWhenDtHalves) {
+  const double tolerance = 0.25 * RunDef{}.quiet_time;  // s
+  for (const char* law : {"paper", "potential"}) {
+    auto stop_time = [&](const char* dt, bool step_count) {
+      std::vector<std::string> sets = {"solid.diameter=16", std::string("contacts.law=") + law,
+                                       std::string("run.dt=") + dt};
+      if (step_count) sets.push_back("run.quiet_steps=300");
+      RunOptions o;
+      o.out_dir = temp(std::string("dt_halves_") + law);
+      o.bootstrap = 0;
+      const RunResult r = run_headless(load_config(resolve_scene_path("explosion"), sets), o);
+      fs::remove_all(o.out_dir);
+      EXPECT_EQ(r.stop_reason, StopReason::kQuietSteps) << law << " dt " << dt;
+      return r.sim_time_s;
+    };
+    const double full = stop_time("1e-6", false), half = stop_time("5e-7", false);
+    EXPECT_NEAR(half, full, tolerance) << law;
+    const double full_steps = stop_time("1e-6", true), half_steps = stop_time("5e-7", true);
+    EXPECT_EQ(full_steps, full) << law << ": 300 steps of 1e-6 s are run.quiet_time";
+    EXPECT_GT(std::abs(half_steps - full_steps), tolerance) << law << ": the control";
+  }
 }
 
 }  // namespace

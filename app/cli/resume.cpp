@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `fragsim resume DIR`: continue a run from DIR/checkpoint.bin, bit for bit; --set run.t_max or
-// run.quiet_steps continues it past its end.
+// run.quiet_time or run.quiet_steps continues it past its end.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -18,7 +18,7 @@ namespace {
 
 // The keys a resumed run may change: they move the stop, not the physics of the steps done.
 bool safe_to_change(const std::string& set) {
-  for (const char* key : {"run.t_max=", "run.quiet_steps="})
+  for (const char* key : {"run.t_max=", "run.quiet_time=", "run.quiet_steps="})
     if (set.rfind(key, 0) == 0) return true;
   return false;
 }
@@ -45,7 +45,8 @@ Command add_resume(CLI::App& app) {
   CLI::App* resume =
       app.add_subcommand("resume", "continue a run from DIR/checkpoint.bin (bit-identical to an uninterrupted run)");
   resume->add_option("dir", args->dir, "the run's output folder")->required();
-  resume->add_option("--set", args->sets, "continue past the end: run.t_max=T or run.quiet_steps=N (repeatable)");
+  resume->add_option("--set", args->sets,
+                     "continue past the end: run.t_max=T, run.quiet_time=T or run.quiet_steps=N (repeatable)");
   resume->add_option("--threads", args->threads, "threads of the step (default 0: all cores)")->check(kThreadCount);
   resume
       ->add_option("--checkpoint-every", args->checkpoint_every, "keep writing checkpoints every T s of simulated time")
@@ -55,7 +56,7 @@ Command add_resume(CLI::App& app) {
             for (const std::string& set : args->sets)
               if (!safe_to_change(set))
                 throw ConfigError("--set " + set +
-                                  ": a resumed run can change only run.t_max and run.quiet_steps "
+                                  ": a resumed run can change only run.t_max, run.quiet_time and run.quiet_steps "
                                   "(other keys would change the steps already done)");
             const std::string path = args->dir + "/" + kCheckpointFile;
             std::error_code ec;

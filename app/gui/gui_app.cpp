@@ -272,10 +272,12 @@ void GuiApp::on_new_world() {
 
 // The run has just stopped: say why, and compute F(m).
 void GuiApp::on_run_finished() {
-  post("run finished: " + (status_->stop_reason == "quiet_steps"
-                               ? std::string("no beam broke for ") + std::to_string(status_->scene->run.quiet_steps) +
-                                     " steps (the stop rule)"
-                               : status_->stop_reason),
+  post("run finished: " +
+           (status_->stop_reason == "quiet_steps"
+                ? std::string("no beam broke for ") +
+                      std::to_string(quiet_steps_for(status_->scene->run, status_->scene->scene.physics.dt)) +
+                      " steps (the stop rule)"
+                : status_->stop_reason),
        false);
   start_analysis();
 }

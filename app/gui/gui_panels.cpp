@@ -209,7 +209,8 @@ bool edit_more(Config& d) {
     edited |= input_number("beam damping", &d.scene.physics.beam_damping_ratio);
   }
   edited |= input_number("t_max (s)", &d.run.t_max);
-  field_label("quiet steps");
+  edited |= input_number("quiet time (s)", &d.run.quiet_time);
+  field_label("quiet steps (0: time)");
   edited |= ImGui::InputInt("##quiet", &d.run.quiet_steps);
   field_label("sample every");
   edited |= ImGui::InputInt("##every", &d.run.series_every);
@@ -340,7 +341,8 @@ void GuiApp::run_section() {
   ImGui::SameLine();
   if (ImGui::Checkbox("stop rule", &stop_rule_)) controller_->set_stop_rule(stop_rule_);
   help_marker(
-      "Pause when no beam has broken for run.quiet_steps steps (after the first break), or at run.t_max, "
+      "Pause when no beam has broken for run.quiet_time (or run.quiet_steps steps, where set) after the first "
+      "break, or at run.t_max, "
       "as `fragsim run` stops.");
 
   if (begin_rows("run")) {

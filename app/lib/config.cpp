@@ -259,9 +259,14 @@ const std::vector<Key>& keys() {
           "run.dt", "s", "time step", [](Config& c) -> double& { return c.scene.physics.dt; }, time_step),
       number_key("run.t_max", "s", "safety stop: the run ends at this time at the latest",
                  [](Config& c) -> double& { return c.run.t_max; }),
+      number_key("run.quiet_time", "s",
+                 "stop rule: end once no beam has broken for this long, after the first break (breaking on)",
+                 [](Config& c) -> double& { return c.run.quiet_time; }),
       int_key(
-          "run.quiet_steps", "steps", "stop rule: end after this many successive steps without a break (breaking on)",
-          [](Config& c) -> int& { return c.run.quiet_steps; }, 1),
+          "run.quiet_steps", "steps",
+          "stop rule in steps instead of run.quiet_time, when > 0: this many successive steps without a break (0: "
+          "unset)",
+          [](Config& c) -> int& { return c.run.quiet_steps; }, 0),
       int_key(
           "run.series_every", "steps", "steps between rows of series.csv",
           [](Config& c) -> int& { return c.run.series_every; }, 1),

@@ -24,9 +24,10 @@ class ConfigError : public std::runtime_error {
 
 // How a run steps its scene and records it (app/lib/run.h); sim/ never reads these.
 struct RunDef {
-  double t_max = 0.02;    // s, safety stop
-  int quiet_steps = 300;  // stop after this many successive steps without a break
-  int series_every = 10;  // steps between rows of series.csv
+  double t_max = 0.02;       // s, safety stop
+  double quiet_time = 3e-4;  // s: stop after this long without a break (the paper's 300 steps of 1e-6 s)
+  int quiet_steps = 0;       // steps: when > 0, stop after this many steps without a break instead (0: unset)
+  int series_every = 10;     // steps between rows of series.csv
 };
 
 struct Config {

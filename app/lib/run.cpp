@@ -3,10 +3,12 @@
 // the loop | run_headless.
 #include "app/lib/run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -42,7 +44,7 @@ const char* stop_reason_name(StopReason reason) {
 std::string describe_stop(StopReason reason) {
   switch (reason) {
     case StopReason::kQuietSteps:
-      return "the stop rule: run.quiet_steps steps without a break";
+      return "the stop rule: no break for run.quiet_time (or run.quiet_steps steps)";
     case StopReason::kTMax:
       return "run.t_max";
     case StopReason::kInterrupted:
@@ -51,8 +53,18 @@ std::string describe_stop(StopReason reason) {
   return "run.t_max";
 }
 
+int64_t quiet_steps_for(const RunDef& run, double dt) {
+  if (run.quiet_steps > 0) return run.quiet_steps;
+  const double steps = run.quiet_time / dt;
+  // Beyond any run's length (load_config caps run.t_max at 1e15 steps): the rule never fires.
+  if (!(steps < 1e15)) return std::numeric_limits<int64_t>::max();
+  const double nearest = std::round(steps);
+  if (std::abs(steps - nearest) <= 1e-9 * std::max(1.0, steps)) return std::max<int64_t>(1, std::llround(nearest));
+  return std::max<int64_t>(1, static_cast<int64_t>(std::ceil(steps)));
+}
+
 StopRule::StopRule(const RunDef& run, const SceneDef& scene)
-    : quiet_steps_(run.quiet_steps),
+    : quiet_steps_(quiet_steps_for(run, scene.physics.dt)),
       max_steps_(static_cast<int64_t>(std::ceil(run.t_max / scene.physics.dt - 1e-9))),
       breaking_enabled_(scene.physics.breaking_enabled) {}
 

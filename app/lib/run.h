@@ -36,9 +36,10 @@ struct RunOptions {
 
 enum class StopReason { kQuietSteps, kTMax, kInterrupted };
 
-// As summary.json writes it: "quiet_steps", "t_max", "interrupted".
+// As summary.json writes it: "quiet_steps" (the stop rule, whether run.quiet_time or run.quiet_steps
+// gave its count; the name is kept from when only the step count existed), "t_max", "interrupted".
 const char* stop_reason_name(StopReason reason);
-// In words, for the console: "the stop rule: run.quiet_steps steps without a break", ...
+// In words, for the console: "the stop rule: no break for run.quiet_time", ...
 std::string describe_stop(StopReason reason);
 
 struct RunResult {
@@ -50,15 +51,21 @@ struct RunResult {
   std::optional<WaveResult> wave;  // explosions: the compression front's arrival and speed
 };
 
-// The stop rule: a run ends once run.quiet_steps successive steps have passed without a break
-// after the first break (breaking on), or at run.t_max. Shared by run_headless and the GUI.
+// The stop rule: a run ends once no beam has broken for run.quiet_time after the first break
+// (breaking on), or at run.t_max. run.quiet_time is counted in whole steps: the first count of
+// steps of run.dt that reaches it (300 at the paper's 3e-4 s and 1e-6 s). run.quiet_steps, when
+// set (> 0), gives that count directly instead. Shared by run_headless, the GUI, the benchmarks
+// and the Python module.
 class StopRule {
  public:
   StopRule(const RunDef& run, const SceneDef& scene);
   // Called after each step: the reason to stop at this step, if any (t_max last).
   std::optional<StopReason> after_step(const World& world);
   int64_t max_steps() const { return max_steps_; }
-  // What a checkpoint keeps of it.
+  // The successive steps without a break that end the run.
+  int64_t quiet_steps_needed() const { return quiet_steps_; }
+  // What a checkpoint keeps of it (the steps since the last break; the count needed follows from
+  // the checkpoint's config).
   int64_t quiet() const { return quiet_; }
   bool any_break() const { return any_break_; }
   void restore(int64_t quiet, bool any_break) { quiet_ = quiet, any_break_ = any_break; }
@@ -70,6 +77,11 @@ class StopRule {
   int64_t quiet_ = 0;
   bool any_break_ = false;
 };
+
+// The steps of `dt` (s) without a break that end a run: run.quiet_steps where set (> 0), else the
+// smallest count whose time reaches run.quiet_time (a count within 1e-9 of a whole number is that
+// number, so 3e-4 s / 1e-6 s is 300 despite rounding).
+int64_t quiet_steps_for(const RunDef& run, double dt);
 
 // Raised when the time step is clearly unstable; the message gives the estimate.
 class StabilityError : public std::runtime_error {

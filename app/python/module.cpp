@@ -307,7 +307,7 @@ class ModuleWorld {
 
   ModuleConfig config_;
   Scene scene_;
-  std::optional<StopRule> stop_rule_;        // run.quiet_steps and run.t_max
+  std::optional<StopRule> stop_rule_;        // run.quiet_time (or run.quiet_steps) and run.t_max
   int64_t series_every_ = 1;                 // run.series_every: where the energy guard looks
   double energy_limit_ = 0;                  // erg, the blow-up guard's
   std::string stop_reason_;                  // "" until the stop rule or run.t_max is reached
@@ -588,7 +588,7 @@ inertias, initial_positions, vertex_offsets, beam_ends, beam_lengths, beam_secti
 read-only views. N polygons, M beams. Units: cm, g, s, rad, erg.
 
 Stepping follows `fragsim run`'s rules: the blow-up guard after every step, the stop rule
-(run.quiet_steps steps without a break, after the first break) and run.t_max. A world that blew
+(no break for run.quiet_time, or run.quiet_steps steps where set, after the first break) and run.t_max. A world that blew
 up raises BlowUpError, naming the step, from every call but time, steps, stop_reason and error.
 step() and run() release the GIL: another Python thread can step a World while the main thread
 runs on (reading time and steps meanwhile; other calls wait for the step to end).)")

@@ -105,7 +105,7 @@ def test_bad_key_raises_config_error_with_the_cli_message(tmp_path):
 
 def test_bad_value_raises_config_error_with_the_cli_message(tmp_path):
     for overrides in ({"solid.diameter": -1}, {"material.E": "abc"}, {"breaking.mode": "sideways"},
-                      {"run.quiet_steps": 0}):
+                      {"run.quiet_steps": -1}):
         message, code = cli_error("run", "explosion", *set_args(overrides), "--out", str(tmp_path / "o"))
         assert code == 2
         with pytest.raises(fragsim.ConfigError) as e:
