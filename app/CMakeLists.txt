@@ -14,6 +14,7 @@ add_library(fragsim_app STATIC
   lib/run.cpp
   lib/run_record.cpp
   lib/run_outputs.cpp
+  lib/damage.cpp
   lib/resources.cpp
   lib/run_rules.cpp
   lib/output.cpp

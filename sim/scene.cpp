@@ -128,9 +128,14 @@ Scene build_scene(const SceneDef& def, int threads) {
       const double S = (s.q - s.p).norm();
       Vec2 normal = perp(s.q - s.p).normalized();
       if (normal.dot(0.5 * (s.p + s.q) - explosive_centre) < 0) normal = -normal;
-      world.set_velocity(s.j, C * S / m.mass[s.j] * normal, 0);
+      const double speed = C * S / m.mass[s.j];  // cm/s
+      world.set_velocity(s.j, speed * normal, 0);
       scene.kicked.push_back(s.j);
+      scene.kicked_mean_speed += speed;
+      scene.kicked_rms_speed += speed * speed;
     }
+    scene.kicked_mean_speed /= explosive_sides.size();
+    scene.kicked_rms_speed = std::sqrt(scene.kicked_rms_speed / explosive_sides.size());
     scene.input_energy = def.explosion.energy;
   } else if (def.kind == SceneKind::kUniaxial) {
     const double half_width = 0.5 * def.lattice.width, half_height = 0.5 * def.lattice.height;

@@ -57,6 +57,9 @@ struct Scene {
   int driven_polygon = -1;     // the projectile (impact); -1 for the explosion
   std::vector<int> kicked;     // polygons given the initial velocity
   double input_energy = 0;     // erg, kinetic energy given at t = 0
+  // Explosion: the kicked neighbours' speeds at t = 0, each neighbour counted once (unweighted).
+  double kicked_mean_speed = 0;  // cm/s, mean of |v_k|
+  double kicked_rms_speed = 0;   // cm/s, sqrt(mean of |v_k|^2)
   // Uniaxial: the driven layers (World groups 0 = bottom, 1 = top) and the free lateral sides.
   std::vector<int> bottom, top, left, right;
 };

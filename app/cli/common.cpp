@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 
 #include <unistd.h>
@@ -48,8 +49,8 @@ void print_run(const std::string& name, const RunResult& r, const std::string& o
   }
   std::printf(
       "outputs in %s/ (summary.json, series.csv, breaks.csv, fragments.csv, histogram.csv, broken_fraction.csv, "
-      "beams.csv, polygons.csv, fragments_series.csv, config.toml)\n",
-      out_dir.c_str());
+      "beams.csv, polygons.csv, fragments_series.csv, %sconfig.toml)\n",
+      out_dir.c_str(), std::filesystem::exists(out_dir + "/damage.csv") ? "damage.csv, " : "");
   if (vtk_files > 0)
     std::printf("VTK: %d time%s in %s/fragsim.pvd (open it in ParaView; files in %s/vtk/)\n", vtk_files,
                 vtk_files == 1 ? "" : "s", out_dir.c_str(), out_dir.c_str());

@@ -2,11 +2,14 @@
 // Sections: summary.json blocks | the end-of-run tables | write_run_outputs.
 #include "app/lib/run_outputs.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "app/lib/build_info.h"
+#include "app/lib/damage.h"
 #include "app/lib/format.h"
 #include "app/lib/output.h"
 #include "app/lib/uniaxial.h"
@@ -105,6 +108,15 @@ Json wave_block(const WaveResult& wave, const SceneDef& scene) {
   w["ring_radius_cm"] = wave.ring_radius;
   w["ring_arrival_s"] = wave.ring_arrival;
   return w;
+}
+
+// Explosions: the kicked neighbours' speeds at t = 0 (sim/scene.h), in cm/s and m/s.
+Json explosion_block(const Scene& scene) {
+  return {{"kicked_polygons", scene.kicked.size()},
+          {"initial_mean_speed_cm_per_s", scene.kicked_mean_speed},
+          {"initial_rms_speed_cm_per_s", scene.kicked_rms_speed},
+          {"initial_mean_speed_m_per_s", scene.kicked_mean_speed / 100},
+          {"initial_rms_speed_m_per_s", scene.kicked_rms_speed / 100}};
 }
 
 // Uniaxial runs: K and nu, fitted after the layers reached their speed and the ramp's transient
@@ -273,6 +285,16 @@ void write_run_outputs(const FinishedRun& run, RunResult* result) {
   if (scene.kind == SceneKind::kUniaxial)
     summary["uniaxial"] = uniaxial_block(run.recorder.uniaxial_samples(), scene.uniaxial);
   if (scene.kind == SceneKind::kImpact) summary["impact"] = impact_block(final.fragments, scene.lattice);
+  std::optional<DamageMap> damage;  // explosions (app/lib/damage.h)
+  if (scene.kind == SceneKind::kExplosion) {
+    summary["explosion"] = explosion_block(run.scene);
+    // R: the disc's radius; for a block, half its shorter side (the outer ring then takes the corners).
+    const double radius = scene.lattice.shape == SolidShape::kDisc
+                              ? 0.5 * scene.lattice.diameter
+                              : 0.5 * std::min(scene.lattice.width, scene.lattice.height);
+    damage = damage_map(world, final.label, final.fragments, run.scene.source, radius);
+    summary["damage"] = damage_json(*damage);
+  }
 
   std::vector<double> s_over_l;
   std::vector<uint8_t> broken;
@@ -281,6 +303,7 @@ void write_run_outputs(const FinishedRun& run, RunResult* result) {
   write_file_atomic(dir, "fragments.csv", fragments_csv(final.fragments));
   write_file_atomic(dir, "polygons.csv", polygons_csv(world, final.label));
   write_file_atomic(dir, "histogram.csv", histogram_csv(final.analysis.histogram_all, final.analysis.histogram_multi));
+  if (damage) write_file_atomic(dir, "damage.csv", damage_csv(*damage));
   write_file_atomic(dir, "broken_fraction.csv", broken_fraction_csv(broken_fraction(s_over_l, broken, 20)));
   write_file_atomic(dir, "config.toml", resolved_config_toml(run.config));
   write_file_atomic(dir, "series.csv", run.recorder.series_csv());
