@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # End to end: `fragsim reproduce` on a tiny disc (--set solid.diameter=8, one seed) writes the
-# report with all four sweeps, the build that made the runs, the command with its --set, and
+# report with all five sweeps (the stretch-against-all table and the energy sweep's speeds among them), the build that made the runs, the command with its --set, and
 # every plot it links; a --set of a key that a sweep varies is refused before anything runs.
 file(REMOVE_RECURSE ${WORK})
 execute_process(COMMAND ${FRAGSIM} reproduce --seeds 1 --set solid.diameter=8 --threads 2
@@ -11,7 +11,8 @@ if(NOT rc EQUAL 0)
 endif()
 file(READ ${WORK}/doc/reproduction.md doc)
 foreach(text "by `fragsim reproduce --seeds 1 --set solid.diameter=8` (fragsim "
-             "## Sweep `table2`" "## Sweep `paper`" "## Sweep `potential`" "## Sweep `tmax`"
+             "## Sweep `table2`" "## Sweep `paper`" "## Sweep `potential`" "## Sweep `tmax`" "## Sweep `energy`"
+             "### Breaking in compression: stretch against all" "### The explosion's initial speeds"
              "| t_theta = 4 deg | 0.03 | 1 |" "| paper's contact law | 0.04 | 1 |"
              "--seeds 1 --set solid.diameter=8` (fragsim " "Made by: fragsim ")
   string(FIND "${doc}" "${text}" at)

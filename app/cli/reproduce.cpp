@@ -10,7 +10,7 @@ namespace fragsim::cli {
 Command add_reproduce(CLI::App& app) {
   auto options = std::make_shared<ReproduceOptions>();
   CLI::App* reproduce = app.add_subcommand(
-      "reproduce", "run the table2, paper, potential and tmax sweeps and write docs/reproduction.md");
+      "reproduce", "run the table2, paper, potential, tmax and energy sweeps and write docs/reproduction.md");
   reproduce->add_option("--out", options->out_dir, "sweep outputs")->capture_default_str()->check(kNonEmptyPath);
   reproduce->add_option("--doc", options->doc, "the report to write")->capture_default_str()->check(kNonEmptyPath);
   reproduce->add_option("--seeds", options->seeds, "seeds per point (default: the sweep files', 8)");

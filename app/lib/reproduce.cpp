@@ -36,7 +36,9 @@ constexpr const char* kIntroduction =
     "breaking and many runs end at `run.t_max` rather than by the stop rule (docs/model.md, \"contact law\"). "
     "Sweep `potential` repeats the experiments with the energy-conserving law `contacts.law = \"potential\"`. "
     "Sweep `tmax` runs the paper's explosion under both laws to run.t_max = 5, 10, 20 and 40 ms: how much the "
-    "results depend on that limit.\n\n";
+    "results depend on that limit. Sweep `energy` runs the paper's explosion at E0 = 5e9, 6.2e9 and 8.7e9 erg "
+    "(the paper's E0, and the energies that give its \"average initial speed\" of 200 m/s as an RMS and as a "
+    "mean) under both laws, with the measured initial speeds.\n\n";
 
 struct Sweep {
   std::string name;
@@ -44,10 +46,10 @@ struct Sweep {
   SweepOptions options;
 };
 
-// The four sweeps, each with its options; every config checked (and --set against them).
+// The five sweeps, each with its options; every config checked (and --set against them).
 std::vector<Sweep> load_sweeps(const ReproduceOptions& options) {
   std::vector<Sweep> sweeps;
-  for (const std::string name : {"table2", "paper", "potential", "tmax"}) {
+  for (const std::string name : {"table2", "paper", "potential", "tmax", "energy"}) {
     Sweep sweep{name, {}, {}};
     sweep.def = load_sweep(sweep_path(name));
     sweep.def.given = name;

@@ -428,6 +428,8 @@ Pooled pool(const std::vector<const PlannedRun*>& runs, int bootstrap) {
     const auto summary = nlohmann::json::parse(in);
     p.run_info.push_back(run_info(r->dir, summary));
     p.runs_at_t_max += summary.value("stop_reason", std::string("?")) == "t_max";
+    if (const auto figures = explosion_figures(summary)) p.explosion_runs.push_back(*figures);
+    p.breaking_all = r->config.scene.physics.break_mode == BreakMode::kAll;
     ++p.runs;
   }
   p.fragments = analyse_fragments(masses, polygons, bootstrap);

@@ -47,7 +47,7 @@ constexpr const char* kOtherColumns =
     "- LLR: log-likelihood ratio of the power law against an exponential (> 0 favours the power law), with "
     "Vuong's p-value, on the tail above x_min and over the full range of fragments of 2+ polygons. p0: fraction "
     "of beams broken. Ended at t_max: runs stopped by the safety limit run.t_max rather than by the stop rule "
-    "(run.quiet_steps steps without a break). p(s/l) (plots): the paper's b N_broken(s/l) / N(s/l) in 20 bins "
+    "(no break for run.quiet_time). p(s/l) (plots): the paper's b N_broken(s/l) / N(s/l) in 20 bins "
     "of s/l, b such that its integral is p0.\n\n";
 
 constexpr const char* kTableHeader =
@@ -428,6 +428,26 @@ std::string run_time(const std::vector<PooledPoint>& points, const SweepTally& t
   return out + (builds.size() == 1 ? ".\n" : kMixedBuilds);
 }
 
+// The points as the damage and speed tables see them (app/lib/damage.h): two points pair where
+// they differ only in breaking.mode (same scene, the same other series overrides, the same value).
+std::vector<DamagePoint> damage_points(const SweepDef& def, const std::vector<PooledPoint>& points) {
+  std::vector<DamagePoint> out;
+  for (const PooledPoint& point : points) {
+    if (!point.pooled || point.pooled->explosion_runs.empty()) continue;
+    const SweepSeries& series = def.series[point.series];
+    std::vector<std::string> sets;
+    for (const std::string& set : series.sets)
+      if (set.rfind("breaking.mode=", 0) != 0) sets.push_back(set);
+    std::sort(sets.begin(), sets.end());
+    std::string key = (series.scene.empty() ? def.scene : series.scene) + "|" + point_label(def, point);
+    for (const std::string& set : sets) key += "|" + set;
+    const PowerLawFit& fit = point.pooled->fragments.mle;
+    out.push_back({series.name + ": " + point_label(def, point), point.pooled->breaking_all, key,
+                   point.pooled->explosion_runs, fit.valid, fit.beta, fit.llr, fit.llr_p});
+  }
+  return out;
+}
+
 std::string report_markdown(const SweepDef& def, const SweepOptions& options, const std::vector<PooledPoint>& points,
                             const SweepTally& tally, const std::string& plots, double wall_s) {
   std::string table = kTableHeader, trends, differences;
@@ -437,7 +457,11 @@ std::string report_markdown(const SweepDef& def, const SweepOptions& options, co
     trends += trend_line(def, point);
     differences += difference_lines(def, point);
   }
-  return report_header(def, options) + table + "\n" + kTrends + trends + "\n" + kDifferences +
+  const std::vector<DamagePoint> explosions = damage_points(def, points);
+  const bool varies_energy = std::any_of(def.series.begin(), def.series.end(),
+                                         [](const SweepSeries& s) { return s.vary == "explosion.energy"; });
+  return report_header(def, options) + table + "\n" + (varies_energy ? speed_report(explosions) : "") +
+         damage_report(explosions) + kTrends + trends + "\n" + kDifferences +
          (differences.empty() ? kNoDifferences : differences) + "\n" + (plots.empty() ? "" : "## Plots\n\n" + plots) +
          run_problems(options, tally) + run_time(points, tally, wall_s);
 }

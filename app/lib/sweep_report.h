@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/lib/damage.h"
 #include "app/lib/statistics.h"
 #include "app/lib/sweep.h"
 
@@ -32,6 +33,10 @@ struct Pooled {
     std::string made_by;
   };
   std::vector<RunInfo> run_info;
+  // Explosions: each run's figures for the damage and speed tables (app/lib/damage.h), and
+  // whether the point breaks in compression too (breaking.mode = "all").
+  std::vector<ExplosionFigures> explosion_runs;
+  bool breaking_all = false;
 };
 
 // One point of the sweep: one value of one series, pooled over the seeds.
