@@ -19,6 +19,7 @@ add_executable(fragsim_tests
   test_worker_pool.cpp
   test_uniaxial.cpp
   test_run.cpp
+  test_damage.cpp
   test_output.cpp
   test_snapshot.cpp
   test_config.cpp

@@ -37,7 +37,9 @@ Command add_sweep(CLI::App& app) {
   SweepOptions& o = args->options;
   CLI::App* sweep =
       app.add_subcommand("sweep", "run a parameter sweep over seeds in parallel, pool and fit the fragments");
-  sweep->add_option("sweep", args->file, "sweep file, or a name from assets/sweeps (table2, paper, potential, tmax, energy)")
+  sweep
+      ->add_option("sweep", args->file,
+                   "sweep file, or a name from assets/sweeps (table2, paper, potential, tmax, energy)")
       ->required();
   sweep->add_option("--out", o.out_dir, "output folder (default: out/sweep-<title>)")->check(kNonEmptyPath);
   sweep->add_option("--seeds", o.seeds, "seeds per point (overrides the file)")->check(kSeedCount);

@@ -23,7 +23,8 @@ double mirror_radius(const std::vector<double>& beam_radius, const std::vector<u
     broken_inside += broken[order[k]] != 0;
     // Beams at the same radius are all inside or all outside.
     if (k + 1 < order.size() && beam_radius[order[k + 1]] == beam_radius[order[k]]) continue;
-    if (broken_inside >= kMirrorBrokenFraction * inside) mirror = beam_radius[order[k]];
+    // A relative 1e-12 of slack: 9 of 10 is 90 % whatever the rounding of 0.9 * 10.
+    if (broken_inside >= kMirrorBrokenFraction * inside * (1 - 1e-12)) mirror = beam_radius[order[k]];
   }
   return mirror;
 }
@@ -34,7 +35,8 @@ DamageMap damage_map(const std::vector<double>& beam_radius, const std::vector<u
   DamageMap map;
   map.radius = radius;
   map.rings.resize(rings);
-  for (int k = 0; k < rings; ++k) map.rings[k].r_low = radius * k / rings, map.rings[k].r_high = radius * (k + 1) / rings;
+  for (int k = 0; k < rings; ++k)
+    map.rings[k].r_low = radius * k / rings, map.rings[k].r_high = radius * (k + 1) / rings;
   auto ring_of = [&](double r) { return std::clamp(static_cast<int>(std::floor(r / radius * rings)), 0, rings - 1); };
   for (size_t b = 0; b < beam_radius.size(); ++b) {
     DamageRing& ring = map.rings[ring_of(beam_radius[b])];
@@ -181,10 +183,10 @@ constexpr const char* kChecksIntro =
 
 std::string point_row(const DamagePoint& p) {
   auto figure = [&](double ExplosionFigures::*f, int digits) { return with_error(over_runs(p.runs, f), digits); };
-  return row({p.label, p.mode_all ? "all" : "stretch", std::to_string(p.runs.size()), figure(&ExplosionFigures::multi, 1),
-              figure(&ExplosionFigures::singles, 1), figure(&ExplosionFigures::largest, 0),
-              figure(&ExplosionFigures::mirror_radius, 2), figure(&ExplosionFigures::outer_broken, 3),
-              p.fit_valid ? format_fixed(p.beta, 2) : "-",
+  return row({p.label, p.mode_all ? "all" : "stretch", std::to_string(p.runs.size()),
+              figure(&ExplosionFigures::multi, 1), figure(&ExplosionFigures::singles, 1),
+              figure(&ExplosionFigures::largest, 0), figure(&ExplosionFigures::mirror_radius, 2),
+              figure(&ExplosionFigures::outer_broken, 3), p.fit_valid ? format_fixed(p.beta, 2) : "-",
               p.fit_valid ? format_fixed(p.llr, 1) + " (" + format_general(p.llr_p, 3) + ")" : "-"});
 }
 
@@ -206,7 +208,8 @@ std::string check(const char* statement, const DamagePoint& all, const DamagePoi
     verdict = "fails";
   else
     verdict = "unresolved (within two standard errors)";
-  const std::string sigmas = std::isfinite(error) && error > 0 ? ", " + format_fixed(difference / error, 1) + " SE" : "";
+  const std::string sigmas =
+      std::isfinite(error) && error > 0 ? ", " + format_fixed(difference / error, 1) + " SE" : "";
   return "  - " + std::string(statement) + ": " + verdict + " (all " + format_fixed(a.mean, digits) + ", stretch " +
          format_fixed(s.mean, digits) + "; difference " + format_fixed(difference, digits) + sigmas + ").\n";
 }

@@ -23,8 +23,8 @@
 
 namespace fragsim {
 
-constexpr int kDamageRings = 10;                // rings of equal width in r/R, 0 to 1
-constexpr double kMirrorBrokenFraction = 0.9;   // the mirror spot: at least 90 % of beams broken
+constexpr int kDamageRings = 10;               // rings of equal width in r/R, 0 to 1
+constexpr double kMirrorBrokenFraction = 0.9;  // the mirror spot: at least 90 % of beams broken
 
 struct DamageRing {
   double r_low = 0, r_high = 0;  // cm, from the explosion centre
@@ -61,10 +61,10 @@ nlohmann::ordered_json damage_json(const DamageMap& map);
 
 // One explosion run's figures for the sweep report, from its summary.json.
 struct ExplosionFigures {
-  double multi = 0, singles = 0;    // fragments of 2+ polygons, of one polygon
-  double largest = 0;               // g, the largest fragment
-  double mirror_radius = 0;         // cm
-  double outer_broken = 0;          // broken fraction of the outer ring
+  double multi = 0, singles = 0;         // fragments of 2+ polygons, of one polygon
+  double largest = 0;                    // g, the largest fragment
+  double mirror_radius = 0;              // cm
+  double outer_broken = 0;               // broken fraction of the outer ring
   double mean_speed = 0, rms_speed = 0;  // cm/s, the kicked neighbours' at t = 0
 };
 // nullopt when the summary has no "damage" block (not an explosion, or made before it existed).
@@ -72,9 +72,9 @@ std::optional<ExplosionFigures> explosion_figures(const nlohmann::json& summary)
 
 // One point of a sweep as the damage report sees it.
 struct DamagePoint {
-  std::string label;     // "explosion, all: breaking.t_eps = 0.03"
+  std::string label;      // "explosion, all: breaking.t_eps = 0.03"
   bool mode_all = false;  // breaking.mode = "all"
-  std::string pair_key;  // equal for points that differ only in breaking.mode
+  std::string pair_key;   // equal for points that differ only in breaking.mode
   std::vector<ExplosionFigures> runs;
   bool fit_valid = false;
   double beta = 0, llr = 0, llr_p = 0;  // the pooled fit of 2+ polygon fragments (statistics.h)
