@@ -7,6 +7,8 @@ add_executable(fragsim_tests
   test_clip.cpp
   test_lattice.cpp
   test_contact.cpp
+  test_plate.cpp
+  test_order_parameters.cpp
   test_beam.cpp
   test_gear.cpp
   test_world.cpp
@@ -14,18 +16,23 @@ add_executable(fragsim_tests
   test_scene.cpp
   test_fragments.cpp
   test_statistics.cpp
+  test_plots.cpp
   test_sweep.cpp
   test_sweep_report.cpp
   test_worker_pool.cpp
   test_uniaxial.cpp
   test_run.cpp
+  test_damage.cpp
   test_output.cpp
   test_snapshot.cpp
   test_config.cpp
   test_assets.cpp
   test_vtk_writer.cpp
 )
-target_link_libraries(fragsim_tests PRIVATE fragsim_app GTest::gtest_main)
+# GMP's C++ rationals: the exact half-plane clip that test_plate.cpp checks the plate against.
+find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+target_link_libraries(fragsim_tests PRIVATE fragsim_app GTest::gtest_main ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(fragsim_tests PRIVATE FRAGSIM_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # The CGAL cross-check of the clipper lives in its own executable (CGAL is slow to compile).
@@ -41,6 +48,19 @@ endif()
 include(GoogleTest)
 gtest_discover_tests(fragsim_tests DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(fragsim_tests_cgal DISCOVERY_TIMEOUT 60)
+
+# beta_mle against Debian's plfit (libplfit-dev), where it is installed (.ci/install-deps installs it).
+find_path(PLFIT_INCLUDE_DIR plfit.h PATH_SUFFIXES plfit)
+find_library(PLFIT_LIBRARY plfit)
+if(PLFIT_INCLUDE_DIR AND PLFIT_LIBRARY)
+  add_executable(fragsim_tests_plfit test_plfit.cpp)
+  target_include_directories(fragsim_tests_plfit PRIVATE ${PLFIT_INCLUDE_DIR})
+  target_link_libraries(fragsim_tests_plfit PRIVATE fragsim_app ${PLFIT_LIBRARY} GTest::gtest_main)
+  target_compile_definitions(fragsim_tests_plfit PRIVATE FRAGSIM_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  gtest_discover_tests(fragsim_tests_plfit DISCOVERY_TIMEOUT 60)
+else()
+  message(STATUS "plfit not found: the plfit cross-check (tests/test_plfit.cpp) is not built")
+endif()
 
 # End-to-end tests of the command-line tool.
 add_test(NAME cli.version COMMAND fragsim --version)

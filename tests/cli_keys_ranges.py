@@ -70,10 +70,16 @@ for key, type_, range_ in rows:
             else:
                 inside(key, repr(low))
             inside(key, "1e300")
-        elif m := re.fullmatch(rf"\(({NUMBER}), ({NUMBER})([\])])", range_):
-            low, high, closed = float(m.group(1)), float(m.group(2)), m.group(3) == "]"
-            outside(key, repr(low)), outside(key, repr(high * (1 + 1e-9)))
-            inside(key, "1e-300" if low == 0 else repr(low * (1 + 1e-9)))
+        elif m := re.fullmatch(rf"([\[(])({NUMBER}), ({NUMBER})([\])])", range_):
+            low_closed, low, high = m.group(1) == "[", float(m.group(2)), float(m.group(3))
+            closed = m.group(4) == "]"
+            outside(key, repr(high * (1 + 1e-9))), outside(key, "inf"), outside(key, "nan")
+            outside(key, repr(-1e-300 if low == 0 else low * (1 - 1e-9)))
+            if low_closed:
+                inside(key, repr(low))
+            else:
+                outside(key, repr(low))
+                inside(key, "1e-300" if low == 0 else repr(low * (1 + 1e-9)))
             inside(key, repr(high) if closed else repr(high * (1 - 1e-9)))
             if not closed:
                 outside(key, repr(high))

@@ -67,6 +67,12 @@ if m and f["beta_mle"] is not None:
     check(abs(float(m.group(1)) - f["beta_mle"]) < 5e-4, f"beta_mle {m.group(1)} vs summary.json {f['beta_mle']}")
     check(abs(float(m.group(2)) - f["beta_mle_err"]) <= 0.01 * f["beta_mle_err"] + 1e-9,
           f"beta_mle_err {m.group(2)} vs summary.json {f['beta_mle_err']}")
+m = re.search(r"beta_large = ([0-9.]+)(?: \+- ([0-9.]+))?", out)
+if f.get("beta_large") is None:
+    check(m is None, f"beta_large printed where summary.json has none:\n{out}")
+else:
+    check(m is not None and abs(float(m.group(1)) - f["beta_large"]) < 5e-4,
+          f"beta_large line vs summary.json {f['beta_large']}:\n{out}")
 check("stopped by run.t_max" in out, f"--summary: no stop reason:\n{out}")
 check(f"outputs in {d}/" in out, f"--summary: outputs not named:\n{out}")
 # Ended at run.t_max under the paper's law: the one line that says what it means, with the link.

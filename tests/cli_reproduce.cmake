@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # End to end: `fragsim reproduce` on a tiny disc (--set solid.diameter=8, one seed) writes the
-# report with all four sweeps, the build that made the runs, the command with its --set, and
+# report with all five sweeps (the stretch-against-all table and the energy sweep's speeds among them), the build that made the runs, the command with its --set, and
 # every plot it links; a --set of a key that a sweep varies is refused before anything runs.
 file(REMOVE_RECURSE ${WORK})
 execute_process(COMMAND ${FRAGSIM} reproduce --seeds 1 --set solid.diameter=8 --threads 2
@@ -11,7 +11,8 @@ if(NOT rc EQUAL 0)
 endif()
 file(READ ${WORK}/doc/reproduction.md doc)
 foreach(text "by `fragsim reproduce --seeds 1 --set solid.diameter=8` (fragsim "
-             "## Sweep `table2`" "## Sweep `paper`" "## Sweep `potential`" "## Sweep `tmax`"
+             "## Sweep `table2`" "## Sweep `paper`" "## Sweep `potential`" "## Sweep `tmax`" "## Sweep `energy`"
+             "### Breaking in compression: stretch against all" "### The explosion's initial speeds"
              "| t_theta = 4 deg | 0.03 | 1 |" "| paper's contact law | 0.04 | 1 |"
              "--seeds 1 --set solid.diameter=8` (fragsim " "Made by: fragsim ")
   string(FIND "${doc}" "${text}" at)
@@ -22,7 +23,7 @@ endforeach()
 # (No brackets in the pattern: CMake does not split a list inside square brackets.)
 find_program(GNUPLOT gnuplot)
 if(GNUPLOT)  # the plots are optional (docs/outputs.md#sweep); .ci/install-deps installs gnuplot
-string(REGEX MATCHALL "\\(reproduction/[A-Za-z0-9_]+\\.png\\)" links "${doc}")
+string(REGEX MATCHALL "\\(reproduction/[a-z0-9]+/[A-Za-z0-9_]+\\.png\\)" links "${doc}")
 list(LENGTH links count)
 if(count LESS 8)
   message(FATAL_ERROR "reproduction.md links ${count} plots:\n${doc}")
@@ -31,6 +32,26 @@ foreach(link ${links})
   string(REGEX REPLACE "^\\((.*)\\)$" "\\1" file "${link}")
   if(NOT EXISTS ${WORK}/doc/${file})
     message(FATAL_ERROR "reproduction.md links ${file}, which was not written")
+  endif()
+  string(REGEX REPLACE "\\.png$" ".gp" script "${file}")
+  if(NOT EXISTS ${WORK}/doc/${script})
+    message(FATAL_ERROR "reproduction.md's plot ${file} has no script ${script} beside it")
+  endif()
+endforeach()
+# The document's copies redraw too, from their own folder: script and data came with each plot.
+file(GLOB scripts ${WORK}/doc/reproduction/paper/*.gp)
+list(LENGTH scripts count)
+if(count LESS 2)
+  message(FATAL_ERROR "docs copy of sweep paper has ${count} gnuplot scripts")
+endif()
+foreach(script ${scripts})
+  string(REGEX REPLACE "\\.gp$" ".png" png "${script}")
+  file(REMOVE ${png})
+  get_filename_component(name ${script} NAME)
+  execute_process(COMMAND ${GNUPLOT} ${name} WORKING_DIRECTORY ${WORK}/doc/reproduction/paper
+    RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT EXISTS ${png})
+    message(FATAL_ERROR "the document's copy of ${name} did not redraw its PNG (${rc}): ${err}")
   endif()
 endforeach()
 endif()
@@ -47,4 +68,34 @@ if(at LESS 0)
 endif()
 if(EXISTS ${WORK}/refused OR EXISTS ${WORK}/refused_doc)
   message(FATAL_ERROR "a refused reproduce left output folders behind")
+endif()
+
+# Every gnuplot script kept beside its PNG names no absolute path, and redraws its PNG when run
+# from its own folder in a copy of that folder moved elsewhere (docs/outputs.md#plot-scripts).
+if(GNUPLOT)
+  file(GLOB_RECURSE scripts ${WORK}/out/*.gp)
+  list(LENGTH scripts count)
+  if(count LESS 8)
+    message(FATAL_ERROR "the sweeps kept ${count} gnuplot scripts")
+  endif()
+  foreach(script ${scripts})
+    file(READ ${script} text)
+    if(text MATCHES "['\"][/~]" OR text MATCHES "${WORK}")
+      message(FATAL_ERROR "${script} names an absolute path:\n${text}")
+    endif()
+  endforeach()
+  file(REMOVE_RECURSE ${WORK}/moved)
+  file(COPY ${WORK}/out/paper DESTINATION ${WORK}/moved)
+  file(RENAME ${WORK}/out/paper ${WORK}/out/paper_away)
+  file(GLOB scripts ${WORK}/moved/paper/*.gp)
+  foreach(script ${scripts})
+    string(REGEX REPLACE "\\.gp$" ".png" png "${script}")
+    file(REMOVE ${png})
+    get_filename_component(name ${script} NAME)
+    execute_process(COMMAND ${GNUPLOT} ${name} WORKING_DIRECTORY ${WORK}/moved/paper RESULT_VARIABLE rc ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0 OR NOT EXISTS ${png})
+      message(FATAL_ERROR "${name}, run in a moved copy of its folder, did not redraw its PNG (${rc}): ${err}")
+    endif()
+  endforeach()
+  file(RENAME ${WORK}/out/paper_away ${WORK}/out/paper)
 endif()

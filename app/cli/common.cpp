@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -57,8 +58,8 @@ std::optional<double> json_number(const nlohmann::json& j, const char* key) {
 }
 
 // beta: the MLE of the power-law tail of the fragments of 2+ polygons (docs/model.md#statistics),
-// with its bootstrap error; then the other exponent estimates summary.json may hold, each as
-// "beta_X" with "beta_X_err" (beta_large, the fit to the large fragments, where the build writes it).
+// with its bootstrap error; then the other exponent estimates of summary.json where they are
+// defined (beta_large, the large fragments'), each with its error.
 void print_beta_lines(const nlohmann::json& f) {
   if (const auto beta = json_number(f, "beta_mle")) {
     const auto err = json_number(f, "beta_mle_err");
@@ -68,10 +69,13 @@ void print_beta_lines(const nlohmann::json& f) {
   } else {
     std::printf("beta_mle: none (too few fragments of 2+ polygons to fit a power law)\n");
   }
-  for (const char* other : {"beta_large"})
+  // Each as "beta_X" with "beta_X_err" in summary.json, and where it is defined.
+  const std::pair<const char*, const char*> others[] = {
+      {"beta_large", "the upper segment of a broken power law: the large fragments, docs/model.md#beta-large"}};
+  for (const auto& [other, what] : others)
     if (const auto beta = json_number(f, other)) {
       const auto err = json_number(f, (std::string(other) + "_err").c_str());
-      std::printf("%s = %.3f%s\n", other, *beta, err ? (" +- " + format_general(*err, 2)).c_str() : "");
+      std::printf("%s = %.3f%s (%s)\n", other, *beta, err ? (" +- " + format_general(*err, 2)).c_str() : "", what);
     }
 }
 
@@ -118,8 +122,8 @@ void print_run(const Config& config, const RunResult& r, const std::string& out_
   print_result_lines(out_dir);
   std::printf(
       "outputs in %s/ (summary.json, series.csv, breaks.csv, fragments.csv, histogram.csv, broken_fraction.csv, "
-      "beams.csv, polygons.csv, fragments_series.csv, config.toml)\n",
-      out_dir.c_str());
+      "beams.csv, polygons.csv, fragments_series.csv, %sconfig.toml)\n",
+      out_dir.c_str(), std::filesystem::exists(out_dir + "/damage.csv") ? "damage.csv, " : "");
   if (vtk_files > 0)
     std::printf("VTK: %d time%s in %s/fragsim.pvd (open it in ParaView; files in %s/vtk/)\n", vtk_files,
                 vtk_files == 1 ? "" : "s", out_dir.c_str(), out_dir.c_str());

@@ -116,12 +116,14 @@ bool input_scaled(const char* label, double* value, double factor, const char* f
 // the solid to about 1e3, 1e4 or 3e4 polygons.
 bool edit_solid(Config& d) {
   bool edited = false;
-  const char* kinds[] = {"explosion", "impact", "uniaxial"};
+  const char* kinds[] = {"explosion", "impact", "uniaxial", "plate"};  // SceneKind's order
   int kind = static_cast<int>(d.scene.kind);
   field_label("scene");
-  if (ImGui::Combo("##kind", &kind, kinds, 3)) {
+  if (ImGui::Combo("##kind", &kind, kinds, 4)) {
     d.scene.kind = static_cast<SceneKind>(kind);
-    d.scene.lattice.shape = d.scene.kind == SceneKind::kExplosion ? SolidShape::kDisc : SolidShape::kBlock;
+    d.scene.lattice.shape = d.scene.kind == SceneKind::kExplosion || d.scene.kind == SceneKind::kPlate
+                                ? SolidShape::kDisc
+                                : SolidShape::kBlock;
     edited = true;
   }
   const char* shapes[] = {"disc", "block"};
@@ -180,6 +182,10 @@ bool edit_drive(Config& d) {
   if (d.scene.kind == SceneKind::kExplosion)
     edited |= input_number("explosion energy (erg)", &d.scene.explosion.energy);
   if (d.scene.kind == SceneKind::kImpact) edited |= input_scaled("impact speed (m/s)", &d.scene.impact.speed, 0.01);
+  if (d.scene.kind == SceneKind::kPlate) {
+    edited |= input_scaled("plate speed (m/s)", &d.scene.plate.speed, 0.01);
+    edited |= input_scaled("angle from normal (deg)", &d.scene.plate.angle, kRadToDeg);
+  }
   if (d.scene.kind == SceneKind::kUniaxial) {
     int compression = d.scene.uniaxial.compression ? 1 : 0;
     const char* ways[] = {"elongation", "compression"};
@@ -209,7 +215,8 @@ bool edit_more(Config& d) {
     edited |= input_number("beam damping", &d.scene.physics.beam_damping_ratio);
   }
   edited |= input_number("t_max (s)", &d.run.t_max);
-  field_label("quiet steps");
+  edited |= input_number("quiet time (s)", &d.run.quiet_time);
+  field_label("quiet steps (0: time)");
   edited |= ImGui::InputInt("##quiet", &d.run.quiet_steps);
   field_label("sample every");
   edited |= ImGui::InputInt("##every", &d.run.series_every);
@@ -340,7 +347,8 @@ void GuiApp::run_section() {
   ImGui::SameLine();
   if (ImGui::Checkbox("stop rule", &stop_rule_)) controller_->set_stop_rule(stop_rule_);
   help_marker(
-      "Pause when no beam has broken for run.quiet_steps steps (after the first break), or at run.t_max, "
+      "Pause when no beam has broken for run.quiet_time (or run.quiet_steps steps, where set) after the first "
+      "break, or at run.t_max, "
       "as `fragsim run` stops.");
 
   if (begin_rows("run")) {

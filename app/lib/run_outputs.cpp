@@ -2,12 +2,16 @@
 // Sections: summary.json blocks | the end-of-run tables | write_run_outputs.
 #include "app/lib/run_outputs.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "app/lib/build_info.h"
+#include "app/lib/damage.h"
 #include "app/lib/format.h"
+#include "app/lib/order_parameters.h"
 #include "app/lib/output.h"
 #include "app/lib/uniaxial.h"
 #include "sim/fragments.h"
@@ -105,6 +109,15 @@ Json wave_block(const WaveResult& wave, const SceneDef& scene) {
   w["ring_radius_cm"] = wave.ring_radius;
   w["ring_arrival_s"] = wave.ring_arrival;
   return w;
+}
+
+// Explosions: the kicked neighbours' speeds at t = 0 (sim/scene.h), in cm/s and m/s.
+Json explosion_block(const Scene& scene) {
+  return {{"kicked_polygons", scene.kicked.size()},
+          {"initial_mean_speed_cm_per_s", scene.kicked_mean_speed},
+          {"initial_rms_speed_cm_per_s", scene.kicked_rms_speed},
+          {"initial_mean_speed_m_per_s", scene.kicked_mean_speed / 100},
+          {"initial_rms_speed_m_per_s", scene.kicked_rms_speed / 100}};
 }
 
 // Uniaxial runs: K and nu, fitted after the layers reached their speed and the ramp's transient
@@ -235,6 +248,14 @@ nlohmann::ordered_json fragment_json(const FragmentAnalysis& a) {
   j["tail"] = a.mle.tail;
   j["tail_decades"] = a.tail_decades;
   j["bootstrap"] = a.mle.bootstrap;
+  // beta_large: the upper segment of a broken power law above x_min (docs/model.md#beta-large).
+  const bool large = a.large.valid, large_bootstrapped = large && a.large.bootstrap > 1;
+  j["beta_large"] = number_or_null(large, a.large.beta);
+  j["beta_large_err"] = number_or_null(large_bootstrapped, a.large.beta_err);
+  j["beta_large_half68"] = number_or_null(large_bootstrapped, a.large.beta_half68);
+  j["large_range_g"] = large ? Json::array({a.large.break_mass, a.large.largest}) : Json(nullptr);
+  j["large_fragments"] = large ? a.large.above : 0;
+  j["beta_below_break"] = number_or_null(large, a.large.beta_low);
   j["beta_slope"] = number_or_null(a.slope.valid, a.slope.beta);
   j["beta_slope_err"] = number_or_null(a.slope.valid, a.slope.beta_err);
   j["slope_range_g"] = {a.slope.low, a.slope.high};
@@ -267,12 +288,43 @@ void write_run_outputs(const FinishedRun& run, RunResult* result) {
   }
   const FinalFragments final = final_fragments(world, run.options.bootstrap);
   summary["fragments"] = fragment_json(final.analysis);
+  {  // the order parameters of the damage-fragmentation transition (app/lib/order_parameters.h)
+    const OrderParameters p = order_parameters(final.fragments, model.beam_count, world.intact_beam_count());
+    Json& f = summary["fragments"];
+    f["largest_fraction"] = p.largest_fraction;
+    f["second_largest_fraction"] = p.second_largest_fraction;
+    f["mean_mass_ratio"] = p.mean_mass_ratio;
+    f["damage"] = p.damage;
+  }
+  if (scene.kind == SceneKind::kPlate) {
+    const DamageProfile d = damage_profile(model, world.state().beam_intact, run.scene.source);
+    Json fractions = Json::array();
+    for (double v : d.broken_fraction) fractions.push_back(number_or_null(std::isfinite(v), v));
+    summary["plate"] = {{"speed_cm_per_s", scene.plate.speed},
+                        {"angle_deg", scene.plate.angle * 180 / M_PI},
+                        {"normal_speed_cm_per_s", scene.plate.speed * std::cos(scene.plate.angle)},
+                        {"impact_x_cm", run.scene.source.x()},
+                        {"impact_y_cm", run.scene.source.y()},
+                        {"damage_depth_cm", d.depth_cm},
+                        {"shell_outer_radius_cm", d.shell_outer_cm},
+                        {"shell_broken_fraction", fractions}};
+  }
   const std::vector<BeamRow> beams = beam_rows(world);
   summary["broken_fraction_p0"] =
       model.beam_count ? (model.beam_count - world.intact_beam_count()) / static_cast<double>(model.beam_count) : 0.0;
   if (scene.kind == SceneKind::kUniaxial)
     summary["uniaxial"] = uniaxial_block(run.recorder.uniaxial_samples(), scene.uniaxial);
   if (scene.kind == SceneKind::kImpact) summary["impact"] = impact_block(final.fragments, scene.lattice);
+  std::optional<DamageMap> damage;  // explosions (app/lib/damage.h)
+  if (scene.kind == SceneKind::kExplosion) {
+    summary["explosion"] = explosion_block(run.scene);
+    // R: the disc's radius; for a block, half its shorter side (the outer ring then takes the corners).
+    const double radius = scene.lattice.shape == SolidShape::kDisc
+                              ? 0.5 * scene.lattice.diameter
+                              : 0.5 * std::min(scene.lattice.width, scene.lattice.height);
+    damage = damage_map(world, final.label, final.fragments, run.scene.source, radius);
+    summary["damage"] = damage_json(*damage);
+  }
 
   std::vector<double> s_over_l;
   std::vector<uint8_t> broken;
@@ -281,6 +333,7 @@ void write_run_outputs(const FinishedRun& run, RunResult* result) {
   write_file_atomic(dir, "fragments.csv", fragments_csv(final.fragments));
   write_file_atomic(dir, "polygons.csv", polygons_csv(world, final.label));
   write_file_atomic(dir, "histogram.csv", histogram_csv(final.analysis.histogram_all, final.analysis.histogram_multi));
+  if (damage) write_file_atomic(dir, "damage.csv", damage_csv(*damage));
   write_file_atomic(dir, "broken_fraction.csv", broken_fraction_csv(broken_fraction(s_over_l, broken, 20)));
   write_file_atomic(dir, "config.toml", resolved_config_toml(run.config));
   write_file_atomic(dir, "series.csv", run.recorder.series_csv());
