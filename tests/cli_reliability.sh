@@ -73,6 +73,6 @@ expect_refusal light 2 "uniaxial.speed = 1e+300 must be below the speed of light
 expect_refusal long-value 2 'solid.shape = "xxxxxxxxxx.*\.\.\. (5002 characters) must be "disc" or "block"' run explosion --set "solid.shape=\"$(printf 'x%.0s' $(seq 5000))\""
 expect_refusal stiff-exit 2 "run.dt = 1e-06 s is unstable" run explosion --set solid.diameter=8 --set material.E=1e300
 # A scene name that does not exist lists the scenes (it named a path inside the asset folder).
-expect_refusal unknown-scene 2 "no scene named 'nosuch'; the scenes are explosion, impact, uniaxial" run nosuch
+expect_refusal unknown-scene 2 "no scene named 'nosuch'; the scenes are explosion, impact, plate, uniaxial" run nosuch
 
 finish cli_reliability "all cases behave"
