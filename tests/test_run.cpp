@@ -199,17 +199,18 @@ TEST(Run, QuietTimeIsCountedInWholeSteps) {
 }
 
 // The stop rule in time hardly moves when dt halves. A 16 cm disc (about 180 polygons) under
-// both contact laws, dt = 1e-6 s and 5e-7 s: the stop times must agree within a quarter of
-// run.quiet_time (75 us). The scale: a rule of 300 steps shortens the quiet span alone by half of
-// it (150 us) when dt halves; a quarter leaves room for the last break moving with the
-// trajectory, and is still half of what the step count moves by construction. The same runs with
-// run.quiet_steps = 300 are the control: their stops move by more than that tolerance
-// (measured when the test was written: 551 us under the paper's law, 166 us under the potential).
+// both contact laws, dt = 1e-6 s and 5e-7 s, with a gentle explosion (E0 = 1e8 erg): its beams
+// break within the first ~0.6 ms, where the trajectory is converged in dt (Gear is 5th order),
+// so the last break moves by less than a step and the stop time with it; 5 us (5 steps of 1e-6
+// s) is the tolerance. At the paper's E0 the breaking is chaotic: single runs' last breaks move
+// by hundreds of us either way when dt halves (seeds 1-8, measured), which says nothing about
+// the rule, so the test does not use it. The same runs with run.quiet_steps = 300 are the
+// control: their quiet span halves, 300 us to 150 us, so their stops must move by over 100 us.
 TEST(Run, StopTimeHardlyMovesWhenDtHalves) {
-  const double tolerance = 0.25 * RunDef{}.quiet_time;  // s
+  const double tolerance = 5e-6;  // s
   for (const char* law : {"paper", "potential"}) {
     auto stop_time = [&](const char* dt, bool step_count) {
-      std::vector<std::string> sets = {"solid.diameter=16", std::string("contacts.law=") + law,
+      std::vector<std::string> sets = {"solid.diameter=16", "explosion.energy=1e8", std::string("contacts.law=") + law,
                                        std::string("run.dt=") + dt};
       if (step_count) sets.push_back("run.quiet_steps=300");
       RunOptions o;
@@ -224,7 +225,7 @@ TEST(Run, StopTimeHardlyMovesWhenDtHalves) {
     EXPECT_NEAR(half, full, tolerance) << law;
     const double full_steps = stop_time("1e-6", true), half_steps = stop_time("5e-7", true);
     EXPECT_EQ(full_steps, full) << law << ": 300 steps of 1e-6 s are run.quiet_time";
-    EXPECT_GT(std::abs(half_steps - full_steps), tolerance) << law << ": the control";
+    EXPECT_GT(std::abs(half_steps - full_steps), 100e-6) << law << ": the control";
   }
 }
 
