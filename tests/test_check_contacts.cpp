@@ -103,5 +103,91 @@ TEST(CheckContacts, DynamicAgreesWithBox2d) {
   }
 }
 
+// ---------------------------------------------------------------- the plate
+
+PlateCheckOptions small_plate_options() {
+  PlateCheckOptions options;
+  options.random_polygons = 3000;
+  options.seed = 7;
+  options.lattice_diameter = 16;  // cm: ~180 cells
+  return options;
+}
+
+const PlateCheckReport& unmodified_plate_report() {
+  static const PlateCheckReport report = run_plate_check(small_plate_options());
+  return report;
+}
+
+// Polygons on a plate against b2CollidePolygons with a 16 x 8 box whose top face is the plate's
+// surface (bounds derived in app/crosscheck/check_contacts.cpp, plate check).
+TEST(CheckContactsPlate, StaticAgreesWithBox2d) {
+  const PlateCheckReport& r = unmodified_plate_report();
+  print_plate_report(stdout, r, false);
+  EXPECT_TRUE(r.passed());
+  for (const std::string& v : r.violations) ADD_FAILURE() << v;
+  // Enough of every kind: the placement mixture puts ~50 % at small depths, ~25 % deeper.
+  EXPECT_GT(r.both_contact, 1500);
+  EXPECT_GT(r.both_clear, 300);
+  EXPECT_GT(r.one_point, 500);
+  EXPECT_GT(r.two_points, 300);
+  EXPECT_GT(r.face_contacts, 50);
+  EXPECT_GT(r.contained, 30);
+  // Contact yes/no agrees outside the borderline band, with no exception (no corners in play).
+  EXPECT_EQ(r.disagree, 0);
+  // Away from the box's corners Box2D's reference face is always the box's top face.
+  EXPECT_EQ(r.reference_on_polygon, 0);
+  // Depths and points agree to Box2D's float rounding at ~5 units (~5e-7; measured max 3e-7).
+  EXPECT_LT(r.depth_difference.max, 1e-6);
+  EXPECT_LT(r.vertex_error.max, 1e-6);
+  EXPECT_EQ(r.point_inside, r.face_contacts);
+}
+
+// A flipped plate normal is caught on every contact.
+TEST(CheckContactsPlate, FlippedNormalIsCaught) {
+  PlateCheckOptions options = small_plate_options();
+  options.hook = [](Contact* c) { c->normal = -c->normal; };
+  const PlateCheckReport r = run_plate_check(options);
+  EXPECT_FALSE(r.passed());
+  EXPECT_EQ(r.angle_over, r.both_contact);
+  for (const std::string& v : r.violations) std::printf("  (expected) %s\n", v.c_str());
+}
+
+// A force point moved by 0.1 (a tenth of a polygon) along x, or by 1e-3 along the normal (off the
+// surface), is caught: off the midpoint of Box2D's chord, and (for the second) off its face.
+TEST(CheckContactsPlate, MisplacedForcePointIsCaught) {
+  PlateCheckOptions options = small_plate_options();
+  options.hook = [](Contact* c) { c->point += Vec2(0.1, 0); };
+  const PlateCheckReport along = run_plate_check(options);
+  EXPECT_FALSE(along.passed());
+  const int two_crossings = along.both_contact - along.contained;
+  EXPECT_EQ(along.chord_over, two_crossings);
+  options.hook = [](Contact* c) { c->point += 1e-3 * c->normal; };
+  const PlateCheckReport off = run_plate_check(options);
+  EXPECT_FALSE(off.passed());
+  EXPECT_EQ(off.point_off_face, two_crossings);
+  // The chord's allowance grows as 1/sin(angle of the crossed edge to the surface): a nearly
+  // parallel edge may allow 1e-3.
+  EXPECT_GT(off.chord_over, 0.99 * two_crossings);
+}
+
+// A polygon dropped on the plate (our World) and on a static box (b2World), friction 0: same
+// rebound direction within the pairs' tolerance, tangential velocity kept by both.
+TEST(CheckContactsPlate, DynamicAgreesWithBox2d) {
+  const PlateDynamicReport r = run_plate_dynamic_check();
+  print_plate_dynamic_report(stdout, r);
+  EXPECT_TRUE(r.passed());
+  for (const std::string& v : r.violations) ADD_FAILURE() << v;
+  ASSERT_EQ(r.drops.size(), 6u);
+  for (const DropComparison& d : r.drops) {
+    SCOPED_TRACE(d.name + " at " + std::to_string(d.speed) + " cm/s");
+    // A flat face on the plate: the chord's midpoint does not move with the depth, so the paper's
+    // law is a linear spring along the normal and the rebound elastic up to the Gear scheme's
+    // error (as the pairs' head-on case: measured 1.000002).
+    EXPECT_NEAR(d.restitution, 1.0, 1e-4);
+    EXPECT_LT(d.ours_tangential_change, 1e-12);
+    EXPECT_LT(d.box2d_tangential_change, 1e-5);
+  }
+}
+
 }  // namespace
 }  // namespace fragsim

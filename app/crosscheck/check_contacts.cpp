@@ -39,6 +39,7 @@
 #include "sim/clip.h"
 #include "sim/lattice.h"
 #include "sim/model.h"
+#include "sim/plate.h"
 #include "sim/polygon.h"
 #include "sim/random.h"
 #include "sim/world.h"
@@ -789,6 +790,579 @@ DynamicCheckReport run_dynamic_check() {
   return report;
 }
 
+// ---------------------------------------------------------------- plate check (static)
+
+namespace {
+
+// The box: 16 x 8 units, its top face (y = 0 in the body frame, centred on the body's origin) the
+// plate's surface. Polygons (<= 1.4 units across) are placed within kPlateOffset of the face's
+// centre, so at least 3 units from its corners: Box2D's side planes never clip the incident edge,
+// and the box's own faces are its reference (a polygon face tilted by alpha from the surface has
+// a separation smaller than the top face's by >= 3 sin(alpha) minus its length times sin(alpha),
+// and Box2D switches to it only if larger by 5e-4).
+constexpr double kBoxHalfWidth = 8.0, kBoxHalfHeight = 4.0;
+constexpr double kPlateOffset = 4.0;
+
+// Box2D computes in the box's frame, in float: the polygon's vertices, <= ~5 units from the
+// face's centre, carry ~5e-7 of rounding after the transform, its rotation's sin and cos ~6e-8
+// each (we take the same float rotation, normalised in double). 1e-5 is ~20 of those.
+constexpr double kPlateFloatLength = 1e-5;
+// Normal: Box2D's is the box's float face normal, ours the same rotation normalised: ~1e-7 rad.
+constexpr double kPlateAngleSlack = 1e-5;  // rad
+// Our point on Box2D's face line, relative to the polygon's size (~1 unit): float slack.
+constexpr double kPlatePointOffFace = kPlateFloatLength;
+
+// The box as Box2D holds it, and our plate on its top face.
+struct BoxPlate {
+  b2PolygonShape box;
+  b2Transform transform;
+  Plate plate;
+  Vec2 tangent;  // unit, along the surface (the box's +x)
+};
+
+BoxPlate box_plate(const Vec2& face_centre, double angle) {
+  BoxPlate b;
+  b.box.SetAsBox(static_cast<float>(kBoxHalfWidth), static_cast<float>(kBoxHalfHeight),
+                 b2Vec2(0.0f, -static_cast<float>(kBoxHalfHeight)), 0.0f);
+  b.box.m_radius = 0.0f;
+  b.transform.Set(b2Vec2(static_cast<float>(face_centre.x()), static_cast<float>(face_centre.y())),
+                  static_cast<float>(angle));
+  b.plate.point = Vec2(b.transform.p.x, b.transform.p.y);
+  b.plate.normal = Vec2(-static_cast<double>(b.transform.q.s), b.transform.q.c).normalized();
+  b.tangent = Vec2(b.plate.normal.y(), -b.plate.normal.x());
+  return b;
+}
+
+// Where a ray along the surface from `from` to `to` enters the polygon (Box2D's ray cast).
+bool ray_entry(const b2PolygonShape& shape, const Vec2& from, const Vec2& to, Vec2* entry) {
+  b2RayCastInput input;
+  input.p1.Set(static_cast<float>(from.x()), static_cast<float>(from.y()));
+  input.p2.Set(static_cast<float>(to.x()), static_cast<float>(to.y()));
+  input.maxFraction = 1.0f;
+  b2Transform identity;
+  identity.SetIdentity();
+  b2RayCastOutput output;
+  if (!shape.RayCast(&output, input, identity, 0)) return false;
+  const Vec2 p1(input.p1.x, input.p1.y), p2(input.p2.x, input.p2.y);
+  *entry = p1 + static_cast<double>(output.fraction) * (p2 - p1);
+  return true;
+}
+
+// Compares one polygon (float values, CCW, Box2D shape made from them) on the box plate.
+PlateComparison compare_plate(const Polygon& polygon, const b2PolygonShape& shape, const BoxPlate& b,
+                              const ContactHook& hook) {
+  PlateComparison c;
+  c.polygon = polygon;
+  c.plate = b.plate;
+  const Plate& plate = b.plate;
+  const int n = static_cast<int>(polygon.size());
+
+  // Ours, as the world calls it (sim/plate.cpp add_plate_forces), on the same plate.
+  const PolygonProperties p = polygon_properties(polygon, 1, 1);
+  c.ours_contact = compute_plate_contact(polygon.data(), n, p.equal_area_diameter, p.area, kY, plate,
+                                         ContactLaw::kPaper, &c.contact);
+  if (c.ours_contact && hook) hook(&c.contact);
+  PlateOverlap overlap;
+  clip_by_plate(polygon.data(), n, plate, &overlap);
+  c.crossings = overlap.crossing_count;
+  c.crossing[0] = overlap.first_crossing;
+  c.crossing[1] = overlap.second_crossing;
+  double lowest = INFINITY, closest_to_surface = INFINITY;
+  for (const Vec2& v : polygon) {
+    const double h = plate.height(v);
+    lowest = std::min(lowest, h);
+    closest_to_surface = std::min(closest_to_surface, std::abs(h));
+    if (h < 0) ++c.submerged;
+  }
+  c.ours_depth = -lowest;
+  if (c.crossings == 2) {
+    c.chord_length = (c.crossing[1] - c.crossing[0]).norm();
+    if (c.chord_length > 0) c.ours_mean_depth = overlap.area / c.chord_length;
+  }
+
+  // Box2D: the box is A, the polygon B, so the manifold's normal points from the box to the
+  // polygon (the direction of the force on it, as ours).
+  b2Transform identity;
+  identity.SetIdentity();
+  b2Manifold manifold;
+  b2CollidePolygons(&manifold, &b.box, b.transform, &shape, identity);
+  c.box2d_points = manifold.pointCount;
+  if (manifold.pointCount > 0) {
+    b2WorldManifold world;
+    world.Initialize(&manifold, b.transform, 0.0f, identity, 0.0f);
+    c.box2d_face_box = manifold.type == b2Manifold::e_faceA;
+    c.box2d_normal = Vec2(world.normal.x, world.normal.y);
+    double deepest = 0;
+    for (int k = 0; k < manifold.pointCount; ++k) {
+      c.box2d_point[k] = Vec2(world.points[k].x, world.points[k].y);
+      c.box2d_separation[k] = world.separations[k];
+      deepest = std::min(deepest, c.box2d_separation[k]);
+    }
+    c.box2d_depth = -deepest;
+  } else {
+    b2DistanceInput input;
+    input.proxyA.Set(&b.box, 0);
+    input.proxyB.Set(&shape, 0);
+    input.transformA = b.transform;
+    input.transformB = identity;
+    input.useRadii = false;
+    b2SimplexCache cache;
+    cache.count = 0;
+    b2DistanceOutput output;
+    b2Distance(&output, &cache, &input);
+    c.box2d_depth = -static_cast<double>(output.distance);
+  }
+
+  // Contact yes/no; borderline as for the pairs.
+  const bool box2d_contact = c.box2d_points > 0 && c.box2d_depth > 0;
+  c.borderline = std::abs(c.box2d_depth) <= kBorderlineDepth ||
+                 (overlap.area > 0 && overlap.area <= kBorderlineAreaFraction * p.area);
+  c.agree = c.ours_contact == box2d_contact;
+  c.depth_difference = std::abs(c.ours_depth - c.box2d_depth);
+  if (c.borderline || !c.ours_contact || !box2d_contact) return c;
+
+  c.angle = angle_between(c.contact.normal, c.box2d_normal);
+
+  // Box2D's points are half-way between an incident vertex (clipped by the face's side planes,
+  // which here never cut) and its projection on the face: point + separation/2 * normal is a
+  // vertex of the polygon, below our surface by that separation.
+  for (int k = 0; k < c.box2d_points; ++k) {
+    const Vec2 vertex = c.box2d_point[k] + 0.5 * c.box2d_separation[k] * c.box2d_normal;
+    double nearest = INFINITY;
+    for (const Vec2& v : polygon) nearest = std::min(nearest, (v - vertex).norm());
+    c.vertex_error = std::max({c.vertex_error, nearest, std::abs(plate.height(vertex) - c.box2d_separation[k])});
+  }
+  // Box2D's incident edge is the polygon's edge most nearly anti-parallel to the face normal, one
+  // of the two at the deepest vertex: it keeps that edge's submerged ends, so it reports at most
+  // as many points as there are submerged vertices, and fewer where the deepest vertex's flatter
+  // edge rises out of the plate while a steeper one goes to a submerged neighbour (counted).
+  // Vertices within the float slack of the surface may go either way.
+  c.count_mismatch = closest_to_surface > kPlateFloatLength && c.box2d_points > c.submerged;
+  c.box2d_dropped_vertex = closest_to_surface > kPlateFloatLength && c.box2d_points < std::min(2, c.submerged);
+
+  if (c.crossings != 2) return c;  // wholly in the plate: our point is the centroid
+
+  // Our force point lies on Box2D's face line (the projection of its incident points).
+  const Vec2 face_point = c.box2d_point[0] - 0.5 * c.box2d_separation[0] * c.box2d_normal;
+  c.point_height = std::abs(c.box2d_normal.dot(c.contact.point - face_point));
+
+  // Our point is the midpoint of P1P2, where the boundary crosses the surface. Box2D finds the
+  // same two points by casting rays along the face line onto the polygon from either side. A
+  // crossing on an edge at angle beta to the surface moves by (line offset)/sin(beta) when the
+  // line moves, so the allowance is the float slack times (1 + 1/sin(beta1) + 1/sin(beta2)) / 2.
+  double reach = 1.0;  // bounding radius + 1: the rays start outside the polygon
+  for (const Vec2& v : polygon) reach = std::max(reach, (v - p.centroid).norm() + 1.0);
+  const Vec2 centre = p.centroid - plate.height(p.centroid) * plate.normal;  // on the surface
+  c.box2d_chord = ray_entry(shape, centre - reach * b.tangent, centre + reach * b.tangent, &c.box2d_chord_end[0]) &&
+                  ray_entry(shape, centre + reach * b.tangent, centre - reach * b.tangent, &c.box2d_chord_end[1]);
+  double allowance = 1;
+  for (int k = 0; k < n; ++k) {
+    const Vec2 v0 = polygon[k], v1 = polygon[(k + 1) % n];
+    if ((plate.height(v0) < 0) == (plate.height(v1) < 0)) continue;
+    const Vec2 edge = v1 - v0;
+    allowance += 0.5 / std::max(1e-6, std::abs(plate.normal.dot(edge)) / edge.norm());
+  }
+  c.chord_error = c.box2d_chord ? (c.contact.point - 0.5 * (c.box2d_chord_end[0] + c.box2d_chord_end[1])).norm() /
+                                      (kPlateFloatLength * allowance)
+                                : INFINITY;
+
+  // A vertex poking in (one vertex submerged): the overlap is the triangle P1 v P2, whose area
+  // is |P1P2| d / 2 exactly, d the vertex's depth: A/|P1P2| is half Box2D's depth.
+  if (c.submerged == 1 && c.chord_length > 0) c.half_depth_error = std::abs(c.ours_mean_depth - 0.5 * c.box2d_depth);
+
+  // Box2D's contact along the face against our point, as for the pairs: a thin face contact
+  // (two points spanning at least half of |P1P2|) must hold our point on its segment, up to the
+  // end pieces (2 d + 5 % of the segment, see kPointOvershootSlab).
+  c.thin = c.chord_length > 0 && c.box2d_depth <= kThinRatio * c.chord_length;
+  double low = b.tangent.dot(c.box2d_point[0]), high = low;
+  if (c.box2d_points == 2) {
+    low = std::min(low, b.tangent.dot(c.box2d_point[1]));
+    high = std::max(high, b.tangent.dot(c.box2d_point[1]));
+  }
+  c.segment_length = high - low;
+  const double along = b.tangent.dot(c.contact.point);
+  c.face_contact = c.thin && c.box2d_points == 2 && c.segment_length >= 0.5 * c.chord_length;
+  if (c.face_contact) {
+    c.point_overshoot = std::max({0.0, low - along, along - high});
+    c.point_inside = c.point_overshoot <= kPointOvershootSlab * c.box2d_depth + kPointSegmentSlack * c.segment_length;
+  } else if (c.box2d_points == 1 && c.chord_length > 0) {
+    c.point_tangent_offset = std::abs(along - low) / c.chord_length;
+  }
+  return c;
+}
+
+// Depth of the lowest vertex below the surface: a mixture of gaps, near touching, small and
+// large overlaps, and polygons wholly inside the plate (extent: the polygon's height along n).
+double random_plate_depth(Random& random, double extent) {
+  const double r = random.uniform();
+  if (r < 0.15) return -0.1 * random.uniform();  // clear
+  if (r < 0.25) {                                // near touching: +-1e-7 .. 1e-3
+    const double sign = random.uniform() < 0.5 ? -1 : 1;
+    return sign * std::pow(10.0, -7 + 4 * random.uniform());
+  }
+  if (r < 0.75) return 0.03 * random.uniform();  // small
+  return 1.2 * extent * random.uniform();        // large, some wholly inside
+}
+
+struct PlateAccumulator {
+  PlateCheckReport report;
+  std::vector<double> angle, depth, vertex, point_height, chord, half_depth, overshoot, tangent_offset;
+  std::vector<std::pair<double, PlateComparison>> worst;
+
+  void keep(double score, const PlateComparison& c) {
+    constexpr size_t kKept = 5;
+    if (worst.size() == kKept && score <= worst.back().first) return;
+    worst.emplace_back(score, c);
+    std::sort(worst.begin(), worst.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    if (worst.size() > kKept) worst.pop_back();
+  }
+
+  void add(const PlateComparison& c) {
+    PlateCheckReport& r = report;
+    ++r.compared;
+    if (c.borderline) {
+      ++r.borderline;
+      return;
+    }
+    if (!c.agree) {
+      ++r.disagree;
+      keep(INFINITY, c);
+      return;
+    }
+    if (!c.ours_contact) {
+      ++r.both_clear;
+      return;
+    }
+    ++r.both_contact;
+    if (!c.box2d_face_box) ++r.reference_on_polygon;
+    (c.box2d_points == 1 ? r.one_point : r.two_points) += 1;
+    angle.push_back(c.angle);
+    depth.push_back(c.depth_difference);
+    vertex.push_back(c.vertex_error);
+    if (c.angle > kPlateAngleSlack) ++r.angle_over;
+    if (c.depth_difference > kPlateFloatLength) ++r.depth_over;
+    if (c.vertex_error > kPlateFloatLength) ++r.vertex_over;
+    if (c.count_mismatch) ++r.count_mismatch;
+    if (c.box2d_dropped_vertex) ++r.box2d_dropped_vertex;
+    double score = std::max(
+        {c.angle / kPlateAngleSlack, c.depth_difference / kPlateFloatLength, c.vertex_error / kPlateFloatLength});
+    if (c.crossings != 2) {
+      ++r.contained;
+      keep(score, c);
+      return;
+    }
+    point_height.push_back(c.point_height);
+    if (c.point_height > kPlatePointOffFace) ++r.point_off_face;
+    score = std::max(score, c.point_height / kPlatePointOffFace);
+    chord.push_back(c.chord_error);
+    if (!(c.chord_error <= 1)) ++r.chord_over;
+    score = std::max(score, c.chord_error);
+    if (c.submerged == 1) {
+      half_depth.push_back(c.half_depth_error);
+      if (c.half_depth_error > kPlateFloatLength) ++r.half_depth_over;
+    }
+    if (c.thin) ++r.thin;
+    if (c.face_contact) {
+      ++r.face_contacts;
+      (c.point_inside ? r.point_inside : r.point_outside) += 1;
+      overshoot.push_back(c.point_overshoot / c.box2d_depth);
+      if (!c.point_inside) score = INFINITY;
+    } else if (c.box2d_points == 1) {
+      tangent_offset.push_back(c.point_tangent_offset);
+    }
+    keep(score, c);
+  }
+
+  void violation(const char* format, double a) {
+    char line[256];
+    std::snprintf(line, sizeof line, format, a);
+    report.violations.push_back(line);
+  }
+
+  PlateCheckReport finish() {
+    PlateCheckReport& r = report;
+    r.angle = distribution(angle);
+    r.depth_difference = distribution(depth);
+    r.vertex_error = distribution(vertex);
+    r.point_height = distribution(point_height);
+    r.chord_error = distribution(chord);
+    r.half_depth_error = distribution(half_depth);
+    r.point_overshoot = distribution(overshoot);
+    r.point_tangent_offset = distribution(tangent_offset);
+    for (auto& entry : worst) r.worst.push_back(entry.second);
+    if (r.disagree > 0) violation("plate: %.0f polygons outside the borderline band disagree on contact", r.disagree);
+    if (r.angle_over > 0) violation("plate: %.0f contacts have normals more than 1e-5 rad from Box2D's", r.angle_over);
+    if (r.depth_over > 0)
+      violation("plate: %.0f contacts have a deepest vertex more than 1e-5 from Box2D's depth", r.depth_over);
+    if (r.vertex_over > 0)
+      violation("plate: %.0f contacts have a Box2D point that is not a submerged vertex of ours", r.vertex_over);
+    if (r.count_mismatch > 0)
+      violation("plate: %.0f contacts have more Box2D points than submerged vertices", r.count_mismatch);
+    if (r.point_off_face > 0) violation("plate: %.0f contacts have our force point off Box2D's face", r.point_off_face);
+    if (r.chord_over > 0)
+      violation("plate: %.0f contacts have our force point off the midpoint of Box2D's chord", r.chord_over);
+    if (r.half_depth_over > 0)
+      violation("plate: %.0f vertex contacts have A/|P1P2| off half Box2D's depth", r.half_depth_over);
+    if (r.point_outside > 0)
+      violation("plate: %.0f thin face contacts have our force point off Box2D's segment", r.point_outside);
+    if (r.one_point == 0 || r.face_contacts == 0 || r.contained == 0)
+      violation("plate: too few contacts of some kind were compared (%.0f)", r.both_contact);
+    return r;
+  }
+};
+
+}  // namespace
+
+PlateCheckReport run_plate_check(const PlateCheckOptions& options) {
+  PlateAccumulator accumulator;
+  PlateCheckReport& r = accumulator.report;
+  Random random(options.seed + 0x9e3779b97f4a7c15ULL);  // not the pairs' sequence
+
+  // Places a polygon (centroid at the origin) on a plate at a random angle: the face's centre
+  // within kPlateOffset of the polygon along the surface, the lowest vertex at a random depth.
+  auto place = [&](const Polygon& local, PlateComparison::Source source, int index) {
+    const double angle = 2 * M_PI * random.uniform();
+    const Vec2 normal(-std::sin(angle), std::cos(angle)), tangent(normal.y(), -normal.x());
+    double lowest = INFINITY, highest = -INFINITY;
+    for (const Vec2& v : local) lowest = std::min(lowest, normal.dot(v)), highest = std::max(highest, normal.dot(v));
+    const double depth = random_plate_depth(random, highest - lowest);
+    const double offset = kPlateOffset * (2 * random.uniform() - 1);
+    const BoxPlate b = box_plate(-offset * tangent + (lowest + depth) * normal, angle);
+    const Polygon polygon = to_float_values(local);
+    b2PolygonShape shape;
+    if (!make_box2d_polygon(polygon, &shape)) {
+      ++r.skipped;
+      return;
+    }
+    PlateComparison c = compare_plate(polygon, shape, b, options.hook);
+    c.source = source;
+    c.index = index;
+    accumulator.add(c);
+  };
+
+  for (int k = 0; k < options.random_polygons; ++k) {
+    ++r.random_polygons;
+    place(random_convex(random, 0.6 + 0.8 * random.uniform()), PlateComparison::Source::kRandom, k);
+  }
+  if (options.lattice_diameter > 0) {
+    LatticeDef lattice;
+    lattice.seed = options.seed;
+    lattice.diameter = options.lattice_diameter;
+    const Model model = build_model(build_lattice(lattice), 5.0, 5e9, kY, lattice.cell);
+    for (int k = 0; k < model.polygon_count; ++k) {
+      ++r.lattice_polygons;
+      if (model.vertex_count(k) > b2_maxPolygonVertices) {
+        ++r.skipped;
+        continue;
+      }
+      Polygon local;
+      for (int v = model.vertex_begin[k]; v < model.vertex_begin[k + 1]; ++v)
+        local.push_back(model.local_vertices[v] / lattice.cell);
+      place(local, PlateComparison::Source::kLattice, k);
+    }
+  }
+  return accumulator.finish();
+}
+
+// ---------------------------------------------------------------- plate check (dynamic)
+
+namespace {
+
+// The plate's surface is tilted by 20 degrees (normal (-sin, cos)); the polygon starts 1e-3 cm
+// above it and arrives at `speed`, `incidence` from the normal, along +tangent.
+constexpr double kDropTilt = 20 * M_PI / 180;
+// Tangential velocity change / speed allowed (frictionless): ours, the force is f * normal and
+// rounding leaves ~1e-16 f along the tangent per step; Box2D's, its float normal (~1e-7 rad) times
+// a normal impulse of ~2 speed, and its float velocities.
+constexpr double kOursTangentialDrift = 1e-12;
+constexpr double kBox2dTangentialDrift = 1e-5;
+
+struct DropSetup {
+  std::string name;
+  Polygon polygon;  // cm, world frame, CCW
+  Vec2 velocity;    // cm/s
+};
+
+// Ours: the polygon alone (no beams) above the plate, integrated until 100 steps after it left.
+void drop_ours(const DropSetup& setup, const Plate& plate, DropComparison* out) {
+  Tessellation t;
+  t.cells = {setup.polygon};
+  t.cell_x = {0};
+  t.cell_y = {0};
+  t.on_boundary = {1};
+  PhysicsDef def;
+  def.dt = kOursStep;
+  def.beams_enabled = false;
+  def.breaking_enabled = false;
+  World world(build_model(t, kDensity, 5e9, kY, 1.0), def);
+  world.set_plate(plate);
+  world.set_velocity(0, setup.velocity, 0);
+  world.initialize();
+  bool touched = false;
+  int clear_steps = 0, contact_steps = 0;
+  for (int s = 0; s < 2000000 && clear_steps < 100; ++s) {
+    world.step();
+    if (world.plate_contact_count() > 0) {
+      touched = true;
+      clear_steps = 0;
+      ++contact_steps;
+    } else if (touched) {
+      ++clear_steps;
+    }
+  }
+  out->ours_separated = touched && clear_steps >= 100;
+  out->contact_time = contact_steps * kOursStep;
+  out->ours_velocity = world.velocity(0);
+  out->ours_spin = world.angular_velocity(0);
+  out->ours_normal_ratio = -out->ours_velocity.dot(plate.normal) / setup.velocity.dot(plate.normal);
+}
+
+// Box2D: a static 16 x 8 cm box whose top face is the plate's surface, the polygon dynamic,
+// friction 0, the given restitution at every approach speed, no sleeping.
+void drop_box2d(const DropSetup& setup, const Plate& plate, double restitution, DropComparison* out) {
+  b2World world(b2Vec2(0.0f, 0.0f));
+  world.SetAllowSleeping(false);
+  b2BodyDef ground_def;
+  ground_def.position.Set(static_cast<float>(plate.point.x()), static_cast<float>(plate.point.y()));
+  ground_def.angle = static_cast<float>(std::atan2(-plate.normal.x(), plate.normal.y()));
+  b2Body* ground = world.CreateBody(&ground_def);
+  b2PolygonShape box;
+  box.SetAsBox(static_cast<float>(kBoxHalfWidth), static_cast<float>(kBoxHalfHeight),
+               b2Vec2(0.0f, -static_cast<float>(kBoxHalfHeight)), 0.0f);
+  box.m_radius = 0.0f;
+  b2FixtureDef ground_fixture;
+  ground_fixture.shape = &box;
+  ground_fixture.friction = 0.0f;
+  ground_fixture.restitution = static_cast<float>(restitution);
+  ground_fixture.restitutionThreshold = 0.0f;
+  ground->CreateFixture(&ground_fixture);
+
+  const PolygonProperties p = polygon_properties(setup.polygon, kDensity, kThickness);
+  b2BodyDef body_def;
+  body_def.type = b2_dynamicBody;
+  body_def.position.Set(static_cast<float>(p.centroid.x()), static_cast<float>(p.centroid.y()));
+  b2Body* body = world.CreateBody(&body_def);
+  b2Vec2 vertices[b2_maxPolygonVertices];
+  const int n = static_cast<int>(setup.polygon.size());
+  for (int v = 0; v < n; ++v) {
+    const Vec2 local = setup.polygon[v] - p.centroid;
+    vertices[v].Set(static_cast<float>(local.x()), static_cast<float>(local.y()));
+  }
+  b2PolygonShape shape;
+  shape.Set(vertices, n);
+  shape.m_radius = 0.0f;
+  b2FixtureDef fixture;
+  fixture.shape = &shape;
+  fixture.density = static_cast<float>(kDensity * kThickness);
+  fixture.friction = 0.0f;
+  fixture.restitution = static_cast<float>(restitution);
+  fixture.restitutionThreshold = 0.0f;
+  body->CreateFixture(&fixture);
+  body->SetLinearVelocity(b2Vec2(static_cast<float>(setup.velocity.x()), static_cast<float>(setup.velocity.y())));
+  bool touched = false;
+  int clear_steps = 0;
+  for (int s = 0; s < 100000 && clear_steps < 100; ++s) {
+    world.Step(static_cast<float>(kBox2dStep), kBox2dVelocityIterations, kBox2dPositionIterations);
+    bool touching = false;
+    for (b2Contact* c = world.GetContactList(); c; c = c->GetNext()) touching = touching || c->IsTouching();
+    if (touching) {
+      touched = true;
+      clear_steps = 0;
+    } else if (touched) {
+      ++clear_steps;
+    }
+  }
+  out->box2d_separated = touched && clear_steps >= 100;
+  const b2Vec2 v = body->GetLinearVelocity();
+  out->box2d_velocity = Vec2(v.x, v.y);
+  out->box2d_spin = body->GetAngularVelocity();
+}
+
+// A polygon in the plate's frame (x along the surface, y along the normal) to the world.
+Polygon to_plate_frame(const Polygon& p, const Plate& plate) {
+  const Vec2 tangent(plate.normal.y(), -plate.normal.x());
+  Polygon out;
+  for (const Vec2& v : p) out.push_back(plate.point + v.x() * tangent + v.y() * plate.normal);
+  return out;
+}
+
+std::vector<DropSetup> drop_setups(double speed, const Plate& plate) {
+  const Vec2 tangent(plate.normal.y(), -plate.normal.x());
+  const double gap = 1e-3;  // cm
+  auto arriving = [&](double incidence) {
+    return speed * (std::sin(incidence) * tangent - std::cos(incidence) * plate.normal);
+  };
+  std::vector<DropSetup> setups;
+  // Flat: a 1 x 0.6 cm block falls on its long side, at normal incidence and at 45 degrees.
+  const Polygon block = to_plate_frame(rectangle(-0.5, gap, 0.5, 0.6 + gap), plate);
+  setups.push_back({"flat, normal", block, arriving(0)});
+  setups.push_back({"flat, 45 deg", block, arriving(M_PI / 4)});
+  // Corner first: a 0.8 cm square turned by 30 degrees arrives at 30 degrees from the normal and
+  // spins off the plate.
+  const double angle = 30 * M_PI / 180, c = std::cos(angle), s = std::sin(angle);
+  Polygon turned = rectangle(-0.4, -0.4, 0.4, 0.4);
+  for (Vec2& v : turned) v = rotate(v, c, s);
+  double lowest = INFINITY;
+  for (const Vec2& v : turned) lowest = std::min(lowest, v.y());
+  turned = translated(turned, Vec2(0, gap - lowest));
+  setups.push_back({"corner, 30 deg", to_plate_frame(turned, plate), arriving(M_PI / 6)});
+  return setups;
+}
+
+}  // namespace
+
+PlateDynamicReport run_plate_dynamic_check() {
+  PlateDynamicReport report;
+  char line[256];
+  Plate plate;
+  plate.point = Vec2(0.3, -0.2);  // cm
+  plate.normal = Vec2(-std::sin(kDropTilt), std::cos(kDropTilt));
+  const Vec2 tangent(plate.normal.y(), -plate.normal.x());
+  for (double speed : kSpeeds) {
+    const std::vector<DropSetup> setups = drop_setups(speed, plate);
+    // Our coefficient of restitution, from the flat drop at normal incidence; Box2D's is set to it.
+    DropComparison flat;
+    drop_ours(setups[0], plate, &flat);
+    const double restitution = flat.ours_normal_ratio;
+    const double tolerance = kDirectionTolerance * std::pow(speed / kReferenceSpeed, 2.0 / 3.0);
+    for (const DropSetup& setup : setups) {
+      DropComparison d;
+      d.name = setup.name;
+      d.speed = speed;
+      d.angle_tolerance = tolerance;
+      d.restitution = restitution;
+      drop_ours(setup, plate, &d);
+      drop_box2d(setup, plate, restitution, &d);
+      d.direction_angle = angle_between(d.ours_velocity, d.box2d_velocity);
+      d.ours_tangential_change = std::abs((d.ours_velocity - setup.velocity).dot(tangent)) / speed;
+      d.box2d_tangential_change = std::abs((d.box2d_velocity - setup.velocity).dot(tangent)) / speed;
+      if (!(d.direction_angle <= tolerance)) {
+        std::snprintf(line, sizeof line,
+                      "plate drop %s at %.0f cm/s: velocity directions differ by %.3f deg (bound %.2f)", d.name.c_str(),
+                      speed, d.direction_angle * 180 / M_PI, tolerance * 180 / M_PI);
+        report.violations.push_back(line);
+      }
+      // Frictionless: the tangential velocity is kept. Ours: the force is f * normal, ~1e-16 f
+      // along the tangent per step (rounding); Box2D's: its float normal (~1e-7 rad) times the
+      // normal impulse (~2 speed), and its float state.
+      if (!(d.ours_tangential_change <= kOursTangentialDrift) ||
+          !(d.box2d_tangential_change <= kBox2dTangentialDrift)) {
+        std::snprintf(line, sizeof line,
+                      "plate drop %s at %.0f cm/s: tangential velocity changed (ours %.1e, Box2D %.1e)", d.name.c_str(),
+                      speed, d.ours_tangential_change, d.box2d_tangential_change);
+        report.violations.push_back(line);
+      }
+      if (!d.ours_separated || !d.box2d_separated) {
+        std::snprintf(line, sizeof line, "plate drop %s at %.0f cm/s: the polygon did not leave the plate",
+                      d.name.c_str(), speed);
+        report.violations.push_back(line);
+      }
+      report.drops.push_back(d);
+    }
+  }
+  return report;
+}
+
 // ---------------------------------------------------------------- printing and the command
 
 namespace {
@@ -900,6 +1474,75 @@ void print_dynamic_report(std::FILE* out, const DynamicCheckReport& r) {
   for (const std::string& v : r.violations) std::fprintf(out, "  BOUND BROKEN: %s\n", v.c_str());
 }
 
+void print_plate_report(std::FILE* out, const PlateCheckReport& r, bool verbose) {
+  const double deg = 180 / M_PI;
+  std::fprintf(out, "plate check: b2CollidePolygons(box, polygon) vs compute_plate_contact\n");
+  std::fprintf(out, "  random polygons %d, lattice cells %d, skipped %d (Box2D cannot take them)\n", r.random_polygons,
+               r.lattice_polygons, r.skipped);
+  std::fprintf(out, "  compared %d: both contact %d, both clear %d, borderline %d, disagree %d\n", r.compared,
+               r.both_contact, r.both_clear, r.borderline, r.disagree);
+  std::fprintf(out,
+               "  contacts: Box2D one point %d, two points %d; wholly inside %d; thin %d, thin face contacts %d; "
+               "Box2D's reference face on the polygon %d\n",
+               r.one_point, r.two_points, r.contained, r.thin, r.face_contacts, r.reference_on_polygon);
+  std::fprintf(out, "  %-40s %6s %11s %11s %11s\n", "", "n", "median", "95th", "max");
+  print_distribution(out, "normal angle (deg)", r.angle, deg);
+  print_distribution(out, "|deepest vertex - Box2D depth|", r.depth_difference, 1);
+  print_distribution(out, "Box2D points vs our vertices", r.vertex_error, 1);
+  print_distribution(out, "our point off Box2D's face", r.point_height, 1);
+  print_distribution(out, "point vs Box2D chord / allowance", r.chord_error, 1);
+  print_distribution(out, "|A/|P1P2| - depth/2|, one vertex in", r.half_depth_error, 1);
+  print_distribution(out, "face contacts: point overshoot / d", r.point_overshoot, 1);
+  print_distribution(out, "one point: point offset / |P1P2|", r.point_tangent_offset, 1);
+  std::fprintf(out, "  force point on Box2D's segment (thin face contacts): %d of %d\n", r.point_inside,
+               r.face_contacts);
+  std::fprintf(out, "  Box2D keeps one of two or more submerged vertices (its incident edge rises out): %d\n",
+               r.box2d_dropped_vertex);
+  std::fprintf(out,
+               "  over bounds: angle %d, depth %d, Box2D point %d, point count %d, point off face %d, chord %d, "
+               "half depth %d, segment %d\n",
+               r.angle_over, r.depth_over, r.vertex_over, r.count_mismatch, r.point_off_face, r.chord_over,
+               r.half_depth_over, r.point_outside);
+  if (verbose && !r.worst.empty()) {
+    std::fprintf(out, "  worst cases (disagreements, then the largest deviation relative to its bound):\n");
+    for (const PlateComparison& c : r.worst) {
+      std::fprintf(out,
+                   "    %s %d: ours %s (%d crossings, %d vertices in, deepest %.3e, |P1P2| %.3e); Box2D %d points "
+                   "(depth %.3e, reference face on the %s)\n",
+                   c.source == PlateComparison::Source::kRandom ? "random polygon" : "lattice cell", c.index,
+                   c.ours_contact ? "contact" : "clear", c.crossings, c.submerged, c.ours_depth, c.chord_length,
+                   c.box2d_points, c.box2d_depth, c.box2d_face_box ? "box" : "polygon");
+      std::fprintf(out,
+                   "      plate point (%.9g, %.9g) normal (%.9f, %.9f); ours: point (%.6f, %.6f); Box2D: normal "
+                   "(%.9f, %.9f)",
+                   c.plate.point.x(), c.plate.point.y(), c.plate.normal.x(), c.plate.normal.y(), c.contact.point.x(),
+                   c.contact.point.y(), c.box2d_normal.x(), c.box2d_normal.y());
+      for (int k = 0; k < c.box2d_points; ++k)
+        std::fprintf(out, " point (%.6f, %.6f) separation %.3e", c.box2d_point[k].x(), c.box2d_point[k].y(),
+                     c.box2d_separation[k]);
+      std::fprintf(out, "\n");
+      print_polygon(out, "polygon", c.polygon);
+    }
+  }
+  for (const std::string& v : r.violations) std::fprintf(out, "  BOUND BROKEN: %s\n", v.c_str());
+}
+
+void print_plate_dynamic_report(std::FILE* out, const PlateDynamicReport& r) {
+  std::fprintf(out,
+               "plate drops: World (dt %.0e s) vs b2World with a static box (dt %.0e s), friction 0, plate tilted "
+               "by %.0f deg, Box2D's restitution = ours measured flat at normal incidence\n",
+               kOursStep, kBox2dStep, kDropTilt * 180 / M_PI);
+  for (const DropComparison& d : r.drops)
+    std::fprintf(out,
+                 "  %s at %.0f cm/s: restitution %.6f, our contact lasts %.2e s; ours v (%9.4f, %9.4f) w %9.4f, "
+                 "Box2D v (%9.4f, %9.4f) w %9.4f; direction %.4f deg (bound %.2f); tangential change ours %.1e, "
+                 "Box2D %.1e\n",
+                 d.name.c_str(), d.speed, d.restitution, d.contact_time, d.ours_velocity.x(), d.ours_velocity.y(),
+                 d.ours_spin, d.box2d_velocity.x(), d.box2d_velocity.y(), d.box2d_spin, d.direction_angle * 180 / M_PI,
+                 d.angle_tolerance * 180 / M_PI, d.ours_tangential_change, d.box2d_tangential_change);
+  for (const std::string& v : r.violations) std::fprintf(out, "  BOUND BROKEN: %s\n", v.c_str());
+}
+
 int check_contacts_command(const CheckContactsArgs& args) {
   StaticCheckOptions options;
   options.random_pairs = args.pairs;
@@ -913,6 +1556,18 @@ int check_contacts_command(const CheckContactsArgs& args) {
     const DynamicCheckReport dynamic = run_dynamic_check();
     print_dynamic_report(stdout, dynamic);
     passed = passed && dynamic.passed();
+  }
+  PlateCheckOptions plate_options;
+  plate_options.random_polygons = args.plate_polygons;
+  plate_options.seed = args.seed;
+  plate_options.lattice_diameter = args.lattice_diameter;
+  const PlateCheckReport plate = run_plate_check(plate_options);
+  print_plate_report(stdout, plate, args.verbose);
+  passed = passed && plate.passed();
+  if (args.dynamic) {
+    const PlateDynamicReport drops = run_plate_dynamic_check();
+    print_plate_dynamic_report(stdout, drops);
+    passed = passed && drops.passed();
   }
   std::printf("%s\n", passed ? "check-contacts: all bounds hold" : "check-contacts: FAILED");
   return passed ? 0 : 1;

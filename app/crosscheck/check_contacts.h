@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `fragsim check-contacts`: cross-check of our convex-pair contact (sim/contact.h,
 // docs/model.md#contacts) against Box2D 2.4.1, statically (b2CollidePolygons on the same polygons) and
-// dynamically (two unbonded polygons colliding in our World and in a b2World).
+// dynamically (two unbonded polygons colliding in our World and in a b2World); and of the plate's
+// contact (sim/plate.h) against a polygon on a large static box whose top face is the plate's
+// surface, statically and dynamically (a polygon dropped on the plate / on the box).
 // The comparison lives in app/check_contacts.cpp, which tests/test_check_contacts.cpp also
 // compiles; the CLI only prints the reports.
 #pragma once
@@ -13,6 +15,7 @@
 #include <vector>
 
 #include "sim/contact.h"
+#include "sim/plate.h"
 #include "sim/vec2.h"
 
 namespace fragsim {
@@ -24,6 +27,7 @@ struct CheckContactsArgs {
   double lattice_diameter = 30.0;  // cm, disc lattice compressed for the neighbour pairs
   double compression = 0.01;       // fraction by which the lattice's centroids are pulled in
   bool dynamic = true;             // also run the collisions in both engines
+  int plate_polygons = 10000;      // random convex polygons placed on the plate
 };
 
 // Post-processes our contact before it is compared; empty in the product. The negative test
@@ -141,6 +145,104 @@ struct DynamicCheckReport {
 
 DynamicCheckReport run_dynamic_check();
 void print_dynamic_report(std::FILE* out, const DynamicCheckReport& report);
+
+// ---------------------------------------------------------------- plate check
+
+// One polygon on the plate. Lengths in Box2D units (the lattice cell, or ~1 for random polygons).
+// Box2D sees the plate as a static box (16 x 8 units) whose top face, centred on the body's
+// origin, is the plate's surface; the polygon lies within 4 units of the face's centre.
+struct PlateComparison {
+  enum class Source { kRandom, kLattice } source = Source::kRandom;
+  int index = 0;              // random polygon number, or lattice polygon id
+  std::vector<Vec2> polygon;  // CCW vertices exactly as Box2D got them (float values)
+  Plate plate;                // ours: the box's top face as Box2D holds it (float position and rotation)
+  // Ours.
+  bool ours_contact = false;
+  Contact contact;                                  // after the hook
+  int crossings = 0;                                // of the polygon's boundary with the surface
+  Vec2 crossing[2] = {Vec2::Zero(), Vec2::Zero()};  // P1, P2
+  int submerged = 0;                                // vertices below the surface
+  double chord_length = 0;                          // |P1P2|
+  double ours_depth = 0;                            // deepest vertex below the surface (negative: gap)
+  double ours_mean_depth = 0;                       // A / |P1P2|
+  // Box2D.
+  int box2d_points = 0;              // manifold points (separation <= 0)
+  bool box2d_face_box = true;        // reference face on the box (else on the polygon)
+  Vec2 box2d_normal = Vec2::Zero();  // unit, from the box to the polygon
+  Vec2 box2d_point[2] = {Vec2::Zero(), Vec2::Zero()};
+  double box2d_separation[2] = {0, 0};
+  double box2d_depth = 0;    // -(deepest separation) if points, else -distance (b2Distance)
+  bool box2d_chord = false;  // rays along the surface from either side hit the polygon
+  Vec2 box2d_chord_end[2] = {Vec2::Zero(), Vec2::Zero()};  // where they enter it
+  // Derived.
+  bool borderline = false, agree = false;
+  double angle = 0;                   // rad, between our normal and Box2D's
+  double depth_difference = 0;        // |ours_depth - box2d_depth|
+  double vertex_error = 0;            // Box2D's incident points against our submerged vertices
+  bool count_mismatch = false;        // Box2D reports more points than vertices are submerged
+  bool box2d_dropped_vertex = false;  // Box2D keeps one of >= 2 submerged vertices
+  double point_height = 0;            // two crossings: |our point's distance from Box2D's face line|
+  double chord_error = 0;             // |our point - midpoint of Box2D's chord| / its allowance
+  double half_depth_error = 0;        // one vertex submerged: |A/|P1P2| - Box2D's depth / 2|
+  bool thin = false;                  // two crossings, depth <= |P1P2| / 4
+  bool face_contact = false;          // thin, two Box2D points spanning >= half of |P1P2|
+  double segment_length = 0;          // of Box2D's two points along the face
+  double point_overshoot = 0;         // face contacts: our point beyond Box2D's segment
+  bool point_inside = false;          // face contacts: within the allowance
+  double point_tangent_offset = 0;    // one Box2D point: |our point - Box2D's| along the face / |P1P2|
+};
+
+struct PlateCheckReport {
+  int random_polygons = 0, lattice_polygons = 0, skipped = 0;  // skipped: Box2D cannot take it
+  int compared = 0, both_contact = 0, both_clear = 0, borderline = 0, disagree = 0;
+  int reference_on_polygon = 0;  // Box2D chose the polygon's face as reference
+  int one_point = 0, two_points = 0, contained = 0, thin = 0, face_contacts = 0, point_inside = 0;
+  Distribution angle;             // rad
+  Distribution depth_difference;  // Box2D units
+  Distribution vertex_error, point_height, half_depth_error;
+  Distribution chord_error;           // relative to its allowance (<= 1 passes)
+  Distribution point_overshoot;       // face contacts: / Box2D's depth
+  Distribution point_tangent_offset;  // one point: / |P1P2|
+  int box2d_dropped_vertex = 0;       // Box2D keeps one of >= 2 submerged vertices (not a violation)
+  int angle_over = 0, depth_over = 0, vertex_over = 0, count_mismatch = 0, point_off_face = 0, chord_over = 0,
+      half_depth_over = 0, point_outside = 0;
+  std::vector<PlateComparison> worst;
+  std::vector<std::string> violations;
+  bool passed() const { return violations.empty(); }
+};
+
+struct PlateCheckOptions {
+  int random_polygons = 10000;
+  uint64_t seed = 1;
+  double lattice_diameter = 30.0;  // cm; 0: no lattice cells
+  ContactHook hook;
+};
+
+PlateCheckReport run_plate_check(const PlateCheckOptions& options);
+void print_plate_report(std::FILE* out, const PlateCheckReport& report, bool verbose);
+
+// One polygon dropped on the plate (our World, no beams) and on a static box (b2World).
+struct DropComparison {
+  std::string name;
+  double speed = 0;                                                // cm/s before the impact
+  Vec2 ours_velocity, box2d_velocity;                              // cm/s after
+  double ours_spin = 0, box2d_spin = 0;                            // rad/s after
+  double direction_angle = 0, angle_tolerance = 0;                 // rad
+  double ours_tangential_change = 0, box2d_tangential_change = 0;  // |dv . tangent| / speed
+  double restitution = 0;                                          // Box2D's, ours measured flat at normal incidence
+  double ours_normal_ratio = 0;                                    // -v_n after / v_n before
+  double contact_time = 0;                                         // s, ours
+  bool ours_separated = false, box2d_separated = false;
+};
+
+struct PlateDynamicReport {
+  std::vector<DropComparison> drops;
+  std::vector<std::string> violations;
+  bool passed() const { return violations.empty(); }
+};
+
+PlateDynamicReport run_plate_dynamic_check();
+void print_plate_dynamic_report(std::FILE* out, const PlateDynamicReport& report);
 
 // Prints a summary; returns 0 when every bound holds, 1 otherwise.
 int check_contacts_command(const CheckContactsArgs& args);
