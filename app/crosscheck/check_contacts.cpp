@@ -2,7 +2,8 @@
 // `fragsim check-contacts`: our convex-pair contact (sim/contact.h) against Box2D 2.4.1.
 //
 // Sections: bounds | polygons for Box2D | one pair | random pairs | compressed lattice |
-//           statistics and bounds | dynamic check | printing and the command
+//           statistics and bounds | dynamic check | plate check (static) | plate check (dynamic) |
+//           printing and the command
 //
 // What is compared, and why the two models differ by design:
 // - Box2D's manifold normal is the outward normal of one polygon's face (the reference face: the
@@ -26,6 +27,26 @@
 //   as a velocity target); ours is a stiff overlap-area force integrated through the collision.
 //   With friction off both transfer momentum along the normal, so post-collision velocities agree
 //   in direction; energies need not (our force is not conservative, docs/model.md#contact-law).
+//
+// The plate (sim/plate.h) against Box2D's polygon on a static box whose top face is the surface,
+// away from the box's corners. Here the two share the geometry exactly, so most is compared to
+// float rounding:
+// - Normal: Box2D's reference face is the box's top face (a polygon face can win only by 5e-4 of
+//   separation, which the box's 3 units of face beyond the polygon deny it), so its normal is the
+//   plate's; ours is the plate's by construction. Agreement to rounding, on every contact.
+// - Depth: Box2D's incident edge holds the polygon's deepest vertex, so its deepest separation is
+//   our deepest vertex's depth below the surface. Its manifold points, moved back by half their
+//   separation along the normal, are submerged vertices of ours, at that depth.
+// - Contact line: ours is the chord P1P2 on the surface, Box2D has no such thing; rays cast along
+//   the face line onto Box2D's polygon find the same two crossings, and our force point must be
+//   their midpoint (and on Box2D's face line). For a vertex poking in (one vertex submerged) the
+//   overlap is the triangle P1 v P2, so A/|P1P2| is exactly half Box2D's depth.
+// - What differs by design: Box2D's manifold is a point pair for its solver (the incident edge's
+//   submerged ends), ours an area law with one force at the chord's midpoint. For thin face
+//   contacts ours lies on Box2D's segment (the pairs' bound); for a vertex poking in Box2D's point
+//   is the vertex, ours the chord's midpoint: the offset is reported, not bounded.
+// - Drops: one polygon falls on the plate in our World and on the box in a b2World, friction 0;
+//   rebound directions compared as for the pairs, tangential velocity kept by both.
 #include "app/crosscheck/check_contacts.h"
 
 #include <box2d/b2_distance.h>
