@@ -88,7 +88,18 @@ def test_fit_power_law_is_summary_fragments_fit(small_config, tmp_path):
     w = fragsim.World(cfg)
     w.run()
     f = w.fragments()
-    assert fragsim.analyse_fragments(f["mass_g"], f["polygons"], bootstrap=20) == block
+    # The order parameters need the beams too (damage), so analyse_fragments, which sees only the
+    # masses, leaves them out; they follow from the world's fragments and beams
+    # (app/lib/order_parameters.h), to round-off of the sums.
+    order = ["largest_fraction", "second_largest_fraction", "mean_mass_ratio", "damage"]
+    assert fragsim.analyse_fragments(f["mass_g"], f["polygons"], bootstrap=20) == {
+        k: v for k, v in block.items() if k not in order}
+    m = np.sort(np.asarray(f["mass_g"]))[::-1]
+    total = m.sum()
+    assert block["largest_fraction"] == pytest.approx(m[0] / total, rel=1e-12)
+    assert block["second_largest_fraction"] == pytest.approx(m[1] / total, rel=1e-12)
+    assert block["mean_mass_ratio"] == pytest.approx((m[1:] ** 2).sum() / m[1:].sum() / total, rel=1e-12)
+    assert block["damage"] == pytest.approx(1 - w.intact_beam_count / len(w.beam_intact), rel=1e-12)
     # Too few data: not valid, no exception.
     assert fragsim.fit_power_law([1.0, 2.0, 3.0])["valid"] is False
 
