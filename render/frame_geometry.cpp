@@ -95,6 +95,22 @@ ViewRect union_of(const ViewRect& a, const ViewRect& b) {
   return ViewRect{std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
 }
 
+ViewRect with_plate(const ViewRect& view, const Snapshot& s) {
+  if (!s.plate || view.empty()) return view;
+  const Plate& plate = *s.plate;
+  const Vec2 centre(0.5 * (view.x0 + view.x1), 0.5 * (view.y0 + view.y1));
+  const Vec2 foot = centre - plate.height(centre) * plate.normal;  // on the surface line
+  const Vec2 below = foot - kPlateBandFraction * std::max(view.x1 - view.x0, view.y1 - view.y0) * plate.normal;
+  ViewRect r = view;
+  for (const Vec2& p : {foot, below}) {
+    r.x0 = std::min(r.x0, p.x());
+    r.y0 = std::min(r.y0, p.y());
+    r.x1 = std::max(r.x1, p.x());
+    r.y1 = std::max(r.y1, p.y());
+  }
+  return r;
+}
+
 double nice_ceiling(double v) {
   if (!(v > 0)) return 1;
   const double p = std::pow(10.0, std::floor(std::log10(v)));
@@ -148,7 +164,7 @@ std::vector<float> overlay_font_sizes(int width, int height) {
 
 ViewTransform view_transform(const Snapshot& snapshot, const DrawOptions& options, int width, int height) {
   const Layout l = make_layout(options, width, height);
-  ViewRect v = options.view.empty() ? snapshot_bounds(snapshot, 0.03) : options.view;
+  ViewRect v = options.view.empty() ? with_plate(snapshot_bounds(snapshot, 0.03), snapshot) : options.view;
   if (v.empty()) v = ViewRect{-1, -1, 1, 1};
   const double rw = std::max(1.0f, l.region_x1 - l.region_x0), rh = std::max(1.0f, l.region_y1 - l.region_y0);
   ViewTransform t;
@@ -256,6 +272,34 @@ void inset_convex(const std::vector<float>& x, const std::vector<float>& y, floa
     (*ox)[v] = x[v] + f * sx;
     (*oy)[v] = y[v] + f * sy;
   }
+}
+
+// The plate within the view region (px): the region's rectangle clipped by the half-plane (one
+// Sutherland-Hodgman pass in pixel coordinates), filled, and the surface line's chord across the
+// region. Nothing when the plate does not reach into the region.
+void draw_plate(const Plate& plate, const ViewTransform& t, float x0, float y0, float x1, float y1, float line_width,
+                Builder* shapes) {
+  // Height above the surface (cm) of a pixel.
+  const auto height = [&](float px, float py) {
+    return plate.height(Vec2((px - t.origin_x) / t.scale, (t.origin_y - py) / t.scale));
+  };
+  const float cx[4] = {x0, x1, x1, x0}, cy[4] = {y0, y0, y1, y1};
+  std::vector<float> ox, oy;  // the clipped polygon
+  std::vector<float> lx, ly;  // where the rectangle's sides cross the surface
+  for (int v = 0; v < 4; ++v) {
+    const int w = (v + 1) % 4;
+    const double hv = height(cx[v], cy[v]), hw = height(cx[w], cy[w]);
+    if (hv <= 0) ox.push_back(cx[v]), oy.push_back(cy[v]);
+    if ((hv < 0) != (hw < 0) && hv != hw) {
+      const float f = static_cast<float>(hv / (hv - hw));
+      const float px = cx[v] + f * (cx[w] - cx[v]), py = cy[v] + f * (cy[w] - cy[v]);
+      ox.push_back(px), oy.push_back(py);
+      lx.push_back(px), ly.push_back(py);
+    }
+  }
+  for (size_t v = 1; v + 1 < ox.size(); ++v)
+    shapes->triangle(ox[0], oy[0], ox[v], oy[v], ox[v + 1], oy[v + 1], kPlateGrey);
+  if (lx.size() == 2) shapes->segment(lx[0], ly[0], lx[1], ly[1], line_width, kPlateLine);
 }
 
 Rgba darker(Rgba c, double f) {
@@ -397,6 +441,11 @@ FrameGeometry build_frame(const Snapshot& s, const DrawOptions& o, const FontAtl
 
   Builder shapes{&g.shapes};
   g.shapes.reserve(static_cast<size_t>(m.local_vertices.size()) * 9 + static_cast<size_t>(m.beam_count) * 6 + 2048);
+
+  // --- the plate, behind the polygons (which reach into it by their contact overlaps)
+  if (s.plate)
+    draw_plate(*s.plate, t, l.region_x0, l.region_y0, l.region_x1, l.region_y1,
+               std::max(2.0f, std::round(0.004f * l.unit)), &shapes);
 
   // --- polygons: each one a fan in its outline colour, then a fan of the polygon inset by half
   // the outline width in its fill colour (fewer and smaller triangles than edge bars, which

@@ -5,6 +5,8 @@
 // framebuffer (OSMesa) or a window (GLFW); the tests check the layout without GL.
 //
 // What is drawn, back to front:
+//   plate        (when the snapshot has one) the half-plane within the view region, filled grey,
+//                and its surface line
 //   polygons     filled by the colour mode, outlined in a darker shade of their fill
 //   beams        intact beams only, as bars between the two centroids (ratio, strain, plain
 //                modes), sorted so that the most loaded beams are drawn last (on top)
@@ -45,10 +47,15 @@ ViewRect model_bounds(const Model& model, double margin);  // initial configurat
 // polygons flying far away do not shrink the picture.
 ViewRect robust_bounds(const Snapshot& snapshot, double keep, double margin);
 ViewRect union_of(const ViewRect& a, const ViewRect& b);
+// `view` grown, when the snapshot has a plate, to hold the foot of the view's centre on the
+// plate's surface and the point kPlateBandFraction of the view's larger side below it: the
+// plate (infinite) shows as a band under the solid. Unchanged without a plate or if it holds both.
+ViewRect with_plate(const ViewRect& view, const Snapshot& snapshot);
+inline constexpr double kPlateBandFraction = 0.08;
 
 struct DrawOptions {
   ColourMode mode = ColourMode::kRatio;
-  ViewRect view;               // world region to show; empty: fit the snapshot
+  ViewRect view;               // world region to show; empty: fit the snapshot (with its plate)
   double strain_scale = 0.03;  // |eps| at the ends of the strain colour bar
   double speed_scale = 0;      // cm/s at the top of the speed colour bar; <= 0: the snapshot's
                                // 99th percentile speed, rounded up
@@ -104,5 +111,7 @@ double nice_ceiling(double v);
 // Shared colours.
 inline constexpr Rgba kPolygonGrey{224, 224, 224, 255};
 inline constexpr Rgba kTextColour{25, 25, 25, 255};
+inline constexpr Rgba kPlateGrey{150, 150, 150, 255};  // the plate's fill: darker than any polygon grey
+inline constexpr Rgba kPlateLine{60, 60, 60, 255};     // its surface line
 
 }  // namespace fragsim

@@ -35,6 +35,7 @@ std::shared_ptr<const Snapshot> make_snapshot(const World& world) {
   s->energies = world.energies();
   s->contact_count = world.contact_count();
   s->intact_beam_count = world.intact_beam_count();
+  s->plate = world.plate();
   return s;
 }
 

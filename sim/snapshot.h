@@ -18,6 +18,7 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "sim/world.h"
@@ -39,6 +40,7 @@ struct Snapshot {
   Energies energies;
   int contact_count = 0;
   int intact_beam_count = 0;
+  std::optional<Plate> plate;  // the World's plate (sim/plate.h), for drawing; none in most scenes
 };
 
 // Copies the World's current state (on the simulation thread). O(polygons + beams).

@@ -5,6 +5,7 @@
 #   test_render_frame_geometry  what is drawn where, fonts (no GL)
 #   test_render_png             PNG round trip, tEXt metadata, encoder queue
 #   test_render_offscreen       hand-built two-square scene: pixel colours (GL)
+#   test_render_plate           the plate: snapshot, fitted band, its pixels in the plate scene (GL)
 #   test_render_reference       seeded scene against tests/reference/*.png (GL); owns main():
 #                               `fragsim_render_tests --update-reference` regenerates it
 #   test_frame_sequence         the frame-sequence pipeline and the `fragsim render` CLI
@@ -13,6 +14,7 @@ add_executable(fragsim_render_tests
   test_render_frame_geometry.cpp
   test_render_png.cpp
   test_render_offscreen.cpp
+  test_render_plate.cpp
   test_render_reference.cpp
   test_frame_sequence.cpp
 )

@@ -224,7 +224,7 @@ int figures_command(const FiguresArgs& args) {
     draw.strain_scale = default_strain_scale(config.scene);
     // One view for the three panels, as in the paper: the solid and, at the last time, all but
     // the farthest 1 % of the polygons.
-    draw.view = union_of(model_bounds(*last->model, 0.04), robust_bounds(*last, 0.99, 0.02));
+    draw.view = with_plate(union_of(model_bounds(*last->model, 0.04), robust_bounds(*last, 0.99, 0.02)), *last);
     std::vector<Image> panels;
     for (size_t p = 0; p < figure.times.size(); ++p) {
       const char letter = static_cast<char>('a' + p);

@@ -221,7 +221,7 @@ std::string draw_frames(const Config& config, const SequenceSettings& settings, 
     if (settings.interrupt && *settings.interrupt) continue;
     const auto t0 = Clock::now();
     if (first) {
-      if (settings.view.kind == ViewChoice::kInitial) draw.view = model_bounds(*s->model, 0.06);
+      if (settings.view.kind == ViewChoice::kInitial) draw.view = with_plate(model_bounds(*s->model, 0.06), *s);
       if (settings.view.kind == ViewChoice::kFixed) draw.view = settings.view.rect;
       first = false;
     }
@@ -232,7 +232,8 @@ std::string draw_frames(const Config& config, const SequenceSettings& settings, 
     if (settings.view.kind == ViewChoice::kFit) {
       // The fit view only grows: the union of every frame's extent so far, so the picture does
       // not zoom back and forth between frames (and a fragment that came back stays in view).
-      draw.view = union_of(draw.view, snapshot_bounds(*s, 0.03));
+      // With a plate, a band of it under the solid (with_plate).
+      draw.view = union_of(draw.view, with_plate(snapshot_bounds(*s, 0.03), *s));
     } else if (result->first_frame_outside < 0 && !contains(draw.view, extent)) {
       result->first_frame_outside = result->frames;
       result->first_time_outside = s->time;

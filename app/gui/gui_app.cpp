@@ -177,7 +177,7 @@ void GuiApp::shortcut(Shortcut key) {
       controller_->step(1);
       break;
     case Shortcut::kFit:
-      if (snapshot_) camera_.fit_initial(*snapshot_->model);
+      if (snapshot_) camera_.fit_initial(*snapshot_);
       break;
   }
 }
@@ -262,7 +262,7 @@ void GuiApp::on_new_world() {
   if (first || camera_.empty() || std::abs(before.x0 - after.x0) > tolerance ||
       std::abs(before.x1 - after.x1) > tolerance || std::abs(before.y0 - after.y0) > tolerance ||
       std::abs(before.y1 - after.y1) > tolerance)
-    camera_.fit_initial(*snapshot_->model);
+    camera_.fit_initial(*snapshot_);
   char text[200];
   std::snprintf(text, sizeof text, "world %llu: %d polygons, %d beams, omega*dt <= %.3g, %d thread%s",
                 static_cast<unsigned long long>(generation_), status_->polygons, status_->beams,
@@ -401,7 +401,7 @@ bool same_look(const ViewRequest& a, const ViewRequest& b) {
 // draws them a slice per UI frame. A new camera, colouring or size restarts a picture in
 // progress; a new snapshot waits for it to finish.
 void GuiApp::request_picture(int w, int h) {
-  if (camera_.empty()) camera_.fit_initial(*snapshot_->model);
+  if (camera_.empty()) camera_.fit_initial(*snapshot_);
   if (follow_ && (!have_request_ || last_request_.snapshot != snapshot_)) camera_.fit_current(*snapshot_);
   ViewRequest r;
   r.snapshot = snapshot_;
@@ -508,7 +508,7 @@ void GuiApp::view_mouse(const ImVec2& origin, int w, int h) {
     }
   }
   if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && snapshot_)
-    camera_.fit_initial(*snapshot_->model);
+    camera_.fit_initial(*snapshot_);
   if (ImGui::IsItemDeactivated() && !dragging_ && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) pick(px, py);
 }
 

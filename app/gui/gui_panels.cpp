@@ -406,7 +406,7 @@ void GuiApp::view_section() {
   ImGui::SameLine();
   bool antialias = samples_ > 1;
   if (ImGui::Checkbox("antialiased", &antialias)) samples_ = antialias ? 4 : 0;
-  if (ImGui::Button("Fit solid") && snapshot_) camera_.fit_initial(*snapshot_->model);
+  if (ImGui::Button("Fit solid") && snapshot_) camera_.fit_initial(*snapshot_);
   ImGui::SameLine();
   if (ImGui::Button("Fit fragments") && snapshot_) camera_.fit_current(*snapshot_);
   ImGui::SameLine();

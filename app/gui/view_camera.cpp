@@ -7,13 +7,13 @@ Vec2 frame_to_world(const ViewTransform& t, double px, double py) {
   return Vec2((px - t.origin_x) / t.scale, (t.origin_y - py) / t.scale);
 }
 
-void ViewCamera::fit_initial(const Model& model) {
-  rect_ = model_bounds(model, 0.1);
+void ViewCamera::fit_initial(const Snapshot& snapshot) {
+  rect_ = with_plate(model_bounds(*snapshot.model, 0.1), snapshot);
   initial_width_ = rect_.x1 - rect_.x0;
 }
 
 void ViewCamera::fit_current(const Snapshot& snapshot) {
-  rect_ = union_of(model_bounds(*snapshot.model, 0.05), robust_bounds(snapshot, 0.98, 0.05));
+  rect_ = with_plate(union_of(model_bounds(*snapshot.model, 0.05), robust_bounds(snapshot, 0.98, 0.05)), snapshot);
 }
 
 ViewTransform ViewCamera::transform(const Snapshot& snapshot, DrawOptions options, int width, int height) const {

@@ -15,7 +15,8 @@ class ViewCamera {
   const ViewRect& rect() const { return rect_; }
 
   // The whole solid as built, grown by 10 %; or the solid and all but the farthest 2 % now.
-  void fit_initial(const Model& model);
+  // Both with a band of the snapshot's plate, if it has one (with_plate).
+  void fit_initial(const Snapshot& snapshot);
   void fit_current(const Snapshot& snapshot);
 
   // The transform a frame of width x height drawn with this camera has (`options.view` is

@@ -470,13 +470,13 @@ py::array_t<uint8_t> render(const ModuleWorld& pw, const std::string& mode, std:
   }
   const ViewChoice choice = parse_view(view_text);
   // As render_sequence resolves it for the first frame.
-  if (choice.kind == ViewChoice::kInitial) draw.view = model_bounds(pw.model(), 0.06);
+  const std::shared_ptr<const Snapshot> snapshot = pw.read([](const World& w) { return make_snapshot(w); });
+  if (choice.kind == ViewChoice::kInitial) draw.view = with_plate(model_bounds(pw.model(), 0.06), *snapshot);
   if (choice.kind == ViewChoice::kFixed) draw.view = choice.rect;
   if (!(strain_scale >= 0 && std::isfinite(strain_scale)) || !(speed_scale >= 0 && std::isfinite(speed_scale)))
     throw py::value_error("strain_scale and speed_scale: expected a positive number (0: automatic)");
   draw.strain_scale = strain_scale > 0 ? strain_scale : default_strain_scale(pw.config().config.scene);
   draw.speed_scale = speed_scale * 100;  // m/s -> cm/s
-  const std::shared_ptr<const Snapshot> snapshot = pw.read([](const World& w) { return make_snapshot(w); });
   Image image;
   {
     py::gil_scoped_release release;
