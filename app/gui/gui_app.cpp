@@ -507,8 +507,7 @@ void GuiApp::view_mouse(const ImVec2& origin, int w, int h) {
       follow_ = false;
     }
   }
-  if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && snapshot_)
-    camera_.fit_initial(*snapshot_);
+  if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && snapshot_) camera_.fit_initial(*snapshot_);
   if (ImGui::IsItemDeactivated() && !dragging_ && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) pick(px, py);
 }
 
