@@ -162,10 +162,14 @@ std::vector<float> overlay_font_sizes(int width, int height) {
   return {std::max(9.0f, std::round(0.024f * unit)), std::max(11.0f, std::round(0.034f * unit))};
 }
 
+ViewRect resolved_view(const Snapshot& snapshot, const DrawOptions& options) {
+  const ViewRect v = options.view.empty() ? with_plate(snapshot_bounds(snapshot, 0.03), snapshot) : options.view;
+  return v.empty() ? ViewRect{-1, -1, 1, 1} : v;
+}
+
 ViewTransform view_transform(const Snapshot& snapshot, const DrawOptions& options, int width, int height) {
   const Layout l = make_layout(options, width, height);
-  ViewRect v = options.view.empty() ? with_plate(snapshot_bounds(snapshot, 0.03), snapshot) : options.view;
-  if (v.empty()) v = ViewRect{-1, -1, 1, 1};
+  const ViewRect v = resolved_view(snapshot, options);
   const double rw = std::max(1.0f, l.region_x1 - l.region_x0), rh = std::max(1.0f, l.region_y1 - l.region_y0);
   ViewTransform t;
   t.scale = std::min(rw / (v.x1 - v.x0), rh / (v.y1 - v.y0));
@@ -274,31 +278,47 @@ void inset_convex(const std::vector<float>& x, const std::vector<float>& y, floa
   }
 }
 
-// The plate within the view region (px): the region's rectangle clipped by the half-plane (one
-// Sutherland-Hodgman pass in pixel coordinates), filled, and the surface line's chord across the
-// region. Nothing when the plate does not reach into the region.
-void draw_plate(const Plate& plate, const ViewTransform& t, float x0, float y0, float x1, float y1, float line_width,
-                Builder* shapes) {
+// Sutherland-Hodgman pass (px): keeps the part of the convex polygon (x, y) where f <= 0; f is
+// affine in the pixel coordinates. Where the boundary crosses f = 0 is appended to (cx, cy).
+template <class F>
+void clip_polygon(std::vector<float>* x, std::vector<float>* y, F f, std::vector<float>* cx, std::vector<float>* cy) {
+  std::vector<float> ox, oy;
+  const size_t n = x->size();
+  for (size_t v = 0; v < n; ++v) {
+    const size_t w = (v + 1) % n;
+    const double fv = f((*x)[v], (*y)[v]), fw = f((*x)[w], (*y)[w]);
+    if (fv <= 0) ox.push_back((*x)[v]), oy.push_back((*y)[v]);
+    if ((fv < 0) != (fw < 0) && fv != fw) {
+      const float a = static_cast<float>(fv / (fv - fw));
+      ox.push_back((*x)[v] + a * ((*x)[w] - (*x)[v]));
+      oy.push_back((*y)[v] + a * ((*y)[w] - (*y)[v]));
+      cx->push_back(ox.back());
+      cy->push_back(oy.back());
+    }
+  }
+  x->swap(ox);
+  y->swap(oy);
+}
+
+// The plate as a band (px): the view region's rectangle [x0, x1] x [y0, y1] clipped by the
+// half-plane and by the plate's depth at the view rectangle's deepest corner (so a wide view in a
+// tall frame shows the band the view asked for, not a plate filling the frame's lower half),
+// filled, and the surface line's chord across the region. Nothing when the plate misses it.
+void draw_plate(const Plate& plate, const ViewTransform& t, const ViewRect& view, float x0, float y0, float x1,
+                float y1, float line_width, Builder* shapes) {
   // Height above the surface (cm) of a pixel.
   const auto height = [&](float px, float py) {
     return plate.height(Vec2((px - t.origin_x) / t.scale, (t.origin_y - py) / t.scale));
   };
-  const float cx[4] = {x0, x1, x1, x0}, cy[4] = {y0, y0, y1, y1};
-  std::vector<float> ox, oy;  // the clipped polygon
-  std::vector<float> lx, ly;  // where the rectangle's sides cross the surface
-  for (int v = 0; v < 4; ++v) {
-    const int w = (v + 1) % 4;
-    const double hv = height(cx[v], cy[v]), hw = height(cx[w], cy[w]);
-    if (hv <= 0) ox.push_back(cx[v]), oy.push_back(cy[v]);
-    if ((hv < 0) != (hw < 0) && hv != hw) {
-      const float f = static_cast<float>(hv / (hv - hw));
-      const float px = cx[v] + f * (cx[w] - cx[v]), py = cy[v] + f * (cy[w] - cy[v]);
-      ox.push_back(px), oy.push_back(py);
-      lx.push_back(px), ly.push_back(py);
-    }
-  }
-  for (size_t v = 1; v + 1 < ox.size(); ++v)
-    shapes->triangle(ox[0], oy[0], ox[v], oy[v], ox[v + 1], oy[v + 1], kPlateGrey);
+  double deepest = 0;  // cm, the least height of the view's corners (<= 0)
+  for (double cx : {view.x0, view.x1})
+    for (double cy : {view.y0, view.y1}) deepest = std::min(deepest, plate.height(Vec2(cx, cy)));
+  std::vector<float> x = {x0, x1, x1, x0}, y = {y0, y0, y1, y1};
+  std::vector<float> lx, ly, unused_x, unused_y;  // where the region's sides cross the surface
+  clip_polygon(&x, &y, height, &lx, &ly);
+  clip_polygon(
+      &x, &y, [&](float px, float py) { return deepest - height(px, py); }, &unused_x, &unused_y);
+  for (size_t v = 1; v + 1 < x.size(); ++v) shapes->triangle(x[0], y[0], x[v], y[v], x[v + 1], y[v + 1], kPlateGrey);
   if (lx.size() == 2) shapes->segment(lx[0], ly[0], lx[1], ly[1], line_width, kPlateLine);
 }
 
@@ -444,7 +464,7 @@ FrameGeometry build_frame(const Snapshot& s, const DrawOptions& o, const FontAtl
 
   // --- the plate, behind the polygons (which reach into it by their contact overlaps)
   if (s.plate)
-    draw_plate(*s.plate, t, l.region_x0, l.region_y0, l.region_x1, l.region_y1,
+    draw_plate(*s.plate, t, resolved_view(s, o), l.region_x0, l.region_y0, l.region_x1, l.region_y1,
                std::max(2.0f, std::round(0.004f * l.unit)), &shapes);
 
   // --- polygons: each one a fan in its outline colour, then a fan of the polygon inset by half

@@ -5,8 +5,8 @@
 // framebuffer (OSMesa) or a window (GLFW); the tests check the layout without GL.
 //
 // What is drawn, back to front:
-//   plate        (when the snapshot has one) the half-plane within the view region, filled grey,
-//                and its surface line
+//   plate        (when the snapshot has one) the half-plane across the view region, down to the
+//                view rectangle's deepest corner, filled grey, and its surface line
 //   polygons     filled by the colour mode, outlined in a darker shade of their fill
 //   beams        intact beams only, as bars between the two centroids (ratio, strain, plain
 //                modes), sorted so that the most loaded beams are drawn last (on top)
@@ -78,6 +78,10 @@ struct ViewTransform {
 // Sizes of the overlay text for a frame, px: [0] labels, [1] the time. Build the FontAtlas
 // passed to build_frame with these.
 std::vector<float> overlay_font_sizes(int width, int height);
+
+// The view rectangle build_frame fits into the frame: options.view, or the snapshot's bounds
+// (3 % margin) with its plate when that is empty; a unit box if both are.
+ViewRect resolved_view(const Snapshot& snapshot, const DrawOptions& options);
 
 // The transform build_frame uses: the view rectangle centred in the frame, above the band
 // that holds the colour bar and length scale (when they are shown).

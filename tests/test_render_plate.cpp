@@ -114,5 +114,26 @@ TEST(RenderPlate, TiltedPlate) {
   EXPECT_TRUE(same(at(Vec2(-0.9, 1.4)), Rgba{255, 255, 255, 255})) << "background, top left";
 }
 
+// A view wider than the frame's shape (the shattered disc spread along the plate) leaves room
+// above and below it: the band ends at the view's bottom (y = -0.5 cm) instead of filling the
+// frame's lower part.
+TEST(RenderPlate, BandEndsAtTheViewsBottom) {
+  auto s = testing::resting_snapshot(testing::square_row_model(2), 0.5, 0.0);
+  s->plate = Plate{Vec2(0, 0), Vec2(0, 1)};
+  DrawOptions o;
+  o.mode = ColourMode::kPlain;
+  o.show_time = o.show_colour_bar = o.show_scale_bar = false;
+  o.view = ViewRect{-1.0, -0.5, 3.0, 1.0};  // 4 x 1.5 cm in a square frame
+  OffscreenRenderer renderer(200, 200);
+  Image image;
+  const FrameGeometry g = renderer.render(*s, o, &image);
+  const int surface = static_cast<int>(std::lround(g.view.y(0.0)));
+  const int bottom = static_cast<int>(std::lround(g.view.y(-0.5)));
+  ASSERT_GT(image.height - bottom, 20);  // px of frame below the view
+  const int x0 = static_cast<int>(std::ceil(g.view.x(-1.0))), x1 = static_cast<int>(std::floor(g.view.x(3.0)));
+  EXPECT_EQ(count_colour(image, kPlateGrey, x0, x1, surface + 3, bottom - 1), (x1 - x0) * (bottom - 1 - surface - 3));
+  EXPECT_EQ(count_colour(image, kPlateGrey, 0, image.width, bottom + 2, image.height), 0);
+}
+
 }  // namespace
 }  // namespace fragsim

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `fragsim figures`: the paper's Figs. 6, 7, 8 and 15 as frame panels, and the gnuplot plots
-// of each figure's run.
+// of each figure's run; and the plate experiment's strip (docs/plate.md): the final frames of
+// runs at normal incidence across the transition from damage to shattering.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <regex>
 #include <string>
@@ -31,8 +33,15 @@ namespace fs = std::filesystem;
 struct FiguresArgs {
   std::string out_dir;
   std::string size = "1000x1000";
+  std::vector<std::string> only;  // figure ids to make; empty: all
   bool quiet = false;
 };
+
+// The plate strip's speeds (m/s, normal incidence, seed 1, run.t_max 5 ms as in the sweep):
+// below the sweep's critical velocity (12.6 m/s, docs/plate-results.md), near it, above it, and
+// where the disc shatters.
+const double kPlateSpeeds[] = {5, 9.3, 17, 80};
+constexpr double kPlateTMax = 5e-3;  // s
 
 struct FigureSpec {
   std::string id;       // "fig6": file names and folder
@@ -183,6 +192,66 @@ bool plot_energies(const std::string& dir, const std::string& title) {
   return draw_plot(dir, "energies", script);
 }
 
+bool wanted(const FiguresArgs& args, const std::string& id) {
+  return args.only.empty() || std::find(args.only.begin(), args.only.end(), id) != args.only.end();
+}
+
+// The plate strip: one run per speed in DIR/v<speed>/ (its outputs), its last frame (fragment
+// colours, captioned with the speed and summary.json's M1/M and M2/M) as DIR/plate_v<speed>.png,
+// and the frames side by side as DIR/plate.png.
+// Returns the exit code: 0, or 130 when a run was interrupted (the strip is then not written).
+int plate_figure(const FiguresArgs& args, const std::string& out, OffscreenRenderer* renderer) {
+  const std::string dir = out + "/plate";
+  prepare_output_dir(dir);
+  std::vector<Image> panels;
+  for (double speed : kPlateSpeeds) {
+    const std::string id = "v" + format_general(speed);
+    const Config config = load_config(
+        resolve_scene_path("plate"),
+        {"plate.speed=" + format_exact(speed * 100), "plate.angle_deg=0", "run.t_max=" + format_exact(kPlateTMax)});
+    std::shared_ptr<const Snapshot> last;
+    RunHooks hooks;
+    hooks.every = std::numeric_limits<int>::max();  // the first and the last state only
+    hooks.on_frame = [&](const World& world) { last = make_snapshot(world); };
+    RunOptions options;
+    options.out_dir = dir + "/" + id;
+    options.progress = !args.quiet && isatty(STDERR_FILENO);
+    prepare_output_dir(options.out_dir);
+    const RunResult run = run_headless(config, options, hooks);
+    if (run.stop_reason == StopReason::kInterrupted) {
+      std::fprintf(stderr, "interrupted: %s/plate.png not written\n", dir.c_str());
+      return 130;
+    }
+    std::ifstream in(options.out_dir + "/summary.json");
+    const auto fragments = nlohmann::json::parse(in)["fragments"];
+    char caption[160];
+    std::snprintf(caption, sizeof caption, "plate, %s m/s normal: M1/M = %.3f, M2/M = %.3f%s",
+                  format_general(speed).c_str(), number_or_nan(fragments, "largest_fraction"),
+                  number_or_nan(fragments, "second_largest_fraction"),
+                  run.stop_reason == StopReason::kTMax ? "" : " (stop rule)");
+    DrawOptions draw;
+    draw.mode = ColourMode::kFragments;
+    draw.title = caption;
+    // Each panel its own view (the scale bar gives its cm): the solid as built and all but the
+    // farthest 1 % of the polygons, with a band of the plate.
+    draw.view = with_plate(union_of(model_bounds(*last->model, 0.04), robust_bounds(*last, 0.99, 0.02)), *last);
+    Image image;
+    renderer->render(*last, draw, &image);
+    PngText text = frame_metadata(*last, config, colour_mode_name(draw.mode), config_hash(config));
+    text.emplace_back("Title", draw.title);
+    write_file_atomic(dir, "plate_" + id + ".png", encode_png(image, text, 6));
+    if (!args.quiet) std::printf("wrote %s/plate_%s.png (%s)\n", dir.c_str(), id.c_str(), caption);
+    panels.push_back(std::move(image));
+  }
+  write_file_atomic(dir, "plate.png",
+                    encode_png(side_by_side(panels),
+                               {{"Title", "A disc on a hard plate at normal incidence (docs/plate.md)"},
+                                {"Software", build_identity()}},
+                               6));
+  if (!args.quiet) std::printf("wrote %s/plate.png (panels side by side)\n", dir.c_str());
+  return 0;
+}
+
 int figures_command(const FiguresArgs& args) {
   int width = 0, height = 0;
   parse_frame_size(args.size, &width, &height);
@@ -193,6 +262,7 @@ int figures_command(const FiguresArgs& args) {
   if (!args.quiet) std::printf("renderer: %s\n", renderer.description().c_str());
 
   for (const FigureSpec& figure : paper_figures()) {
+    if (!wanted(args, figure.id)) continue;
     std::vector<std::string> overrides = figure.overrides;
     const double t_last = figure.times.back();
     overrides.push_back("run.t_max=" + format_exact(t_last));
@@ -261,6 +331,7 @@ int figures_command(const FiguresArgs& args) {
         plot_fragment_statistics(options.out_dir, figure.caption, config.scene);
     }
   }
+  if (wanted(args, "plate") && plate_figure(args, out, &renderer) != 0) return 130;
   if (!gnuplot)
     std::fprintf(stderr,
                  "note: gnuplot is not on the PATH (Debian: gnuplot-nox): the energy, F(m) and p(s/l) plots skipped\n");
@@ -271,9 +342,13 @@ int figures_command(const FiguresArgs& args) {
 
 Command add_figures(CLI::App& app) {
   auto args = std::make_shared<FiguresArgs>();
-  CLI::App* figures = app.add_subcommand("figures", "render the paper's figures (Figs. 6, 7, 8, 15) and plots");
+  CLI::App* figures =
+      app.add_subcommand("figures", "render the paper's figures (Figs. 6, 7, 8, 15) and plots, and the plate strip");
   figures->add_option("--out", args->out_dir, "output folder (default: out/figures)")->check(kNonEmptyPath);
   figures->add_option("--size", args->size, "frame size WxH in pixels")->capture_default_str();
+  figures->add_option("--only", args->only, "make only these: fig6,fig7,fig8,fig15,plate (default: all)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"fig6", "fig7", "fig8", "fig15", "plate"}));
   figures->add_flag("--quiet", args->quiet, "no progress bar");
   return {figures, [args] { return figures_command(*args); }};
 }
