@@ -150,8 +150,10 @@ def main():
               f"![order parameters against the speed]({rel}/order_vs_speed.png)", "",
               f"![order parameters against the normal speed]({rel}/order_vs_normal_speed.png)", "",
               f"![beta_mle and the damage depth]({rel}/beta_and_depth.png)", "",
-              "Final frames (5 ms, colour by fragment) at 5 and 9.3 m/s, normal incidence, seed 1:", "",
-              f"![frames at 5 and 9.3 m/s]({rel}/frames_5_and_9.3_m_per_s.png)", ""]
+              "Last frames (stop rule or 5 ms, colour by fragment) at 5, 9.3, 17 and 80 m/s, normal incidence, "
+              "seed 1, each captioned with its M1/M and M2/M (`fragsim figures --only plate --size 500x500`, "
+              "its `plate/plate.png`: [frames.md](frames.md#plate-strip)):", "",
+              f"![frames at 5, 9.3, 17 and 80 m/s]({rel}/frames_5_to_80_m_per_s.png)", ""]
     open(out_md, "w").write("\n".join(lines))
 
 
