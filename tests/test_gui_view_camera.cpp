@@ -14,7 +14,7 @@ TEST(GuiViewCamera, FitShowsTheWholeSolid) {
   const auto s = testing::resting_snapshot(testing::square_row_model(4), 0.5, 0.0);
   ViewCamera camera;
   EXPECT_TRUE(camera.empty());
-  camera.fit_initial(*s->model);
+  camera.fit_initial(*s);
   const ViewRect r = camera.rect();
   EXPECT_LT(r.x0, 0.0);
   EXPECT_GT(r.x1, 4.0);
@@ -27,10 +27,24 @@ TEST(GuiViewCamera, FitShowsTheWholeSolid) {
   EXPECT_LE(t.x(4.0), 800.0f);
 }
 
+// With a plate 2 cm under the squares, both fits reach down to its surface and a band of
+// kPlateBandFraction of the rectangle's larger side below it (render/frame_geometry.h).
+TEST(GuiViewCamera, FitsKeepABandOfThePlate) {
+  const auto s = testing::resting_snapshot(testing::square_row_model(4), 0.5, 0.0);
+  s->plate = Plate{Vec2(0, -2.0), Vec2(0, 1)};
+  ViewCamera camera;
+  camera.fit_initial(*s);
+  const ViewRect without = model_bounds(*s->model, 0.1);  // fit_initial's rectangle without a plate
+  EXPECT_DOUBLE_EQ(camera.rect().y0, -2.0 - kPlateBandFraction * (without.x1 - without.x0));
+  EXPECT_DOUBLE_EQ(camera.rect().y1, without.y1);
+  camera.fit_current(*s);
+  EXPECT_LT(camera.rect().y0, -2.0);
+}
+
 TEST(GuiViewCamera, ZoomKeepsThePointUnderTheMouse) {
   const auto s = testing::resting_snapshot(testing::square_row_model(4), 0.5, 0.0);
   ViewCamera camera;
-  camera.fit_initial(*s->model);
+  camera.fit_initial(*s);
   const DrawOptions options;
   const ViewTransform t = camera.transform(*s, options, 800, 600);
   const double px = 250, py = 180;
@@ -46,7 +60,7 @@ TEST(GuiViewCamera, ZoomKeepsThePointUnderTheMouse) {
 TEST(GuiViewCamera, PanMovesThePictureByTheDrag) {
   const auto s = testing::resting_snapshot(testing::square_row_model(4), 0.5, 0.0);
   ViewCamera camera;
-  camera.fit_initial(*s->model);
+  camera.fit_initial(*s);
   const DrawOptions options;
   const ViewTransform t = camera.transform(*s, options, 800, 600);
   camera.pan(t, 30, -12);
