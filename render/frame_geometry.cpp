@@ -95,6 +95,22 @@ ViewRect union_of(const ViewRect& a, const ViewRect& b) {
   return ViewRect{std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
 }
 
+ViewRect with_plate(const ViewRect& view, const Snapshot& s) {
+  if (!s.plate || view.empty()) return view;
+  const Plate& plate = *s.plate;
+  const Vec2 centre(0.5 * (view.x0 + view.x1), 0.5 * (view.y0 + view.y1));
+  const Vec2 foot = centre - plate.height(centre) * plate.normal;  // on the surface line
+  const Vec2 below = foot - kPlateBandFraction * std::max(view.x1 - view.x0, view.y1 - view.y0) * plate.normal;
+  ViewRect r = view;
+  for (const Vec2& p : {foot, below}) {
+    r.x0 = std::min(r.x0, p.x());
+    r.y0 = std::min(r.y0, p.y());
+    r.x1 = std::max(r.x1, p.x());
+    r.y1 = std::max(r.y1, p.y());
+  }
+  return r;
+}
+
 double nice_ceiling(double v) {
   if (!(v > 0)) return 1;
   const double p = std::pow(10.0, std::floor(std::log10(v)));
@@ -146,10 +162,14 @@ std::vector<float> overlay_font_sizes(int width, int height) {
   return {std::max(9.0f, std::round(0.024f * unit)), std::max(11.0f, std::round(0.034f * unit))};
 }
 
+ViewRect resolved_view(const Snapshot& snapshot, const DrawOptions& options) {
+  const ViewRect v = options.view.empty() ? with_plate(snapshot_bounds(snapshot, 0.03), snapshot) : options.view;
+  return v.empty() ? ViewRect{-1, -1, 1, 1} : v;
+}
+
 ViewTransform view_transform(const Snapshot& snapshot, const DrawOptions& options, int width, int height) {
   const Layout l = make_layout(options, width, height);
-  ViewRect v = options.view.empty() ? snapshot_bounds(snapshot, 0.03) : options.view;
-  if (v.empty()) v = ViewRect{-1, -1, 1, 1};
+  const ViewRect v = resolved_view(snapshot, options);
   const double rw = std::max(1.0f, l.region_x1 - l.region_x0), rh = std::max(1.0f, l.region_y1 - l.region_y0);
   ViewTransform t;
   t.scale = std::min(rw / (v.x1 - v.x0), rh / (v.y1 - v.y0));
@@ -256,6 +276,50 @@ void inset_convex(const std::vector<float>& x, const std::vector<float>& y, floa
     (*ox)[v] = x[v] + f * sx;
     (*oy)[v] = y[v] + f * sy;
   }
+}
+
+// Sutherland-Hodgman pass (px): keeps the part of the convex polygon (x, y) where f <= 0; f is
+// affine in the pixel coordinates. Where the boundary crosses f = 0 is appended to (cx, cy).
+template <class F>
+void clip_polygon(std::vector<float>* x, std::vector<float>* y, F f, std::vector<float>* cx, std::vector<float>* cy) {
+  std::vector<float> ox, oy;
+  const size_t n = x->size();
+  for (size_t v = 0; v < n; ++v) {
+    const size_t w = (v + 1) % n;
+    const double fv = f((*x)[v], (*y)[v]), fw = f((*x)[w], (*y)[w]);
+    if (fv <= 0) ox.push_back((*x)[v]), oy.push_back((*y)[v]);
+    if ((fv < 0) != (fw < 0) && fv != fw) {
+      const float a = static_cast<float>(fv / (fv - fw));
+      ox.push_back((*x)[v] + a * ((*x)[w] - (*x)[v]));
+      oy.push_back((*y)[v] + a * ((*y)[w] - (*y)[v]));
+      cx->push_back(ox.back());
+      cy->push_back(oy.back());
+    }
+  }
+  x->swap(ox);
+  y->swap(oy);
+}
+
+// The plate as a band (px): the view region's rectangle [x0, x1] x [y0, y1] clipped by the
+// half-plane and by the plate's depth at the view rectangle's deepest corner (so a wide view in a
+// tall frame shows the band the view asked for, not a plate filling the frame's lower half),
+// filled, and the surface line's chord across the region. Nothing when the plate misses it.
+void draw_plate(const Plate& plate, const ViewTransform& t, const ViewRect& view, float x0, float y0, float x1,
+                float y1, float line_width, Builder* shapes) {
+  // Height above the surface (cm) of a pixel.
+  const auto height = [&](float px, float py) {
+    return plate.height(Vec2((px - t.origin_x) / t.scale, (t.origin_y - py) / t.scale));
+  };
+  double deepest = 0;  // cm, the least height of the view's corners (<= 0)
+  for (double cx : {view.x0, view.x1})
+    for (double cy : {view.y0, view.y1}) deepest = std::min(deepest, plate.height(Vec2(cx, cy)));
+  std::vector<float> x = {x0, x1, x1, x0}, y = {y0, y0, y1, y1};
+  std::vector<float> lx, ly, unused_x, unused_y;  // where the region's sides cross the surface
+  clip_polygon(&x, &y, height, &lx, &ly);
+  clip_polygon(
+      &x, &y, [&](float px, float py) { return deepest - height(px, py); }, &unused_x, &unused_y);
+  for (size_t v = 1; v + 1 < x.size(); ++v) shapes->triangle(x[0], y[0], x[v], y[v], x[v + 1], y[v + 1], kPlateGrey);
+  if (lx.size() == 2) shapes->segment(lx[0], ly[0], lx[1], ly[1], line_width, kPlateLine);
 }
 
 Rgba darker(Rgba c, double f) {
@@ -397,6 +461,11 @@ FrameGeometry build_frame(const Snapshot& s, const DrawOptions& o, const FontAtl
 
   Builder shapes{&g.shapes};
   g.shapes.reserve(static_cast<size_t>(m.local_vertices.size()) * 9 + static_cast<size_t>(m.beam_count) * 6 + 2048);
+
+  // --- the plate, behind the polygons (which reach into it by their contact overlaps)
+  if (s.plate)
+    draw_plate(*s.plate, t, resolved_view(s, o), l.region_x0, l.region_y0, l.region_x1, l.region_y1,
+               std::max(2.0f, std::round(0.004f * l.unit)), &shapes);
 
   // --- polygons: each one a fan in its outline colour, then a fan of the polygon inset by half
   // the outline width in its fill colour (fewer and smaller triangles than edge bars, which
