@@ -4,7 +4,7 @@ app: each is refused with exit 2 and one line naming the option, before a window
 no display at all). The good command line gets past the checks to the display (exit 1, "cannot
 open a display"), which shows that the refusals are the checks' and not the missing display's.
 Before: --threads -3, --steps-per-frame 0, --max-fps 0, --settle nan, a bad --set ... all went on
-to open a window.
+to open a window; an unknown scene name said "cannot open" a path inside the source tree.
 
 usage: cli_gui_options.py FRAGSIM_GUI
 """
@@ -52,6 +52,11 @@ for name, args in CASES:
     lines = [l for l in p.stderr.splitlines() if l.strip()]
     if p.returncode != 2 or len(lines) != 1 or name not in lines[0]:
         failures.append("%s: exit %d, stderr %r" % (" ".join(args), p.returncode, p.stderr[:300]))
+# A scene name that does not exist: the scenes there are, never a path inside the asset folder.
+p = subprocess.run([gui, "nosuchscene"], capture_output=True, text=True, timeout=60, env=env)
+if p.returncode != 2 or "no scene named 'nosuchscene'; the scenes are explosion, impact, plate" not in p.stderr or \
+        "/" in p.stderr.split("the scenes are")[0]:
+    failures.append("an unknown scene: exit %d, %r" % (p.returncode, p.stderr[:300]))
 p = subprocess.run([gui, "explosion", "--threads", "2", "--max-fps", "30", "--set", "breaking.t_eps=0.05"],
                    capture_output=True, text=True, timeout=60, env=env)
 if p.returncode != 1 or "cannot open a display" not in p.stderr:

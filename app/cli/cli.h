@@ -50,10 +50,6 @@ extern volatile std::sig_atomic_t g_interrupt;
 // setup_message (a string that lives for the program; default: the run's "nothing was written").
 void install_signal_handlers(const char* setup_message = nullptr);
 
-// resolve_scene_path, but a name that is no shipped scene is refused listing the scenes there are
-// (instead of "cannot open" a path inside the asset folder). Throws ConfigError.
-std::string scene_path_or_list(const std::string& name_or_path);
-
 // --out "" would fall back to the default folder without a word.
 extern const CLI::Validator kNonEmptyPath;
 // --checkpoint-every: a finite time > 0 (0 or -1 would write nothing without a word).

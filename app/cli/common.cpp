@@ -163,17 +163,6 @@ void install_signal_handlers(const char* setup_message) {
   sigaction(SIGTERM, &action, nullptr);
 }
 
-std::string scene_path_or_list(const std::string& name_or_path) {
-  const bool is_path = name_or_path.find('/') != std::string::npos || name_or_path.find(".toml") != std::string::npos;
-  const std::vector<AssetDir> dirs = asset_dirs();
-  if (is_path || !find_asset(AssetKind::kScene, name_or_path, dirs).empty()) return resolve_scene_path(name_or_path);
-  std::string names;
-  for (const AssetEntry& e : list_assets(AssetKind::kScene, dirs)) names += (names.empty() ? "" : ", ") + e.name;
-  if (names.empty()) return resolve_scene_path(name_or_path);  // no scenes anywhere: "cannot open" names the folder
-  throw ConfigError("no scene named '" + name_or_path + "'; the scenes are " + names +
-                    " (a config file needs a / or .toml in its name)");
-}
-
 std::vector<Command> add_commands(CLI::App& app) {
   app.set_version_flag("--version", build_identity("fragsim"));
   app.require_subcommand(1);

@@ -171,7 +171,7 @@ bool check_options(const CLI::App& cli, const fragsim::GuiOptions& options, Wind
   // The config and its --set overrides, as fragsim run checks them: a bad one is refused here,
   // before a window opens, with the same message.
   try {
-    (void)fragsim::load_config(fragsim::resolve_scene_path(options.config), options.sets);
+    (void)fragsim::load_config(fragsim::scene_path_or_list(options.config), options.sets);
   } catch (const std::exception& e) {
     return refuse(e.what());
   }

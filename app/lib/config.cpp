@@ -588,6 +588,17 @@ void check_override(const std::string& text) {
 
 std::string resolve_scene_path(const std::string& name) { return scene_file(name); }
 
+std::string scene_path_or_list(const std::string& name_or_path) {
+  const bool is_path = name_or_path.find('/') != std::string::npos || name_or_path.find(".toml") != std::string::npos;
+  const std::vector<AssetDir> dirs = asset_dirs();
+  if (is_path || !find_asset(AssetKind::kScene, name_or_path, dirs).empty()) return resolve_scene_path(name_or_path);
+  std::string names;
+  for (const AssetEntry& e : list_assets(AssetKind::kScene, dirs)) names += (names.empty() ? "" : ", ") + e.name;
+  if (names.empty()) return resolve_scene_path(name_or_path);  // no scenes anywhere: "cannot open" names the folder
+  throw ConfigError("no scene named '" + name_or_path + "'; the scenes are " + names +
+                    " (a config file needs a / or .toml in its name)");
+}
+
 Config parse_config(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
   return parse_table_text(text, source, overrides);
 }

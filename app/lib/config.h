@@ -40,6 +40,9 @@ struct Config {
 // Resolves a scene name ("explosion") to its file in the asset folders (app/lib/assets.h), or
 // returns the path as given.
 std::string resolve_scene_path(const std::string& name_or_path);
+// resolve_scene_path, but a name that is no shipped scene is refused listing the scenes there are
+// (instead of "cannot open" a path inside the asset folder). Throws ConfigError.
+std::string scene_path_or_list(const std::string& name_or_path);
 
 // Parses a TOML config file, then applies the overrides ("section.key=value") in order.
 Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
