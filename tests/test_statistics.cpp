@@ -504,6 +504,24 @@ TEST(Statistics, BetaLargeNeedsEnoughFragments) {
   EXPECT_EQ(mixed.break_mass, clean.break_mass);
 }
 
+// break_at_limit: where the true break lies less than a decade below the largest datum, the
+// one-decade minimum keeps the fit's break below it; the likelihood, rising towards the true
+// break, then peaks at the window's top edge, which the flag reports. Law: 1.5 below a break at
+// 100 g, 4 above (x0 = 1 g), 3000 data: about 300 lie above the break and the largest of them is
+// near 100 * 300^(1/3) ~ 670 g, under a decade above it. The control: 2.5 below a break at 10 g
+// and 2.0 above, whose upper segment spans over two decades, must not set the flag.
+TEST(Statistics, BreakAtTheOneDecadeLimitIsFlagged) {
+  const std::vector<double> near_top = broken_power_law_sample({1.5, 4.0, 1, 100}, 3000, 61);
+  const BrokenPowerLawFit at_limit = fit_broken_power_law(near_top, 1.0);
+  ASSERT_TRUE(at_limit.valid);
+  EXPECT_LT(at_limit.break_mass, 100.0);
+  EXPECT_TRUE(at_limit.break_at_limit) << "break " << at_limit.break_mass << ", largest " << at_limit.largest;
+  const std::vector<double> wide = broken_power_law_sample({2.5, 2.0, 1, 10}, 3000, 62);
+  const BrokenPowerLawFit inside = fit_broken_power_law(wide, 1.0);
+  ASSERT_TRUE(inside.valid);
+  EXPECT_FALSE(inside.break_at_limit) << "break " << inside.break_mass << ", largest " << inside.largest;
+}
+
 // The bootstrap by runs measures beta_large's spread too; one run has none; deterministic.
 TEST(Statistics, BootstrapByRunsOfBetaLarge) {
   std::vector<std::vector<double>> runs;

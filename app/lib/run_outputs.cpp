@@ -255,6 +255,7 @@ nlohmann::ordered_json fragment_json(const FragmentAnalysis& a) {
   j["beta_large_half68"] = number_or_null(large_bootstrapped, a.large.beta_half68);
   j["large_range_g"] = large ? Json::array({a.large.break_mass, a.large.largest}) : Json(nullptr);
   j["large_fragments"] = large ? a.large.above : 0;
+  j["large_break_at_limit"] = large ? Json(a.large.break_at_limit) : Json(nullptr);
   j["beta_below_break"] = number_or_null(large, a.large.beta_low);
   j["beta_slope"] = number_or_null(a.slope.valid, a.slope.beta);
   j["beta_slope_err"] = number_or_null(a.slope.valid, a.slope.beta_err);

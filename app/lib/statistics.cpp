@@ -264,10 +264,12 @@ BrokenPowerLawFit broken_fit_sorted(const std::vector<double>& x, double xmin, i
   const double tail_log_sum = prefix[n] - prefix[first];
   const double single = 1 + static_cast<double>(n - first) / (tail_log_sum - (n - first) * std::log(xmin));
   double best = -INFINITY;
+  double highest_candidate = 0;  // g, the largest break the window allows
   for (size_t j = first + min_segment; j + min_segment <= n; ++j) {
     if (x[j] == x[j - 1]) continue;  // a break at the first of equal data: they lie above it
     const double mb = x[j];
     if (!(mb > xmin) || std::log10(largest / mb) < min_upper_decades) continue;
+    highest_candidate = mb;
     const double log_mb = std::log(mb);
     BreakStatistics s;
     s.below = static_cast<double>(j - first), s.above = static_cast<double>(n - j);
@@ -284,6 +286,7 @@ BrokenPowerLawFit broken_fit_sorted(const std::vector<double>& x, double xmin, i
     fit.break_mass = mb, fit.largest = largest;
     fit.below = static_cast<int>(j - first), fit.above = static_cast<int>(n - j);
   }
+  fit.break_at_limit = fit.valid && fit.break_mass == highest_candidate;
   return fit;
 }
 

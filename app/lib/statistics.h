@@ -85,6 +85,10 @@ struct BrokenPowerLawFit {
   double largest = 0;        // g, the upper end (the largest datum)
   int below = 0, above = 0;  // data in [x_min, m_b) and in [m_b, largest]
   int candidates = 0;        // breaks tried
+  // The break is the highest one the window allows (kMinUpperDecades below the largest datum):
+  // the likelihood's maximum lies at that edge, so the one-decade minimum, not the data, set
+  // the range's lower end.
+  bool break_at_limit = false;
   double log_likelihood = 0;
 };
 // The fit on the data >= xmin (any order; data <= 0 or not finite are left out); no bootstrap.

@@ -37,7 +37,9 @@ constexpr const char* kLargeMethod =
     "{decades} decade of mass above it (docs/model.md#beta-large). Its range (g) is [break, largest]; its ± is "
     "a bootstrap as beta_mle's below (by runs or by fragments alike), the whole fit redone in each resample. It "
     "agrees with the paper's value within 1 or within 2 standard errors, or differs (more than 2; a "
-    "heavy-tailed bootstrap is judged by its 16-84 % half-range, the smaller).\n";
+    "heavy-tailed bootstrap is judged by its 16-84 % half-range, the smaller). A range marked \"break at the "
+    "limit\" has its break at the highest mass the one-decade minimum allows: there the likelihood's maximum lies "
+    "at that edge, and the minimum, not the data, set the range's lower end.\n";
 constexpr const char* kMleMethod =
     "- beta_mle: maximum-likelihood exponent of the masses of fragments of 2+ polygons, x_min by the KS "
     "distance over every distinct mass that leaves at least 10 fragments (Clauset, Shalizi & Newman 2009), ";
@@ -154,7 +156,8 @@ std::optional<BetaError> reported_large_error(const Pooled& p) {
 
 // "[35.2, 643]": beta_large's mass range (g).
 std::string large_range_text(const BrokenPowerLawFit& fit) {
-  return "[" + format_general(fit.break_mass, 3) + ", " + format_general(fit.largest, 3) + "]";
+  return "[" + format_general(fit.break_mass, 3) + ", " + format_general(fit.largest, 3) + "]" +
+         (fit.break_at_limit ? " (break at the limit)" : "");
 }
 
 // The mark of a heavy-tailed bootstrap (statistics.h), whose standard deviation is not a stable figure.
@@ -226,6 +229,7 @@ auto result_columns(const SweepDef& def) {
     r("large_range_low_g", number_or_empty(large, a.large.break_mass));
     r("large_range_high_g", number_or_empty(large, a.large.largest));
     r("large_fragments", large ? std::to_string(a.large.above) : "");
+    r("large_break_at_limit", large ? (a.large.break_at_limit ? "true" : "false") : "");
   };
 }
 
