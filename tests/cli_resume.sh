@@ -66,6 +66,15 @@ short=(run explosion --set solid.diameter=30 --set breaking.enabled=false --set 
 compare "$work/whole" "$work/extended"
 echo "resume --set run.t_max=4e-3 after a run to 2e-3: outputs identical to a run to 4e-3"
 
+# --set run.quiet_time on a run whose config holds run.quiet_steps > 0 (as every checkpoint made
+# before run.quiet_time existed does: quiet_steps = 300) makes the time the rule: quiet_steps,
+# which would override it, is cleared, as the resumed run's config.toml shows.
+"$fragsim" "${short[@]}" --set run.quiet_steps=300 --checkpoint-every 5e-4 --out "$work/steps" > /dev/null
+"$fragsim" resume "$work/steps" --set run.t_max=3e-3 --set run.quiet_time=5e-4 --quiet > /dev/null
+grep -q '^quiet_steps = 0$' "$work/steps/config.toml" && grep -q '^quiet_time = 0.0005$' "$work/steps/config.toml" ||
+  { echo "FAIL: resume --set run.quiet_time kept run.quiet_steps: $(grep quiet "$work/steps/config.toml")"; exit 1; }
+echo "resume --set run.quiet_time clears run.quiet_steps = 300 of an older config"
+
 # A finished run: said so, nothing rewritten (exit 0).
 before=$(stat -c %Y.%s "$work/extended/summary.json")
 out=$("$fragsim" resume "$work/extended")

@@ -140,11 +140,11 @@ TEST(Plfit, EachScanMinimisesItsOwnDistance) {
                                     << " D " << ours.ks);
     EXPECT_GE(plfit_at(x, ours.xmin).D, theirs.D - 1e-12);
     const int n_theirs = tail_size(x, theirs.xmin);
-    if (n_theirs >= 10) {
-      EXPECT_GE(ours_at(x, theirs.xmin).ks, ours.ks - 1e-12);
-    }
     EXPECT_LE(theirs.D, ours.ks + 1e-12);
-    EXPECT_LE(ours.ks, theirs.D + 1.0 / n_theirs + 1e-12);
+    if (n_theirs >= 10) {  // plfit's x_min is then one of our candidates: both bounds follow
+      EXPECT_GE(ours_at(x, theirs.xmin).ks, ours.ks - 1e-12);
+      EXPECT_LE(ours.ks, theirs.D + 1.0 / n_theirs + 1e-12);
+    }
     if (theirs.xmin == ours.xmin) {
       ++same;
       EXPECT_NEAR(theirs.alpha, ours.beta, 1e-6);

@@ -38,7 +38,7 @@ struct FiguresArgs {
 };
 
 // The plate strip's speeds (m/s, normal incidence, seed 1, run.t_max 5 ms as in the sweep):
-// below the sweep's critical velocity (12.6 m/s, docs/plate-results.md), near it, above it, and
+// below the sweep's critical velocity (9.3 m/s at normal incidence, docs/plate-results.md), near it, above it, and
 // where the disc shatters.
 const double kPlateSpeeds[] = {5, 9.3, 17, 80};
 constexpr double kPlateTMax = 5e-3;  // s

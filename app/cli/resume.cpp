@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `fragsim resume DIR`: continue a run from DIR/checkpoint.bin, bit for bit; --set run.t_max or
 // run.quiet_time or run.quiet_steps continues it past its end.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -75,6 +76,14 @@ Command add_resume(CLI::App& app) {
             const Checkpoint checkpoint = read_checkpoint(path);
             Config config = parse_config(checkpoint.config_toml, path, args->sets);
             config.name = checkpoint.scene_name;
+            // run.quiet_steps > 0 overrides run.quiet_time (docs/model.md#stop-rule), and a checkpoint
+            // made before run.quiet_time existed holds quiet_steps = 300: a --set run.quiet_time would
+            // then change nothing. Given without run.quiet_steps, the time is the rule.
+            const auto given = [&](const char* key) {
+              return std::any_of(args->sets.begin(), args->sets.end(),
+                                 [&](const std::string& set) { return set.rfind(key, 0) == 0; });
+            };
+            if (given("run.quiet_time=") && !given("run.quiet_steps=")) config.run.quiet_steps = 0;
             return run_config(config, args->dir, args->output.verbosity(), args->threads, args->checkpoint_every,
                               &checkpoint);
           }};

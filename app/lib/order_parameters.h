@@ -23,7 +23,7 @@ OrderParameters order_parameters(const std::vector<Fragment>& fragments, int bea
 
 // The damage around an impact point, in the initial configuration: beams binned by the distance of
 // their initial midpoint (between the two centroids) from `impact`, in shells one lattice cell
-// wide; the broken fraction of each shell; and the depth of the fully broken zone, the outer
+// wide; the broken fraction of each shell; and the depth of the damaged zone, the outer
 // radius of the run of shells from the impact point in which at least half the beams are broken
 // (0 when the first shell is not).
 struct DamageProfile {
