@@ -5,7 +5,7 @@ docs/plate-results.md with its plots. Usage: plate_report.py SWEEP_DIR OUT.md
 
 Per point (angle, speed): the mean over seeds of M1/M, M2/M, the mean fragment mass with the
 largest excluded over M, the damage and the damage zone's depth, each with its standard error;
-beta_mle pooled over seeds (the sweep's results.csv). The critical velocity is the grid speed
+beta_mle and beta_large pooled over seeds (the sweep's results.csv). The critical velocity is the grid speed
 where the seed-mean M2/M is largest; its error is the spread of that speed over bootstrap
 resamples of the seeds (1000), as a 68 % interval."""
 import csv
@@ -45,10 +45,19 @@ def pooled_beta(sweep):
     with open(os.path.join(sweep, "results.csv")) as f:
         for r in csv.DictReader(f):
             angle = {"normal": 0.0, "30 deg": 30.0, "60 deg": 60.0}[r["name"]]
-            b = float(r["beta_mle"]) if r["beta_mle"] else math.nan
-            e = float(r["beta_mle_err"]) if r["beta_mle_err"] else math.nan
-            beta[(angle, float(r["value"]))] = (b, e)
+            def number(key):
+                return float(r[key]) if r.get(key) else math.nan
+            beta[(angle, float(r["value"]))] = (number("beta_mle"), number("beta_mle_err"), number("beta_large"),
+                                                number("beta_large_err"), number("large_range_low_g"),
+                                                r.get("large_break_at_limit") == "true")
     return beta
+
+
+NO_BETA = (math.nan,) * 5 + (False,)
+
+
+def exponent_text(b, e):
+    return "" if math.isnan(b) else f"{b:.2f} ± {e:.2f}" if not math.isnan(e) else f"{b:.2f}"
 
 
 def mean_err(values):
@@ -81,8 +90,9 @@ def main():
              "those of that run, not edited.", ""]
     seeds = sorted({len(v) for v in points.values()})
     lines.append(f"Runs: {sum(len(v) for v in points.values())}, seeds per point: {seeds}, angles {angles} deg, "
-                 f"{len({s for _, s in points})} speeds. Errors are standard errors over seeds; beta_mle is pooled "
-                 "over seeds (bootstrap error).")
+                 f"{len({s for _, s in points})} speeds. Errors are standard errors over seeds; beta_mle and beta_large "
+                 "(docs/model.md#beta-large; its range's lower end in g, and whether the break sits at the one-decade "
+                 "limit) are pooled over seeds, with their bootstrap errors.")
     lines.append("")
     summary = {}
     for angle in angles:
@@ -94,17 +104,20 @@ def main():
                   f"Critical velocity (largest mean M2/M): **{vc / 100:.3g} m/s** (68 % bootstrap interval "
                   f"{lo / 100:.3g} - {hi / 100:.3g} m/s); normal component {vc * math.cos(math.radians(angle)) / 100:.3g} m/s.",
                   "",
-                  "| speed (m/s) | v_n (m/s) | runs | at t_max | M1/M | M2/M | mean mass / M | damage | depth (cm) | beta_mle |",
-                  "|---|---|---|---|---|---|---|---|---|---|"]
+                  "| speed (m/s) | v_n (m/s) | runs | at t_max | M1/M | M2/M | mean mass / M | damage | depth (cm) | beta_mle "
+                  "| beta_large (above, g) |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
         for s, rs in zip(speeds, runs):
             cells = []
             for f in FIELDS + ["depth"]:
                 m, e = mean_err([r[f] for r in rs])
                 cells.append(f"{m:.3g} ± {e:.2g}" if f != "depth" else f"{m:.3g} ± {e:.2g}")
-            b, be = beta.get((angle, s), (math.nan, math.nan))
-            bt = "" if math.isnan(b) else f"{b:.2f} ± {be:.2f}" if not math.isnan(be) else f"{b:.2f}"
+            b, be, bl, ble, low, at_limit = beta.get((angle, s), NO_BETA)
+            large = exponent_text(bl, ble)
+            if large:
+                large += f" ({low:.3g}{', break at the limit' if at_limit else ''})"
             lines.append(f"| {s / 100:.3g} | {s * math.cos(math.radians(angle)) / 100:.3g} | {len(rs)} | "
-                         f"{sum(r['t_max'] for r in rs)} | " + " | ".join(cells) + f" | {bt} |")
+                         f"{sum(r['t_max'] for r in rs)} | " + " | ".join(cells) + f" | {exponent_text(b, be)} | {large} |")
         lines.append("")
 
     # Order parameters against the speed, and against its normal component.
@@ -131,13 +144,17 @@ def main():
     for angle, marker in zip(angles, "osD"):
         speeds, runs, *_ = summary[angle]
         vn = np.array(speeds) / 100 * math.cos(math.radians(angle))
-        b = [beta.get((angle, s), (math.nan, math.nan)) for s in speeds]
-        axes[0].errorbar(np.array(speeds) / 100, [x for x, _ in b], yerr=[0 if math.isnan(e) else e for _, e in b],
-                         marker=marker, ms=4, capsize=2, label=f"{angle:g} deg")
+        b = [beta.get((angle, s), NO_BETA) for s in speeds]
+        line = axes[0].errorbar(np.array(speeds) / 100, [x[0] for x in b],
+                                yerr=[0 if math.isnan(x[1]) else x[1] for x in b], marker=marker, ms=4, capsize=2,
+                                label=f"beta_mle, {angle:g} deg")
+        axes[0].errorbar(np.array(speeds) / 100, [x[2] for x in b], yerr=[0 if math.isnan(x[3]) else x[3] for x in b],
+                         marker=marker, ms=4, capsize=2, ls="--", mfc="none", color=line[0].get_color(),
+                         label=f"beta_large, {angle:g} deg")
         me = [mean_err([r["depth"] for r in rs]) for rs in runs]
         axes[1].errorbar(vn, [m for m, _ in me], yerr=[e for _, e in me], marker=marker, ms=4, capsize=2,
                          label=f"{angle:g} deg")
-    axes[0].set_xscale("log"); axes[0].set_xlabel("speed (m/s)"); axes[0].set_ylabel("beta_mle (pooled)")
+    axes[0].set_xscale("log"); axes[0].set_xlabel("speed (m/s)"); axes[0].set_ylabel("exponent (pooled over seeds)")
     axes[1].set_xscale("log"); axes[1].set_xlabel("normal speed (m/s)"); axes[1].set_ylabel("damage zone depth (cm)")
     for ax in axes:
         ax.grid(alpha=0.3)
@@ -149,7 +166,7 @@ def main():
     lines += ['<a id="plots"></a>', "## Plots", "",
               f"![order parameters against the speed]({rel}/order_vs_speed.png)", "",
               f"![order parameters against the normal speed]({rel}/order_vs_normal_speed.png)", "",
-              f"![beta_mle and the damage depth]({rel}/beta_and_depth.png)", "",
+              f"![beta_mle, beta_large and the damage depth]({rel}/beta_and_depth.png)", "",
               "Last frames (stop rule or 5 ms, colour by fragment) at 5, 9.3, 17 and 80 m/s, normal incidence, "
               "seed 1, each captioned with its M1/M and M2/M (`fragsim figures --only plate --size 500x500`, "
               "its `plate/plate.png`: [frames.md](frames.md#plate-strip)):", "",
