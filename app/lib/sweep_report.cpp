@@ -82,10 +82,10 @@ constexpr const char* kRise =
 constexpr const char* kAgreement =
     "## Agreement with the paper's beta\n\nJudged by beta_large and its bootstrap error; beta_mle beside it.\n\n";
 constexpr const char* kAgrees =
-    "beta_large = {beta} ± {error}{mark} over {range} g against the paper's {paper}: {verdict} (beta_mle = "
+    "beta_large = {beta} ± {error}{mark} over {range} against the paper's {paper}: {verdict} (beta_mle = "
     "{mle}).\n";
 constexpr const char* kAgreementUnjudged =
-    "beta_large = {beta} over {range} g against the paper's {paper}: not judged, no uncertainty ({why}) "
+    "beta_large = {beta} over {range} against the paper's {paper}: not judged, no uncertainty ({why}) "
     "(beta_mle = {mle}).\n";
 constexpr const char* kNoLargeFit =
     "beta_large could not be fitted (fewer than {least} fragments above x_min, or less than {decades} decade of "
@@ -154,9 +154,10 @@ std::optional<BetaError> reported_large_error(const Pooled& p) {
   return std::nullopt;
 }
 
-// "[35.2, 643]": beta_large's mass range (g).
-std::string large_range_text(const BrokenPowerLawFit& fit) {
-  return "[" + format_general(fit.break_mass, 3) + ", " + format_general(fit.largest, 3) + "]" +
+// "[35.2, 643]": beta_large's mass range (g; `unit` after it), marked where its break sits at the
+// one-decade limit.
+std::string large_range_text(const BrokenPowerLawFit& fit, const std::string& unit = "") {
+  return "[" + format_general(fit.break_mass, 3) + ", " + format_general(fit.largest, 3) + "]" + unit +
          (fit.break_at_limit ? " (break at the limit)" : "");
 }
 
@@ -392,7 +393,7 @@ std::string agreement_line(const SweepDef& def, const PooledPoint& point) {
   if (!error)
     return start +
            fill(kAgreementUnjudged, {{"beta", format_fixed(large.beta, 2)},
-                                     {"range", large_range_text(large)},
+                                     {"range", large_range_text(large, " g")},
                                      {"paper", paper_text},
                                      {"why", def.bootstrap > 1 ? "fewer than 2 resamples could be fitted"
                                                                : "sweep.bootstrap = " + std::to_string(def.bootstrap)},
@@ -405,7 +406,7 @@ std::string agreement_line(const SweepDef& def, const PooledPoint& point) {
   return start + fill(kAgrees, {{"beta", format_fixed(large.beta, 2)},
                                 {"error", format_fixed(error->value, 2)},
                                 {"mark", heavy_tail_mark(error)},
-                                {"range", large_range_text(large)},
+                                {"range", large_range_text(large, " g")},
                                 {"paper", paper_text},
                                 {"verdict", verdict},
                                 {"mle", mle_text(p)}});
