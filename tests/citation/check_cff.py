@@ -6,9 +6,11 @@ usage: /usr/bin/python3 check_cff.py CITATION.cff SCHEMA.json VERSION
 
 Validates the file (Debian's python3-yaml and python3-jsonschema, draft 7 with format checks)
 against SCHEMA (tests/citation/cff-1.2.0-rules.json: the CFF 1.2.0 rules; no Debian package
-ships the official schema). To show that the schema can fail, broken copies of the file (a
-required key removed, a reference of an unknown type, a bad date, an unknown key) must each be
-refused. Exit 0 when all holds, 1 with one line per problem otherwise.
+ships the official schema), whose SPDX identifiers are filled in from Debian's
+node-spdx-license-ids (SPDX_IDS below). To show that the schema can fail, broken copies of the
+file (a required key removed, a reference of an unknown type, a bad date, an unknown key, a
+license that is no SPDX identifier, a DOI given as a resolver URL) must each be refused. Exit 0
+when all holds, 1 with one line per problem otherwise.
 """
 import copy
 import datetime
@@ -17,6 +19,9 @@ import sys
 
 import jsonschema
 import yaml
+
+# The SPDX license list as Debian ships it (package node-spdx-license-ids, a JSON list of ids).
+SPDX_IDS = "/usr/share/nodejs/spdx-license-ids/index.json"
 
 
 def as_json(node):
@@ -39,6 +44,13 @@ def main():
         cff = as_json(yaml.safe_load(f))
     with open(schema_path, encoding="utf-8") as f:
         schema = json.load(f)
+    try:
+        with open(SPDX_IDS, encoding="utf-8") as f:
+            spdx = json.load(f)
+    except (OSError, ValueError) as e:
+        print(f"{SPDX_IDS}: cannot read the SPDX license list ({e}); install node-spdx-license-ids", file=sys.stderr)
+        return 1
+    schema["definitions"]["spdx"]["enum"] = spdx
     validator = jsonschema.Draft7Validator(schema, format_checker=jsonschema.FormatChecker())
 
     problems = [f"{path}: {'/'.join(map(str, e.absolute_path)) or '(top)'}: {e.message}"
@@ -60,6 +72,12 @@ def main():
     b = copy.deepcopy(cff)
     b["repository_code"] = "https://example.org"
     broken.append(("an unknown key repository_code", b))
+    b = copy.deepcopy(cff)
+    b["license"] = "GPL3"
+    broken.append(("license GPL3 (no SPDX identifier)", b))
+    b = copy.deepcopy(cff)
+    b["doi"] = "https://doi.org/10.1016/0045-7825(96)01012-2"
+    broken.append(("a DOI given as a resolver URL", b))
     for what, b in broken:
         if validator.is_valid(b):
             problems.append(f"{schema_path}: accepts a CITATION.cff {what}")
