@@ -5,6 +5,8 @@
 // targets beside the figures and writes a CSV. Never a test: machines are shared and noisy.
 //
 //   fragsim_bench [--quick] [--rounds N] [--table2 [SEEDS]] [--csv FILE] [--max-polygons N] [--only NAME]
+//                 [--baseline BIN]   (BIN: another fragsim_bench, e.g. built from an earlier commit by
+//                                     tests/bench/baseline.sh; its cases run beside ours, round by round)
 //   fragsim_bench --scaling-diagnosis [--rounds N]   (where the 1e6 / 1e3 cost ratio comes from)
 //   fragsim_bench --callgrind        (200 steps of the paper explosion, for valgrind)
 //
@@ -378,6 +380,64 @@ Result isolated(F f) {
   return r;
 }
 
+// One case of another fragsim_bench binary (--baseline: today's code, built from an earlier
+// commit), run as its own process right after this binary's, so that both see the same machine
+// in the same round. Its figures come back through its CSV (the format has not changed since
+// 0.1.0); its printed lines are dropped. A failure gives a Result with no polygons.
+// table2_seeds > 0: the baseline's Table 2 sweep instead (name matching no case); the Result's
+// rate is then the sweep's wall time, seconds.
+Result baseline_case(const std::string& binary, const char* name, bool quick, double max_polygons,
+                     int table2_seeds = 0) {
+  namespace fs = std::filesystem;
+  const fs::path csv = fs::temp_directory_path() / ("fragsim_bench_baseline_" + std::to_string(getpid()) + ".csv");
+  fs::remove(csv);
+  const std::string max = std::to_string(max_polygons);
+  std::vector<std::string> args = {binary, "--only", name, "--max-polygons", max, "--csv", csv.string()};
+  if (quick) args.push_back("--quick");
+  if (table2_seeds > 0) args.insert(args.end(), {"--table2", std::to_string(table2_seeds)});
+  Result r;
+  std::snprintf(r.name, sizeof r.name, "%s", name);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (!freopen("/dev/null", "w", stdout)) _exit(127);
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(binary.c_str(), argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return r;
+  std::ifstream in(csv);
+  const std::string key = table2_seeds > 0 ? "\"Table 2 sweep, " + std::to_string(table2_seeds) + " seeds\","
+                                           : std::string("\"") + name + "\",";
+  for (std::string line; std::getline(in, line);) {
+    if (line.compare(0, key.size(), key) != 0) continue;
+    std::vector<double> field;
+    for (size_t at = key.size(); at <= line.size();) {
+      const size_t comma = std::min(line.find(',', at), line.size());
+      field.push_back(comma > at ? std::atof(line.substr(at, comma - at).c_str()) : 0.0);
+      at = comma + 1;
+    }
+    if (table2_seeds > 0) {
+      r.polygons = 1;
+      r.rate = field.back();  // wall_s
+      break;
+    }
+    if (field.size() < 13) break;
+    r.polygons = static_cast<int>(field[0]);
+    r.threads = static_cast<int>(field[1]);
+    r.steps = static_cast<long>(field[2]);
+    r.build_s = field[3];
+    r.rate = field[4];
+    r.peak_kb_per_polygon = field[5];
+    for (int k = 0; k < 7; ++k) r.phase[k] = field[6 + k];
+    break;
+  }
+  fs::remove(csv);
+  return r;
+}
+
 void print(const Result& r, const char* target) {
   std::printf("%-34s %9d %3d %7ld %8.2f %12.3e %8.2f |", r.name, r.polygons, r.threads, r.steps, r.build_s, r.rate,
               r.peak_kb_per_polygon);
@@ -396,6 +456,7 @@ int main(int argc, char** argv) {
   int rounds = 1;
   int table2_seeds = 0;  // > 0: also time the Table 2 sweep with this many seeds per point
   bool diagnosis = false;
+  std::string baseline;  // another fragsim_bench binary whose cases run beside ours, round by round
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--quick"))
       quick = true;
@@ -405,6 +466,8 @@ int main(int argc, char** argv) {
       max_polygons = std::atof(argv[++k]);
     else if (!std::strcmp(argv[k], "--only") && k + 1 < argc)
       only = argv[++k];
+    else if (!std::strcmp(argv[k], "--baseline") && k + 1 < argc)
+      baseline = argv[++k];
     else if (!std::strcmp(argv[k], "--rounds") && k + 1 < argc && std::atoi(argv[k + 1]) >= 1)
       rounds = std::atoi(argv[++k]);
     else if (!std::strcmp(argv[k], "--table2"))
@@ -420,6 +483,7 @@ int main(int argc, char** argv) {
       std::fprintf(
           stderr,
           "usage: fragsim_bench [--quick] [--rounds N] [--table2 [SEEDS]] [--csv FILE] [--max-polygons N] [--only NAME]"
+          " [--baseline BIN]"
           " | --scaling-diagnosis [--rounds N] | --callgrind\n");
       return 2;
     }
@@ -439,23 +503,23 @@ int main(int argc, char** argv) {
   auto add_case = [&](const char* name, const char* target, std::function<Result()> run) {
     if (wanted(name)) cases.push_back({name, target, std::move(run)});
   };
-  add_case("paper explosion, to stop rule", ">= 2.0e6 polygon-steps/s on one core",
+  add_case("paper explosion, to stop rule", ">= 8.0e6 polygon-steps/s on one core",
            [] { return explosion_to_stop(1); });
   // The scaling cases: one window of steps for every size, repeated up to ~3e6 polygon-steps.
   const int window = quick ? 10 : 30;
   const int repeats_1e3 = quick ? 20 : 100, repeats_1e4 = quick ? 2 : 10;
   add_case("disc 1e3", "baseline of the scaling", [=] { return disc_case("disc 1e3", 1e3, window, repeats_1e3, 1); });
   add_case("disc 1e4", "", [=] { return disc_case("disc 1e4", 1e4, window, repeats_1e4, 1); });
-  add_case("disc 1e5", ">= 1.5e6 per core", [=] { return disc_case("disc 1e5", 1e5, window, 1, 1); });
-  add_case("disc 1e5, 2 threads", ">= 1.7x one thread",
+  add_case("disc 1e5", ">= 5.0e6 per core", [=] { return disc_case("disc 1e5", 1e5, window, 1, 1); });
+  add_case("disc 1e5, 2 threads", ">= 1.85x one thread",
            [=] { return disc_case("disc 1e5, 2 threads", 1e5, window, 1, 2); });
   if (max_polygons >= 1e6)
-    add_case("disc 1e6", "cost/step <= 1.3x of 1e3; <= 2 KB/polygon",
+    add_case("disc 1e6", "<= 2 KB/polygon (cost: the one-process case)",
              [=] { return disc_case("disc 1e6", 1e6, window, 1, 1); });
   if (max_polygons >= 1e6)
-    add_case("1e6 / 1e3, one process", "the rate column is the ratio: <= 1.3",
+    add_case("1e6 / 1e3, one process", "the rate column is the ratio: <= 1.15",
              [=] { return scaling_case(window, repeats_1e3, 3); });
-  add_case("contacts only, fragsim", ">= 2x Box2D", [=] { return contacts_only(false, 1e4, quick ? 50 : 200); });
+  add_case("contacts only, fragsim", ">= 3.0e6 per core; >= 2x Box2D 2.4.1", [=] { return contacts_only(false, 1e4, quick ? 50 : 200); });
   add_case("contacts only, Box2D 2.4.1", "baseline", [=] { return contacts_only(true, 1e4, quick ? 50 : 200); });
 
   // Rounds: every case once per round, in the same order, so a drift in the machine's speed
@@ -466,12 +530,18 @@ int main(int argc, char** argv) {
       rounds, rounds > 1 ? "s" : "");
   std::printf("%-34s %9s %3s %7s %8s %12s %8s | %% of step: pred  geom broad  cont beams  accu  corr | target\n",
               "case", "polygons", "thr", "steps", "build_s", "rate/s", "KB/poly");
-  std::vector<std::vector<Result>> by_case(cases.size());
+  std::vector<std::vector<Result>> by_case(cases.size()), by_case_base(cases.size());
   for (int round = 0; round < rounds; ++round) {
     if (rounds > 1) std::printf("round %d\n", round + 1);
     for (size_t c = 0; c < cases.size(); ++c) {
       by_case[c].push_back(isolated(cases[c].run));
       print(by_case[c].back(), cases[c].target);
+      if (!baseline.empty()) {
+        by_case_base[c].push_back(baseline_case(baseline, cases[c].name, quick, max_polygons));
+        Result shown = by_case_base[c].back();
+        std::snprintf(shown.name, sizeof shown.name, "  baseline: %.22s", cases[c].name);
+        print(shown, "(--baseline, same round)");
+      }
     }
   }
   auto index_of = [&](const char* name) {
@@ -485,62 +555,40 @@ int main(int argc, char** argv) {
   for (size_t c = 0; c < cases.size(); ++c) {
     const long failed = std::count_if(by_case[c].begin(), by_case[c].end(), [&](const Result& r) { return !ok(r); });
     if (failed) std::printf("  %s: %ld of %d rounds failed and are left out\n", cases[c].name, failed, rounds);
+    const long failed_base =
+        std::count_if(by_case_base[c].begin(), by_case_base[c].end(), [&](const Result& r) { return !ok(r); });
+    if (failed_base) std::printf("  baseline %s: %ld of %d rounds failed and are left out\n", cases[c].name, failed_base, rounds);
   }
-  auto rates = [&](int c) {
+  // The figures of one set of results (ours, or the baseline's), each the median over the rounds;
+  // ratios are taken within a round first.
+  using Set = std::vector<std::vector<Result>>;
+  auto rates = [&](const Set& set, int c) {
     std::vector<double> v;
-    for (const Result& r : by_case[c])
-      if (ok(r)) v.push_back(r.rate);
+    if (c >= 0)
+      for (const Result& r : set[c])
+        if (ok(r)) v.push_back(r.rate);
     return v;
   };
-  auto ratios = [&](int top, int bottom) {
+  auto ratios = [&](const Set& set, int top, int bottom) {
     std::vector<double> v;
-    for (int round = 0; round < rounds; ++round)
-      if (ok(by_case[top][round]) && ok(by_case[bottom][round]))
-        v.push_back(by_case[top][round].rate / by_case[bottom][round].rate);
+    if (top >= 0 && bottom >= 0)
+      for (size_t round = 0; round < set[top].size() && round < set[bottom].size(); ++round)
+        if (ok(set[top][round]) && ok(set[bottom][round])) v.push_back(set[top][round].rate / set[bottom][round].rate);
     return v;
   };
-  auto spread = [&](const std::vector<double>& v, const char* format) {
+  auto spread = [&](const std::vector<double>& v) {
     if (v.size() < 2) return std::string();
     char text[96];
     const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
-    std::snprintf(text, sizeof text, format, *lo, *hi);
+    std::snprintf(text, sizeof text, " [%.3g - %.3g]", *lo, *hi);
     return std::string(text);
   };
-  std::printf("\nsummary (%s):\n",
-              rounds > 1 ? "medians over the rounds; ratios within a round, then the median" : "this run");
   const int explosion = index_of("paper explosion, to stop rule"), d3 = index_of("disc 1e3"), d5 = index_of("disc 1e5"),
-            d5t = index_of("disc 1e5, 2 threads"), d6 = index_of("disc 1e6"), ours = index_of("contacts only, fragsim"),
-            box = index_of("contacts only, Box2D 2.4.1");
-  if (explosion >= 0)
-    std::printf("  paper explosion to stop rule, 1 thread: %.3g polygon-steps/s (target >= 2.0e6)%s\n",
-                median(rates(explosion)), spread(rates(explosion), "  [%.3g - %.3g]").c_str());
-  if (d5 >= 0)
-    std::printf("  1e5 polygons, 1 thread: %.3g (target >= 1.5e6)%s\n", median(rates(d5)),
-                spread(rates(d5), "  [%.3g - %.3g]").c_str());
-  if (d5 >= 0 && d5t >= 0)
-    std::printf("  2 threads / 1 thread at 1e5: %.2fx (target >= 1.7x)%s\n", median(ratios(d5t, d5)),
-                spread(ratios(d5t, d5), "  [%.2f - %.2f]").c_str());
-  if (d6 >= 0) {
-    if (d3 >= 0)
-      std::printf("  cost per polygon-step 1e6 / 1e3: %.2f (target <= 1.3)%s\n", median(ratios(d3, d6)),
-                  spread(ratios(d3, d6), "  [%.2f - %.2f]").c_str());
-    std::vector<double> peak;
-    for (const Result& r : by_case[d6])
-      if (ok(r)) peak.push_back(r.peak_kb_per_polygon);
-    std::printf("  peak %.2f KB/polygon at 1e6 (target <= 2)%s\n", median(peak),
-                spread(peak, "  [%.2f - %.2f]").c_str());
-  }
-  if (const int one = index_of("1e6 / 1e3, one process"); one >= 0)
-    std::printf(
-        "  cost per polygon-step 1e6 / 1e3, both discs in one process (3 alternations a round): %.2f (target <= "
-        "1.3)%s\n",
-        median(rates(one)), spread(rates(one), "  [%.2f - %.2f]").c_str());
-  if (ours >= 0 && box >= 0)
-    std::printf("  contacts only, fragsim / Box2D body-steps per second: %.2fx (target >= 2x)%s\n",
-                median(ratios(ours, box)), spread(ratios(ours, box), "  [%.2f - %.2f]").c_str());
+            d5t = index_of("disc 1e5, 2 threads"), d6 = index_of("disc 1e6"), one = index_of("1e6 / 1e3, one process"),
+            ours = index_of("contacts only, fragsim"), box = index_of("contacts only, Box2D 2.4.1");
   // The Table 2 sweep (13 points x SEEDS seeds, the paper's contact law) timed end to end on all
   // cores, as `fragsim sweep table2 --seeds SEEDS` runs it, into a scratch folder removed after.
-  double table2_wall = 0;
+  double table2_wall = 0, table2_wall_base = NAN;
   int table2_runs = 0;
   if (table2_seeds > 0) {
     namespace fs = std::filesystem;
@@ -560,10 +608,75 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "fragsim_bench: the Table 2 sweep failed (status %d)\n", status);
       return 1;
     }
-    std::printf(
-        "  Table 2 sweep, %d seeds per point (%d runs), %u threads: %.0f s = %.1f min (target < 15 min with 32 "
-        "seeds)\n",
-        table2_seeds, table2_runs, std::max(1u, std::thread::hardware_concurrency()), table2_wall, table2_wall / 60);
+    if (!baseline.empty()) {
+      const Result r = baseline_case(baseline, "(no case)", false, 0, table2_seeds);
+      table2_wall_base = r.rate;
+    }
+  }
+
+  // Every target of the second round of performance work (issue #26) beside this build's figure,
+  // the figure the issue was filed with ("filed": this machine, 0.1.0) and, with --baseline, the
+  // baseline binary's figure measured in the same rounds with the ratio of the two.
+  std::printf("\ntargets (%s):\n",
+              rounds > 1 ? "medians over the rounds; ratios within a round, then the median" : "this run");
+  std::printf("  %-52s %-26s %-10s %-10s %-9s %-10s %s\n", "figure", "this build [range]", "baseline", "ratio",
+              "filed", "target", "met");
+  auto row = [&](const char* what, const std::vector<double>& v, const std::vector<double>& base, double filed,
+                 double target, bool at_least, const char* unit) {
+    const double m = median(v), b = median(base);
+    char figure[64], base_text[24] = "-", ratio[24] = "-", filed_text[24], target_text[24];
+    std::snprintf(figure, sizeof figure, "%.3g%s%s", m, unit, spread(v).c_str());
+    if (!base.empty()) {
+      std::snprintf(base_text, sizeof base_text, "%.3g%s", b, unit);
+      std::snprintf(ratio, sizeof ratio, "%.3fx", m / b);
+    }
+    std::snprintf(filed_text, sizeof filed_text, "%.3g%s", filed, unit);
+    std::snprintf(target_text, sizeof target_text, "%s %.3g%s", at_least ? ">=" : "<=", target, unit);
+    const bool met = at_least ? m >= target : m <= target;  // NaN (no figure) is never met
+    std::printf("  %-52s %-26s %-10s %-10s %-9s %-10s %s\n", what, figure, base_text, ratio, filed_text, target_text,
+                met ? "yes" : "no");
+  };
+  if (explosion >= 0)
+    row("paper explosion to the stop rule, 1 thread (/s)", rates(by_case, explosion), rates(by_case_base, explosion),
+        4.75e6, 8e6, true, "");
+  if (d5 >= 0) row("disc 1e5, full physics, 1 thread (/s)", rates(by_case, d5), rates(by_case_base, d5), 2.43e6, 5e6, true, "");
+  if (d5 >= 0 && d5t >= 0)
+    row("disc 1e5, 2 threads / 1 thread", ratios(by_case, d5t, d5), ratios(by_case_base, d5t, d5), 1.91, 1.85, true, "x");
+  if (one >= 0)
+    row("cost per polygon-step 1e6 / 1e3, one process", rates(by_case, one), rates(by_case_base, one), 1.24, 1.15, false,
+        "");
+  if (d6 >= 0 && d3 >= 0)
+    row("  the same, separate processes (not a target)", ratios(by_case, d3, d6), ratios(by_case_base, d3, d6), 1.28,
+        1.3, false, "");
+  if (d6 >= 0) {
+    auto peak = [&](const Set& set) {
+      std::vector<double> v;
+      for (const Result& r : set[d6])
+        if (ok(r)) v.push_back(r.peak_kb_per_polygon);
+      return v;
+    };
+    row("peak memory at 1e6 (KB/polygon)", peak(by_case), peak(by_case_base), 1.95, 2, false, "");
+  }
+  if (ours >= 0) {
+    row("contacts only, dense 1e4 disc, 1 thread (/s)", rates(by_case, ours), rates(by_case_base, ours), 1.6e6, 3e6,
+        true, "");
+    // Box2D v3.2 is not a Debian package and is not built here: its figure is the one recorded
+    // in issue #26 (built from its sources with AVX2, one thread, 9930 polygons, contacts only).
+    std::vector<double> v3;
+    for (double r : rates(by_case, ours)) v3.push_back(r / 1.9e6);
+    row("  the same / Box2D v3.2's recorded 1.9e6 at 9930", v3, {}, 1.6 / 1.9, 1.5, true, "x");
+  }
+  if (ours >= 0 && box >= 0)
+    row("  fragsim / Box2D 2.4.1 (built here), same round", ratios(by_case, ours, box), ratios(by_case_base, ours, box),
+        3.13, 2, true, "x");
+  if (table2_seeds > 0) {
+    char what[80];
+    std::snprintf(what, sizeof what, "Table 2 sweep, %d seeds, %u threads (s)", table2_seeds,
+                  std::max(1u, std::thread::hardware_concurrency()));
+    std::vector<double> base;
+    if (!std::isnan(table2_wall_base)) base.push_back(table2_wall_base);
+    // The target is for 32 seeds; with fewer the row is shown but cannot be judged by it.
+    row(what, {table2_wall}, base, 875, table2_seeds == 32 ? 480 : NAN, false, "");
   }
   if (!csv.empty()) {
     // One row per case: the median rate and its range; phases and memory of the median round
@@ -571,25 +684,34 @@ int main(int argc, char** argv) {
     std::ofstream out(csv);
     out << "case,polygons,threads,steps,build_s,rate_per_s,peak_kb_per_polygon,predict_pct,geometry_pct,broad_pct,"
            "contacts_pct,beams_pct,accumulate_pct,correct_pct,rounds,rate_min,rate_max,wall_s\n";
-    for (size_t c = 0; c < cases.size(); ++c) {
-      std::vector<Result> sorted;
-      for (const Result& r : by_case[c])
-        if (ok(r)) sorted.push_back(r);
-      if (sorted.empty()) {
-        out << '"' << cases[c].name << " (every round failed)\"" << std::string(17, ',') << '\n';  // 18 columns
-        continue;
+    // With --baseline, the baseline's rows follow ours, their names prefixed "baseline: ".
+    for (const Set* set : {&by_case, &by_case_base}) {
+      for (size_t c = 0; c < cases.size(); ++c) {
+        if ((*set)[c].empty()) continue;
+        const std::string name = std::string(set == &by_case ? "" : "baseline: ") + cases[c].name;
+        std::vector<Result> sorted;
+        for (const Result& r : (*set)[c])
+          if (ok(r)) sorted.push_back(r);
+        if (sorted.empty()) {
+          out << '"' << name << " (every round failed)\"" << std::string(17, ',') << '\n';  // 18 columns
+          continue;
+        }
+        std::sort(sorted.begin(), sorted.end(), [](const Result& l, const Result& r) { return l.rate < r.rate; });
+        const Result& r = sorted[sorted.size() / 2];
+        out << '"' << name << "\"," << r.polygons << ',' << r.threads << ',' << r.steps << ',' << r.build_s << ','
+            << median(rates(*set, static_cast<int>(c))) << ',' << r.peak_kb_per_polygon;
+        for (double p : r.phase) out << ',' << p;
+        out << ',' << sorted.size() << ',' << sorted.front().rate << ',' << sorted.back().rate << ",\n";
       }
-      std::sort(sorted.begin(), sorted.end(), [](const Result& l, const Result& r) { return l.rate < r.rate; });
-      const Result& r = sorted[sorted.size() / 2];
-      out << '"' << r.name << "\"," << r.polygons << ',' << r.threads << ',' << r.steps << ',' << r.build_s << ','
-          << median(rates(static_cast<int>(c))) << ',' << r.peak_kb_per_polygon;
-      for (double p : r.phase) out << ',' << p;
-      out << ',' << sorted.size() << ',' << sorted.front().rate << ',' << sorted.back().rate << ",\n";
     }
     // The sweep's row: its wall time; rate_per_s is runs per second.
     if (table2_seeds > 0)
       out << "\"Table 2 sweep, " << table2_seeds << " seeds\",0," << std::max(1u, std::thread::hardware_concurrency())
           << ',' << table2_runs << ",0," << table2_runs / table2_wall << ",,,,,,,,,1,,," << table2_wall << '\n';
+    if (table2_seeds > 0 && !std::isnan(table2_wall_base))
+      out << "\"baseline: Table 2 sweep, " << table2_seeds << " seeds\",0,"
+          << std::max(1u, std::thread::hardware_concurrency()) << ',' << table2_runs << ",0,"
+          << table2_runs / table2_wall_base << ",,,,,,,,,1,,," << table2_wall_base << '\n';
     if (!out) {
       std::fprintf(stderr, "fragsim_bench: cannot write %s\n", csv.c_str());
       return 1;
