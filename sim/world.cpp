@@ -644,68 +644,76 @@ void World::update_first_partners() {
   });
 }
 
+// One thread's range [begin, end) of the pass, block by block; `stage` (the calling thread's,
+// which runs the first range; null for the others) gathers its seconds in contacts, beams, sums
+// and geometry.
+World::RangeCounts World::force_range(int64_t begin, int64_t end, double* stage) {
+  const bool contacts = def_.contacts_enabled, beams = def_.beams_enabled;
+  const int64_t reach = pair_reach_;
+  int64_t frontier = begin > 0 ? std::min(end, begin + reach) : begin;  // geometry done before the pass
+  // The range's first pair (of each list) and beam: the first whose i is >= begin.
+  auto first_i_at_least = [&](const std::vector<int>& list) {
+    return static_cast<size_t>(
+        std::partition_point(list.begin(), list.end(), [&](int p) { return pairs_[p].i < begin; }) - list.begin());
+  };
+  size_t h = contacts ? first_i_at_least(hinted_pairs_) : 0, q = contacts ? first_i_at_least(plain_pairs_) : 0;
+  int b = static_cast<int>(std::lower_bound(model_.beam_i.begin(), model_.beam_i.end(), static_cast<int>(begin)) -
+                           model_.beam_i.begin());
+  RangeCounts counts;
+  std::vector<int> late;  // this range's polygons with pairs in an earlier range
+  for (int64_t a = begin; a < end; a += force_block_) {
+    const int z = static_cast<int>(std::min(end, a + force_block_));
+    Clock::time_point tg, t0, t1, t2;
+    if (stage) tg = Clock::now();
+    if (contacts && frontier < std::min(end, z + reach)) {
+      geometry_range(frontier, std::min(end, z + reach));
+      frontier = std::min(end, z + reach);
+    }
+    if (stage) t0 = Clock::now();
+    if (contacts) counts.active += contact_block(&h, &q, z);
+    if (stage) t1 = Clock::now();
+    if (beams) beam_block(&b, z, &counts.intact, &counts.broke);
+    if (stage) t2 = Clock::now();
+    for (int k = static_cast<int>(a); k < z; ++k) {
+      if (first_partner_[k] >= begin)
+        sum_polygon(k);
+      else
+        late.push_back(k);
+    }
+    if (stage) {
+      const auto t3 = Clock::now();
+      stage[0] += std::chrono::duration<double>(t1 - t0).count();
+      stage[1] += std::chrono::duration<double>(t2 - t1).count();
+      stage[2] += std::chrono::duration<double>(t3 - t2).count();
+      stage[3] += std::chrono::duration<double>(t0 - tg).count();
+    }
+  }
+  if (!late.empty()) {
+    const std::lock_guard<std::mutex> lock(late_mutex_);
+    late_polygons_.insert(late_polygons_.end(), late.begin(), late.end());
+  }
+  return counts;
+}
+
 void World::force_pass() {
   const bool contacts = def_.contacts_enabled, beams = def_.beams_enabled;
   const int n = model_.polygon_count;
   std::atomic<int> active_count{0}, intact_count{0}, break_count{0};
   double stage[4] = {0, 0, 0, 0};  // the calling thread's seconds in contacts, beams, sums, geometry
-  const int64_t reach = pair_reach_;
   if (contacts) {
     // Each range's first `reach` polygons: the earlier range's last pairs reach them.
     const auto t0 = Clock::now();
     pool_->parallel_for(n, grain_, [&](int64_t begin, int64_t end) {
-      if (begin > 0) geometry_range(begin, std::min(end, begin + reach));
+      if (begin > 0) geometry_range(begin, std::min(end, begin + pair_reach_));
     });
     profile_.geometry += seconds_since(t0);
   }
   const auto pass_start = Clock::now();
   pool_->parallel_for(n, grain_, [&](int64_t begin, int64_t end) {
-    const bool timed = begin == 0;                                        // the calling thread runs the first range
-    int64_t frontier = begin > 0 ? std::min(end, begin + reach) : begin;  // geometry done below
-    // The range's first pair (of each list) and beam: the first whose i is >= begin.
-    auto first_i_at_least = [&](const std::vector<int>& list) {
-      return static_cast<size_t>(
-          std::partition_point(list.begin(), list.end(), [&](int p) { return pairs_[p].i < begin; }) - list.begin());
-    };
-    size_t h = contacts ? first_i_at_least(hinted_pairs_) : 0, q = contacts ? first_i_at_least(plain_pairs_) : 0;
-    int b = static_cast<int>(std::lower_bound(model_.beam_i.begin(), model_.beam_i.end(), static_cast<int>(begin)) -
-                             model_.beam_i.begin());
-    int active = 0, intact = 0, broke = 0;
-    std::vector<int> late;  // this range's polygons with pairs in an earlier range
-    for (int64_t a = begin; a < end; a += force_block_) {
-      const int z = static_cast<int>(std::min(end, a + force_block_));
-      Clock::time_point tg, t0, t1, t2;
-      if (timed) tg = Clock::now();
-      if (contacts && frontier < std::min(end, z + reach)) {
-        geometry_range(frontier, std::min(end, z + reach));
-        frontier = std::min(end, z + reach);
-      }
-      if (timed) t0 = Clock::now();
-      if (contacts) active += contact_block(&h, &q, z);
-      if (timed) t1 = Clock::now();
-      if (beams) beam_block(&b, z, &intact, &broke);
-      if (timed) t2 = Clock::now();
-      for (int k = static_cast<int>(a); k < z; ++k) {
-        if (first_partner_[k] >= begin)
-          sum_polygon(k);
-        else
-          late.push_back(k);
-      }
-      if (timed) {
-        const auto t3 = Clock::now();
-        stage[0] += std::chrono::duration<double>(t1 - t0).count();
-        stage[1] += std::chrono::duration<double>(t2 - t1).count();
-        stage[2] += std::chrono::duration<double>(t3 - t2).count();
-        stage[3] += std::chrono::duration<double>(t0 - tg).count();
-      }
-    }
-    active_count += active;
-    intact_count += intact;
-    break_count += broke;
-    if (!late.empty()) {
-      const std::lock_guard<std::mutex> lock(late_mutex_);
-      late_polygons_.insert(late_polygons_.end(), late.begin(), late.end());
-    }
+    const RangeCounts c = force_range(begin, end, begin == 0 ? stage : nullptr);  // the calling thread runs range 0
+    active_count += c.active;
+    intact_count += c.intact;
+    break_count += c.broke;
   });
   // The polygons whose pairs began in an earlier range (none on one thread). Their order in the
   // list depends on the threads' timing, but each is summed alone, in its fixed order.

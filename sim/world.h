@@ -205,6 +205,10 @@ class World {
   void geometry_range(int64_t begin, int64_t end);
   void update_pairs();
   void force_pass();  // geometry, contacts, beams and the per-polygon sums, block by block (world.cpp)
+  struct RangeCounts {
+    int active = 0, intact = 0, broke = 0;  // overlapping pairs, intact and broken beams
+  };
+  RangeCounts force_range(int64_t begin, int64_t end, double* stage);  // one thread's share of force_pass
   int contact_block(size_t* h, size_t* q, int z);
   int clip_candidates(const int* candidates, int count);
   void beam_block(int* next, int z, int* intact, int* broke);

@@ -252,6 +252,81 @@ int plate_figure(const FiguresArgs& args, const std::string& out, OffscreenRende
   return 0;
 }
 
+// A figure's run, with the snapshots at the figure's times (the run's last state too, for a run
+// that stopped before them).
+struct FigureRun {
+  Config config;
+  RunResult run;
+  std::vector<int64_t> steps;  // of the figure's times
+  std::map<int64_t, std::shared_ptr<const Snapshot>> captured;
+  std::shared_ptr<const Snapshot> last;
+};
+
+FigureRun run_figure(const FigureSpec& figure, const FiguresArgs& args, const std::string& dir) {
+  FigureRun r;
+  std::vector<std::string> overrides = figure.overrides;
+  overrides.push_back("run.t_max=" + format_exact(figure.times.back()));
+  r.config = load_config(resolve_scene_path(figure.scene), overrides);
+  const double dt = r.config.scene.physics.dt;
+  int64_t every = 0;
+  for (double t : figure.times) {
+    r.steps.push_back(std::llround(t / dt));
+    every = std::gcd(every, r.steps.back());
+  }
+  RunHooks hooks;
+  hooks.every = static_cast<int>(std::max<int64_t>(1, every));
+  hooks.on_frame = [&](const World& world) {
+    r.last = make_snapshot(world);
+    if (std::find(r.steps.begin(), r.steps.end(), world.state().step) != r.steps.end())
+      r.captured[world.state().step] = r.last;
+  };
+  RunOptions options;
+  options.out_dir = dir;
+  options.progress = !args.quiet && isatty(STDERR_FILENO);
+  prepare_output_dir(dir);
+  remove_old_panels(dir, figure.id);
+  r.run = run_headless(r.config, options, hooks);
+  return r;
+}
+
+// The figure's panels, one PNG each and side by side, in one view.
+void draw_figure(const FigureSpec& figure, const FigureRun& r, const FiguresArgs& args, const std::string& dir,
+                 OffscreenRenderer* renderer) {
+  DrawOptions draw;
+  draw.mode = figure.mode;
+  draw.strain_scale = default_strain_scale(r.config.scene);
+  // One view for the three panels, as in the paper: the solid and, at the last time, all but
+  // the farthest 1 % of the polygons.
+  draw.view = with_plate(union_of(model_bounds(*r.last->model, 0.04), robust_bounds(*r.last, 0.99, 0.02)), *r.last);
+  std::vector<Image> panels;
+  for (size_t p = 0; p < figure.times.size(); ++p) {
+    const char letter = static_cast<char>('a' + p);
+    std::string name = figure.id + letter + "_t" + format_ms(figure.times[p]);
+    std::shared_ptr<const Snapshot> s;
+    if (const auto at = r.captured.find(r.steps[p]); at != r.captured.end()) {
+      s = at->second;
+    } else {
+      s = r.last;
+      name += "_stopped_at_" + format_ms(s->time);
+      std::printf("%s%c: the run stopped at t = %.4g ms (%s), before the paper's %.4g ms: drawing its last state\n",
+                  figure.id.c_str(), letter, s->time * 1e3, describe_stop(r.run.stop_reason).c_str(),
+                  figure.times[p] * 1e3);
+    }
+    draw.title = figure.caption;
+    draw.title.insert(draw.title.find(':'), std::string("(") + letter + ")");
+    Image image;
+    renderer->render(*s, draw, &image);
+    PngText text = frame_metadata(*s, r.config, colour_mode_name(draw.mode), config_hash(r.config));
+    text.emplace_back("Title", draw.title);
+    write_file_atomic(dir, name + ".png", encode_png(image, text, 6));
+    panels.push_back(std::move(image));
+    if (!args.quiet) std::printf("wrote %s/%s.png\n", dir.c_str(), name.c_str());
+  }
+  write_file_atomic(dir, figure.id + ".png",
+                    encode_png(side_by_side(panels), {{"Title", figure.caption}, {"Software", build_identity()}}, 6));
+  if (!args.quiet) std::printf("wrote %s/%s.png (panels side by side)\n", dir.c_str(), figure.id.c_str());
+}
+
 int figures_command(const FiguresArgs& args) {
   int width = 0, height = 0;
   parse_frame_size(args.size, &width, &height);
@@ -263,72 +338,15 @@ int figures_command(const FiguresArgs& args) {
 
   for (const FigureSpec& figure : paper_figures()) {
     if (!wanted(args, figure.id)) continue;
-    std::vector<std::string> overrides = figure.overrides;
-    const double t_last = figure.times.back();
-    overrides.push_back("run.t_max=" + format_exact(t_last));
-    const Config config = load_config(resolve_scene_path(figure.scene), overrides);
-    const double dt = config.scene.physics.dt;
-    std::vector<int64_t> steps;
-    int64_t every = 0;
-    for (double t : figure.times) {
-      steps.push_back(std::llround(t / dt));
-      every = std::gcd(every, steps.back());
-    }
-    std::map<int64_t, std::shared_ptr<const Snapshot>> captured;
-    std::shared_ptr<const Snapshot> last;
-    RunHooks hooks;
-    hooks.every = static_cast<int>(std::max<int64_t>(1, every));
-    hooks.on_frame = [&](const World& world) {
-      last = make_snapshot(world);
-      if (std::find(steps.begin(), steps.end(), world.state().step) != steps.end()) captured[world.state().step] = last;
-    };
-    RunOptions options;
-    options.out_dir = out + "/" + figure.id;
-    options.progress = !args.quiet && isatty(STDERR_FILENO);
-    prepare_output_dir(options.out_dir);
-    remove_old_panels(options.out_dir, figure.id);
-    const RunResult run = run_headless(config, options, hooks);
-
-    DrawOptions draw;
-    draw.mode = figure.mode;
-    draw.strain_scale = default_strain_scale(config.scene);
-    // One view for the three panels, as in the paper: the solid and, at the last time, all but
-    // the farthest 1 % of the polygons.
-    draw.view = with_plate(union_of(model_bounds(*last->model, 0.04), robust_bounds(*last, 0.99, 0.02)), *last);
-    std::vector<Image> panels;
-    for (size_t p = 0; p < figure.times.size(); ++p) {
-      const char letter = static_cast<char>('a' + p);
-      std::string name = figure.id + letter + "_t" + format_ms(figure.times[p]);
-      std::shared_ptr<const Snapshot> s;
-      if (captured.count(steps[p])) {
-        s = captured[steps[p]];
-      } else {
-        s = last;
-        name += "_stopped_at_" + format_ms(s->time);
-        std::printf("%s%c: the run stopped at t = %.4g ms (%s), before the paper's %.4g ms: drawing its last state\n",
-                    figure.id.c_str(), letter, s->time * 1e3, describe_stop(run.stop_reason).c_str(),
-                    figure.times[p] * 1e3);
-      }
-      draw.title = figure.caption;
-      draw.title.insert(draw.title.find(':'), std::string("(") + letter + ")");
-      Image image;
-      renderer.render(*s, draw, &image);
-      PngText text = frame_metadata(*s, config, colour_mode_name(draw.mode), config_hash(config));
-      text.emplace_back("Title", draw.title);
-      write_file_atomic(options.out_dir, name + ".png", encode_png(image, text, 6));
-      panels.push_back(std::move(image));
-      if (!args.quiet) std::printf("wrote %s/%s.png\n", options.out_dir.c_str(), name.c_str());
-    }
-    write_file_atomic(options.out_dir, figure.id + ".png",
-                      encode_png(side_by_side(panels), {{"Title", figure.caption}, {"Software", build_identity()}}, 6));
-    if (!args.quiet) std::printf("wrote %s/%s.png (panels side by side)\n", options.out_dir.c_str(), figure.id.c_str());
+    const std::string dir = out + "/" + figure.id;
+    const FigureRun r = run_figure(figure, args, dir);
+    draw_figure(figure, r, args, dir, &renderer);
     if (gnuplot) {
-      if (plot_energies(options.out_dir, figure.caption))
-        std::printf("wrote %s/energies.png\n", options.out_dir.c_str());
+      if (plot_energies(dir, figure.caption))
+        std::printf("wrote %s/energies.png\n", dir.c_str());
       else
-        std::fprintf(stderr, "warning: gnuplot could not plot %s/energies.png\n", options.out_dir.c_str());
-      if (config.scene.physics.breaking_enabled)
-        plot_fragment_statistics(options.out_dir, figure.caption, config.scene);
+        std::fprintf(stderr, "warning: gnuplot could not plot %s/energies.png\n", dir.c_str());
+      if (r.config.scene.physics.breaking_enabled) plot_fragment_statistics(dir, figure.caption, r.config.scene);
     }
   }
   if (wanted(args, "plate") && plate_figure(args, out, &renderer) != 0) return 130;

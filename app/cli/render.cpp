@@ -76,12 +76,13 @@ int run_program(const std::vector<std::string>& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-int render_command(const RenderArgs& args) {
-  SequenceSettings settings;
-  parse_frame_size(args.size, &settings.width, &settings.height);
-  if (args.mode != "auto" && !parse_colour_mode(args.mode, &settings.draw.mode))
+// The options that need no scene: frame size, colour mode, view, scales, video rate; and
+// ffmpeg's path when --mp4 (refused before anything runs when it is missing).
+std::string check_render_options(const RenderArgs& args, SequenceSettings* settings) {
+  parse_frame_size(args.size, &settings->width, &settings->height);
+  if (args.mode != "auto" && !parse_colour_mode(args.mode, &settings->draw.mode))
     throw std::invalid_argument("--mode '" + args.mode + "': expected auto, ratio, strain, fragments, speed or plain");
-  settings.view = parse_view(args.view);
+  settings->view = parse_view(args.view);
   // The colour scales: 0 (the default) means automatic; otherwise positive and finite.
   for (const auto& [name, value] :
        {std::pair{"--strain-scale", args.strain_scale}, std::pair{"--speed-scale", args.speed_scale}})
@@ -91,31 +92,32 @@ int render_command(const RenderArgs& args) {
   if (!(args.mp4_rate > 0 && std::isfinite(args.mp4_rate)))
     throw std::invalid_argument("--mp4-rate " + format_general(args.mp4_rate) +
                                 ": expected a positive number of frames per second");
-  std::string ffmpeg;
-  if (args.mp4) {
-    ffmpeg = find_on_path("ffmpeg");
-    if (ffmpeg.empty())
-      throw std::runtime_error("--mp4: ffmpeg is not on the PATH (Debian: apt-get install ffmpeg); no frames written");
-  }
+  if (!args.mp4) return "";
+  const std::string ffmpeg = find_on_path("ffmpeg");
+  if (ffmpeg.empty())
+    throw std::runtime_error("--mp4: ffmpeg is not on the PATH (Debian: apt-get install ffmpeg); no frames written");
+  return ffmpeg;
+}
 
-  const std::string path = scene_path_or_list(args.config);
-  // The default folder is out/<the file's stem, the scene's name>-frames.
-  settings.out_dir = args.out_dir.empty() ? "out/" + fs::path(path).stem().string() + "-frames" : args.out_dir;
-  const Config config = load_config_for_run(path, args.sets, settings.out_dir);
+// The settings that follow from the scene's config.
+void apply_config(const RenderArgs& args, const Config& config, SequenceSettings* settings) {
   if (args.mode == "auto")
-    settings.draw.mode = config.scene.physics.breaking_enabled ? ColourMode::kRatio : ColourMode::kStrain;
-  settings.every = frame_every(args.every, args.fps, config.scene.physics.dt);
-  settings.interrupt = args.interrupt;
-  settings.allow_large = args.allow_large;
-  settings.threads = args.threads;
-  settings.draw.strain_scale = args.strain_scale > 0 ? args.strain_scale : default_strain_scale(config.scene);
-  settings.draw.speed_scale = args.speed_scale * 100;  // m/s -> cm/s
-  settings.progress = !args.quiet && isatty(STDERR_FILENO);
-  settings.encoder_threads = std::thread::hardware_concurrency() > 2 ? 2 : 1;
-  settings.vtk_every = args.vtk.every;
-  settings.vtk_compress = args.vtk.compress;
+    settings->draw.mode = config.scene.physics.breaking_enabled ? ColourMode::kRatio : ColourMode::kStrain;
+  settings->every = frame_every(args.every, args.fps, config.scene.physics.dt);
+  settings->interrupt = args.interrupt;
+  settings->allow_large = args.allow_large;
+  settings->threads = args.threads;
+  settings->draw.strain_scale = args.strain_scale > 0 ? args.strain_scale : default_strain_scale(config.scene);
+  settings->draw.speed_scale = args.speed_scale * 100;  // m/s -> cm/s
+  settings->progress = !args.quiet && isatty(STDERR_FILENO);
+  settings->encoder_threads = std::thread::hardware_concurrency() > 2 ? 2 : 1;
+  settings->vtk_every = args.vtk.every;
+  settings->vtk_compress = args.vtk.compress;
+}
 
-  const SequenceResult r = render_sequence(config, settings);
+// What was drawn, in what time; a warning when polygons left a fixed view.
+void report_sequence(const RenderArgs& args, const Config& config, const SequenceSettings& settings,
+                     const SequenceResult& r) {
   const int frames = std::max(1, r.frames);
   std::printf("%s: %d frames %dx%d (%s) in %s/, one every %d steps; %lld steps, t = %.6g s, stopped by %s\n",
               config.name.c_str(), r.frames, settings.width, settings.height, colour_mode_name(settings.draw.mode),
@@ -141,6 +143,34 @@ int render_command(const RenderArgs& args) {
                   format_general(e.x1 + mx, 4) + "," + format_general(e.y1 + my, 4))
                      .c_str());
   }
+}
+
+// frames.mp4 from the PNG frames by ffmpeg (libx264); the exit status.
+int make_video(const std::string& ffmpeg, const std::string& out_dir, double rate) {
+  const std::string pattern = out_dir + "/frame_%06d.png", video = out_dir + "/frames.mp4";
+  const int status =
+      run_program({ffmpeg, "-y", "-loglevel", "error", "-framerate", format_exact(rate), "-i", pattern, "-vf",
+                   "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf", "18", video});
+  if (status != 0) {
+    std::fprintf(stderr, "error: --mp4: ffmpeg failed (exit status %d); the PNG frames are in %s/\n", status,
+                 out_dir.c_str());
+    return 1;
+  }
+  std::printf("video: %s (%g frames/s)\n", video.c_str(), rate);
+  return 0;
+}
+
+int render_command(const RenderArgs& args) {
+  SequenceSettings settings;
+  const std::string ffmpeg = check_render_options(args, &settings);
+  const std::string path = scene_path_or_list(args.config);
+  // The default folder is out/<the file's stem, the scene's name>-frames.
+  settings.out_dir = args.out_dir.empty() ? "out/" + fs::path(path).stem().string() + "-frames" : args.out_dir;
+  const Config config = load_config_for_run(path, args.sets, settings.out_dir);
+  apply_config(args, config, &settings);
+
+  const SequenceResult r = render_sequence(config, settings);
+  report_sequence(args, config, settings, r);
   if (!r.run.complete) {
     std::fprintf(stderr,
                  "interrupted: the %d frames drawn are kept and indexed in %s/frames.csv; summary.json says "
@@ -148,20 +178,7 @@ int render_command(const RenderArgs& args) {
                  r.frames, settings.out_dir.c_str(), args.mp4 ? "; no video made" : "");
     return 130;
   }
-
-  if (args.mp4) {
-    const std::string pattern = settings.out_dir + "/frame_%06d.png", video = settings.out_dir + "/frames.mp4";
-    const int status = run_program({ffmpeg, "-y", "-loglevel", "error", "-framerate", format_exact(args.mp4_rate), "-i",
-                                    pattern, "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt",
-                                    "yuv420p", "-crf", "18", video});
-    if (status != 0) {
-      std::fprintf(stderr, "error: --mp4: ffmpeg failed (exit status %d); the PNG frames are in %s/\n", status,
-                   settings.out_dir.c_str());
-      return 1;
-    }
-    std::printf("video: %s (%g frames/s)\n", video.c_str(), args.mp4_rate);
-  }
-  return 0;
+  return args.mp4 ? make_video(ffmpeg, settings.out_dir, args.mp4_rate) : 0;
 }
 
 }  // namespace
