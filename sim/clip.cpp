@@ -11,18 +11,10 @@ constexpr int kBufferSize = 2 * kMaxPolygonVertices + 2;
 
 // An overlap vertex; tag says on whose boundary the segment starting here lies:
 // tag >= 0 is edge `tag` of A, tag < 0 is edge `~tag` of B.
-// Plain doubles, not a Vec2: 24 bytes instead of Eigen's aligned 32, and the copies in the cuts
-// are the bulk of the clipper's stores (the arithmetic is the same, component by component).
 struct TaggedVertex {
-  double x, y;
+  Vec2 p;
   int tag;
-  Vec2 p() const { return Vec2(x, y); }
 };
-
-// cross(d, p - e0) of a tagged vertex p, as sim/vec2.h's cross computes it.
-inline double side_of(const Vec2& d, const Vec2& e0, const TaggedVertex& p) {
-  return d.x() * (p.y - e0.y()) - d.y() * (p.x - e0.x());
-}
 
 // Clips A by every edge line of B (inside = left of the directed edge, points on the line count
 // as inside). Returns the vertex count of the tagged overlap polygon (0 if empty), deduplicated.
@@ -75,7 +67,7 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
       const double t = s_v / (denominator != 0 ? denominator : 1.0);
       // Leaving B's half-plane: the boundary continues along B's edge k.
       const int keep_mask = -static_cast<int>(v_in);  // all ones when v is inside: the tag becomes ~k
-      out[m] = {v.x + t * (w.x - v.x), v.y + t * (w.y - v.y), v.tag ^ ((v.tag ^ ~k) & keep_mask)};
+      out[m] = {v.p + t * (w.p - v.p), v.tag ^ ((v.tag ^ ~k) & keep_mask)};
       m += v_in != w_in;
       out[m] = w;
       m += w_in;
@@ -93,7 +85,7 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
     const Vec2 d = b[successor(k)] - e0;
     double min_side = INFINITY;
     for (int i = 0; i < n; ++i) {
-      side[i] = side_of(d, e0, current[i]);
+      side[i] = cross(d, current[i].p - e0);
       min_side = std::min(min_side, side[i]);
     }
     if (min_side < 0) cut(k, side);
@@ -114,7 +106,7 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
       deepest = std::max(deepest, side[i]);
       scale = std::max(scale, std::max(std::abs(a[i].x() - a[0].x()), std::abs(a[i].y() - a[0].y())));
     }
-    auto vertex_of_a = [a](int i) { return TaggedVertex{a[i].x(), a[i].y(), i}; };
+    auto vertex_of_a = [a](int i) { return TaggedVertex{a[i], i}; };
     if (min_side >= 0) {  // nothing cut (a NaN side counts as inside here, as in clip_by_edge)
       for (int i = 0; i < na; ++i) current[i] = vertex_of_a(i);
       n = na;
@@ -136,8 +128,8 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
       const Vec2 e_last = b[k_last], d_last = b[k0] - e_last;  // k_last's successor is k0
       double min_1 = INFINITY, min_last = INFINITY;
       for (int i = 0; i < n; ++i) {
-        side[i] = side_of(d1, e1, current[i]);
-        side_last[i] = side_of(d_last, e_last, current[i]);
+        side[i] = cross(d1, current[i].p - e1);
+        side_last[i] = cross(d_last, current[i].p - e_last);
         min_1 = std::min(min_1, side[i]);
         min_last = std::min(min_last, side_last[i]);
       }
@@ -159,8 +151,7 @@ int clip_tagged(const Vec2* a, int na, const Vec2* b, int nb, TaggedVertex* resu
     const TaggedVertex& v = current[i];
     const TaggedVertex& w = current[i + 1 == n ? 0 : i + 1];
     result[m] = v;
-    const double dx = w.x - v.x, dy = w.y - v.y;
-    m += dx * dx + dy * dy > duplicate_tolerance_sq;
+    m += (w.p - v.p).squaredNorm() > duplicate_tolerance_sq;
   }
   return m >= 3 ? m : 0;
 }
@@ -182,11 +173,11 @@ bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap*
   const int n = clip_tagged(a, na, b, nb, v, first_edge, first_edge_reach);
   if (n == 0) return false;
 
-  const Vec2 o = v[0].p();
+  const Vec2 o = v[0].p;
   double twice_area = 0;
   Vec2 moment = Vec2::Zero();
   for (int i = 0; i < n; ++i) {
-    const Vec2 p = v[i].p() - o, q = v[i + 1 == n ? 0 : i + 1].p() - o;
+    const Vec2 p = v[i].p - o, q = v[i + 1 == n ? 0 : i + 1].p - o;
     const double w = cross(p, q);
     twice_area += w;
     moment += w * (p + q);
@@ -208,10 +199,10 @@ bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap*
     if (on_a != previous_on_a) {
       ++out->crossing_count;
       if (on_a) {
-        chord_sum -= v[i].p() - o;  // relative to o: the chords are short, the positions not
+        chord_sum -= v[i].p - o;  // relative to o: the chords are short, the positions not
         if (first_start < 0) first_start = i;
       } else {
-        chord_sum += v[i].p() - o;
+        chord_sum += v[i].p - o;
         if (first_end < 0) first_end = i;
         if (first_start >= 0 && end_after_start < 0) end_after_start = i;
       }
@@ -222,15 +213,15 @@ bool convex_overlap(const Vec2* a, int na, const Vec2* b, int nb, ConvexOverlap*
   // put the force on its line (the rare case; two crossings under the paper's law do without).
   for (int i = 0; (area_gradient || out->crossing_count > 2) && i < n; ++i) {
     if (v[i].tag >= 0) continue;  // on A's boundary
-    const Vec2 p = v[i].p(), q = v[i + 1 == n ? 0 : i + 1].p();
+    const Vec2 p = v[i].p, q = v[i + 1 == n ? 0 : i + 1].p;
     const Vec2 normal_ds(q.y() - p.y(), p.x() - q.x());  // outward (the overlap is CCW)
     out->b_normal_sum += normal_ds;
     out->b_moment += cross(0.5 * (p + q) - out->centroid, normal_ds);
   }
   if (out->crossing_count == 0) return true;
   out->chord_sum = chord_sum;
-  out->first_crossing = v[first_start].p();
-  out->second_crossing = v[end_after_start >= 0 ? end_after_start : first_end].p();
+  out->first_crossing = v[first_start].p;
+  out->second_crossing = v[end_after_start >= 0 ? end_after_start : first_end].p;
   return true;
 }
 
@@ -243,7 +234,7 @@ double convex_overlap_area(const Vec2* a, int na, const Vec2* b, int nb) {
 int convex_intersection(const Vec2* a, int na, const Vec2* b, int nb, Vec2* out) {
   TaggedVertex v[kBufferSize];
   const int n = clip_tagged(a, na, b, nb, v);
-  for (int i = 0; i < n; ++i) out[i] = v[i].p();
+  for (int i = 0; i < n; ++i) out[i] = v[i].p;
   return n;
 }
 
