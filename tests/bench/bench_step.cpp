@@ -11,6 +11,7 @@
 //   fragsim_bench --callgrind        (200 steps of the paper explosion, for valgrind)
 //
 // Each case runs in a child process (fork), so its peak resident memory (getrusage) is its own.
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -384,6 +385,8 @@ Result isolated(F f) {
 // commit), run as its own process right after this binary's, so that both see the same machine
 // in the same round. Its figures come back through its CSV (the format has not changed since
 // 0.1.0); its printed lines are dropped. A failure gives a Result with no polygons.
+// The other binary matches --only NAME as a substring, as this one does: for "disc 1e5" it also
+// runs "disc 1e5, 2 threads" (time spent, not a wrong figure: the row is picked by its full name).
 // table2_seeds > 0: the baseline's Table 2 sweep instead (name matching no case); the Result's
 // rate is then the sweep's wall time, seconds.
 Result baseline_case(const std::string& binary, const char* name, bool quick, double max_polygons,
@@ -397,9 +400,11 @@ Result baseline_case(const std::string& binary, const char* name, bool quick, do
   if (table2_seeds > 0) args.insert(args.end(), {"--table2", std::to_string(table2_seeds)});
   Result r;
   std::snprintf(r.name, sizeof r.name, "%s", name);
+  std::fflush(nullptr);  // nothing of ours left in a buffer for the child to write out
   const pid_t pid = fork();
   if (pid == 0) {
-    if (!freopen("/dev/null", "w", stdout)) _exit(127);
+    const int null = open("/dev/null", O_WRONLY);
+    if (null < 0 || dup2(null, STDOUT_FILENO) < 0 || dup2(null, STDERR_FILENO) < 0) _exit(127);
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -407,7 +412,10 @@ Result baseline_case(const std::string& binary, const char* name, bool quick, do
     _exit(127);
   }
   int status = 0;
-  if (pid < 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return r;
+  if (pid < 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    fs::remove(csv);
+    return r;
+  }
   std::ifstream in(csv);
   const std::string key = table2_seeds > 0 ? "\"Table 2 sweep, " + std::to_string(table2_seeds) + " seeds\","
                                            : std::string("\"") + name + "\",";
@@ -457,6 +465,7 @@ int main(int argc, char** argv) {
   int table2_seeds = 0;  // > 0: also time the Table 2 sweep with this many seeds per point
   bool diagnosis = false;
   std::string baseline;  // another fragsim_bench binary whose cases run beside ours, round by round
+  bool baseline_given = false;  // (an empty --baseline, say a failed $(baseline.sh ...), is an error)
   for (int k = 1; k < argc; ++k) {
     if (!std::strcmp(argv[k], "--quick"))
       quick = true;
@@ -467,7 +476,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[k], "--only") && k + 1 < argc)
       only = argv[++k];
     else if (!std::strcmp(argv[k], "--baseline") && k + 1 < argc)
-      baseline = argv[++k];
+      baseline = argv[++k], baseline_given = true;
     else if (!std::strcmp(argv[k], "--rounds") && k + 1 < argc && std::atoi(argv[k + 1]) >= 1)
       rounds = std::atoi(argv[++k]);
     else if (!std::strcmp(argv[k], "--table2"))
@@ -487,6 +496,10 @@ int main(int argc, char** argv) {
           " | --scaling-diagnosis [--rounds N] | --callgrind\n");
       return 2;
     }
+  }
+  if (baseline_given && (baseline.empty() || access(baseline.c_str(), X_OK) != 0)) {
+    std::fprintf(stderr, "fragsim_bench: --baseline '%s': not an executable file\n", baseline.c_str());
+    return 2;
   }
   if (diagnosis) {
     scaling_diagnosis(rounds, 30);
@@ -610,7 +623,11 @@ int main(int argc, char** argv) {
     }
     if (!baseline.empty()) {
       const Result r = baseline_case(baseline, "(no case)", false, 0, table2_seeds);
-      table2_wall_base = r.rate;
+      if (ok(r))
+        table2_wall_base = r.rate;
+      else
+        std::fprintf(stderr, "fragsim_bench: the baseline's Table 2 sweep (%s) failed: no baseline figure\n",
+                     baseline.c_str());
     }
   }
 
@@ -619,7 +636,7 @@ int main(int argc, char** argv) {
   // baseline binary's figure measured in the same rounds with the ratio of the two.
   std::printf("\ntargets (%s):\n",
               rounds > 1 ? "medians over the rounds; ratios within a round, then the median" : "this run");
-  std::printf("  %-52s %-26s %-10s %-10s %-9s %-10s %s\n", "figure", "this build [range]", "baseline", "ratio",
+  std::printf("  %-52s %-26s %-10s %-10s %-9s %-10s %s\n", "figure", "this build [range]", "baseline", "this/base",
               "filed", "target", "met");
   auto row = [&](const char* what, const std::vector<double>& v, const std::vector<double>& base, double filed,
                  double target, bool at_least, const char* unit) {
@@ -630,11 +647,13 @@ int main(int argc, char** argv) {
       std::snprintf(base_text, sizeof base_text, "%.3g%s", b, unit);
       std::snprintf(ratio, sizeof ratio, "%.3fx", m / b);
     }
+    // NaN filed or target: none for this row (shown, not judged).
     std::snprintf(filed_text, sizeof filed_text, "%.3g%s", filed, unit);
+    if (std::isnan(filed)) std::snprintf(filed_text, sizeof filed_text, "-");
     std::snprintf(target_text, sizeof target_text, "%s %.3g%s", at_least ? ">=" : "<=", target, unit);
     const bool met = at_least ? m >= target : m <= target;  // NaN (no figure) is never met
-    std::printf("  %-52s %-26s %-10s %-10s %-9s %-10s %s\n", what, figure, base_text, ratio, filed_text, target_text,
-                met ? "yes" : "no");
+    std::printf("  %-52s %-26s %-10s %-10s %-9s %-10s %s\n", what, figure, base_text, ratio, filed_text,
+                std::isnan(target) ? "-" : target_text, std::isnan(target) ? "-" : met ? "yes" : "no");
   };
   if (explosion >= 0)
     row("paper explosion to the stop rule, 1 thread (/s)", rates(by_case, explosion), rates(by_case_base, explosion),
@@ -647,7 +666,7 @@ int main(int argc, char** argv) {
         "");
   if (d6 >= 0 && d3 >= 0)
     row("  the same, separate processes (not a target)", ratios(by_case, d3, d6), ratios(by_case_base, d3, d6), 1.28,
-        1.3, false, "");
+        NAN, false, "");
   if (d6 >= 0) {
     auto peak = [&](const Set& set) {
       std::vector<double> v;
@@ -676,8 +695,11 @@ int main(int argc, char** argv) {
     std::vector<double> base;
     if (!std::isnan(table2_wall_base)) base.push_back(table2_wall_base);
     // The target is for 32 seeds; with fewer the row is shown but cannot be judged by it.
-    row(what, {table2_wall}, base, 875, table2_seeds == 32 ? 480 : NAN, false, "");
+    row(what, {table2_wall}, base, table2_seeds == 32 ? 875 : NAN, table2_seeds == 32 ? 480 : NAN, false, "");
   }
+  std::printf(
+      "  (filed: this project's machine at 0.1.0, when #26 was filed; the explosion then ran to run.t_max, not the stop "
+      "rule. this/base: above 1 is faster for rates, slower for costs, memory and seconds)\n");
   if (!csv.empty()) {
     // One row per case: the median rate and its range; phases and memory of the median round
     // (the upper middle one for an even count).

@@ -20,8 +20,9 @@ import sys
 import jsonschema
 import yaml
 
-# The SPDX license list as Debian ships it (package node-spdx-license-ids, a JSON list of ids).
-SPDX_IDS = "/usr/share/nodejs/spdx-license-ids/index.json"
+# The SPDX license list as Debian ships it (package node-spdx-license-ids): JSON lists of the
+# current ids and of the deprecated ones (GPL-3.0, GPL-3.0+, ...), which CFF 1.2.0 also accepts.
+SPDX_IDS = ("/usr/share/nodejs/spdx-license-ids/index.json", "/usr/share/nodejs/spdx-license-ids/deprecated.json")
 
 
 def as_json(node):
@@ -44,13 +45,27 @@ def main():
         cff = as_json(yaml.safe_load(f))
     with open(schema_path, encoding="utf-8") as f:
         schema = json.load(f)
-    try:
-        with open(SPDX_IDS, encoding="utf-8") as f:
-            spdx = json.load(f)
-    except (OSError, ValueError) as e:
-        print(f"{SPDX_IDS}: cannot read the SPDX license list ({e}); install node-spdx-license-ids", file=sys.stderr)
+    spdx = []
+    for ids in SPDX_IDS:
+        try:
+            with open(ids, encoding="utf-8") as f:
+                listed = json.load(f)
+        except OSError as e:
+            print(f"{ids}: cannot read the SPDX license list ({e.strerror}); install node-spdx-license-ids",
+                  file=sys.stderr)
+            return 1
+        except ValueError as e:
+            print(f"{ids}: not JSON ({e})", file=sys.stderr)
+            return 1
+        if not isinstance(listed, list) or not all(isinstance(i, str) for i in listed):
+            print(f"{ids}: not a JSON list of license identifiers", file=sys.stderr)
+            return 1
+        spdx += listed
+    definition = schema.get("definitions", {}).get("spdx")
+    if not isinstance(definition, dict):
+        print(f"{schema_path}: no definitions/spdx to fill with the SPDX license list", file=sys.stderr)
         return 1
-    schema["definitions"]["spdx"]["enum"] = spdx
+    definition["enum"] = spdx
     validator = jsonschema.Draft7Validator(schema, format_checker=jsonschema.FormatChecker())
 
     problems = [f"{path}: {'/'.join(map(str, e.absolute_path)) or '(top)'}: {e.message}"
