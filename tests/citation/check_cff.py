@@ -81,18 +81,14 @@ def main():
     b = copy.deepcopy(cff)
     b.setdefault("references", [{"authors": [{"name": "x"}], "title": "x"}])[0]["type"] = "paper"
     broken.append(("a reference of type 'paper'", b))
-    b = copy.deepcopy(cff)
-    b["date-released"] = "2026-13-01"
-    broken.append(("date-released 2026-13-01", b))
-    b = copy.deepcopy(cff)
-    b["repository_code"] = "https://example.org"
-    broken.append(("an unknown key repository_code", b))
-    b = copy.deepcopy(cff)
-    b["license"] = "GPL3"
-    broken.append(("license GPL3 (no SPDX identifier)", b))
-    b = copy.deepcopy(cff)
-    b["doi"] = "https://doi.org/10.1016/0045-7825(96)01012-2"
-    broken.append(("a DOI given as a resolver URL", b))
+    # Top-level keys set to a value the format refuses.
+    for what, key, value in (("date-released 2026-13-01", "date-released", "2026-13-01"),
+                             ("an unknown key repository_code", "repository_code", "https://example.org"),
+                             ("license GPL3 (no SPDX identifier)", "license", "GPL3"),
+                             ("a DOI given as a resolver URL", "doi", "https://doi.org/10.1016/0045-7825(96)01012-2")):
+        b = copy.deepcopy(cff)
+        b[key] = value
+        broken.append((what, b))
     for what, b in broken:
         if validator.is_valid(b):
             problems.append(f"{schema_path}: accepts a CITATION.cff {what}")
