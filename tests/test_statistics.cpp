@@ -335,6 +335,55 @@ TEST(Statistics, XminScansEveryCandidate) {
   EXPECT_EQ(fit.xmin, reference_xmin(x, 10));
 }
 
+// The scan's shortcuts (candidates visited coarse-first, each stopped once it cannot win) give
+// exactly the fit of a full scan of every candidate in rank order, with the same arithmetic and
+// ties to the smaller x_min: alpha, x_min and the KS distance compared bit for bit, on power laws
+// above contamination and on masses rounded to few values (many equal data and candidates). A scan
+// stopped even 3 % early fails it; two candidates at exactly the same distance do not occur in
+// these data, so the tie rule is the full scan's by its construction, not by this test.
+struct FullScan {
+  double alpha = 0, xmin = 0, ks = INFINITY;
+};
+FullScan full_rank_order_scan(std::vector<double> x, int min_tail) {
+  std::sort(x.begin(), x.end());
+  const size_t n = x.size();
+  std::vector<double> log_x(n), suffix(n + 1, 0.0);
+  for (size_t k = 0; k < n; ++k) log_x[k] = std::log(x[k]);
+  for (size_t k = n; k-- > 0;) suffix[k] = suffix[k + 1] + log_x[k];
+  FullScan best;
+  for (size_t start = 0; start + min_tail <= n; ++start) {
+    if (start > 0 && x[start] == x[start - 1]) continue;
+    const double tail = static_cast<double>(n - start);
+    const double log_sum = suffix[start] - tail * log_x[start];
+    if (!(log_sum > 0)) continue;
+    const double alpha = 1 + tail / log_sum;
+    double ks = 0;
+    for (size_t k = start; k < n; ++k) {
+      const double model = 1 - std::exp((1 - alpha) * (log_x[k] - log_x[start]));
+      ks = std::max(ks, std::max(std::abs(model - static_cast<double>(k - start) / tail),
+                                 std::abs(static_cast<double>(k - start + 1) / tail - model)));
+    }
+    if (ks < best.ks) best = {alpha, x[start], ks};
+  }
+  return best;
+}
+
+TEST(Statistics, XminShortcutsGiveTheFullScansFit) {
+  for (uint64_t seed = 1; seed <= 12; ++seed) {
+    std::vector<double> x = power_law_sample(1.6 + 0.1 * static_cast<double>(seed), 5.0, 1500, 100 + seed);
+    Random rng(200 + seed);
+    for (int k = 0; k < 500; ++k) x.push_back(1 + 4 * rng.uniform());
+    if (seed % 3 == 0)
+      for (double& v : x) v = std::round(v);  // few distinct values
+    const FullScan reference = full_rank_order_scan(x, 10);
+    const PowerLawFit fit = fit_power_law(x, 10, 0);
+    ASSERT_TRUE(fit.valid) << "seed " << seed;
+    EXPECT_EQ(fit.xmin, reference.xmin) << "seed " << seed;
+    EXPECT_EQ(fit.beta, reference.alpha) << "seed " << seed;
+    EXPECT_EQ(fit.ks, reference.ks) << "seed " << seed;
+  }
+}
+
 TEST(Statistics, AnalysisExcludesSingles) {
   std::vector<double> masses = power_law_sample(2.0, 10.0, 500, 8);
   std::vector<int> polygons(masses.size(), 3);

@@ -110,9 +110,13 @@ TailFit best_tail(const std::vector<double>& x, int min_tail) {
   // Every candidate is scanned while candidates x data stay within kXminScanBudget (all the
   // pooled sweeps here: ~5500 masses); beyond, the scan (O(n^2)) is thinned to that many
   // candidates, evenly spaced in rank, and the fit says so. A candidate's KS distance is a running
-  // maximum, so its scan stops as soon as it reaches the best distance so far: it can no longer
-  // win (ties go to the smaller x_min, as in a full scan), and the argmin is exactly that of a
-  // scan of every candidate.
+  // maximum, so its scan stops as soon as it can no longer win: once it exceeds the best distance
+  // so far, or reaches it from a larger x_min (ties go to the smaller x_min, as in a full scan in
+  // rank order). The argmin is therefore exactly that of a full scan, in any order of the
+  // candidates; they are visited coarse-first (every kCoarseCandidates-th part of the ranks, then
+  // the rest in rank order), which finds a near-best distance early so that the rest stop sooner:
+  // 1.6x-3.2x fewer steps on Table 2's pooled masses, within 5 % of starting from the best
+  // distance itself.
   best.candidates = candidates.size();
   const size_t most = std::max<size_t>(400, static_cast<size_t>(kXminScanBudget / static_cast<double>(n)));
   if (candidates.size() > most) {
@@ -121,20 +125,28 @@ TailFit best_tail(const std::vector<double>& x, int min_tail) {
     candidates.swap(thinned);
   }
   best.scanned = candidates.size();
-  for (size_t start : candidates) {
+  constexpr size_t kCoarseCandidates = 32;
+  const size_t stride = std::max<size_t>(1, candidates.size() / kCoarseCandidates);
+  auto scan = [&](size_t start) {
     const double xmin = x[start];
     const double tail = static_cast<double>(n - start);
     const double log_sum = suffix[start] - tail * log_x[start];
-    if (!(log_sum > 0)) continue;
+    if (!(log_sum > 0)) return;
     const double alpha = 1 + tail / log_sum;
-    double ks = 0;
-    for (size_t k = start; k < n && ks < best.ks; ++k) {
+    const bool wins_tie = start < best.start || !std::isfinite(best.ks);
+    double ks = 0, below = 0;  // below: (k - start) / tail, the last step's `above`
+    for (size_t k = start; k < n && (ks < best.ks || (wins_tie && ks == best.ks)); ++k) {
       const double model = 1 - std::exp((1 - alpha) * (log_x[k] - log_x[start]));  // 1 - (x / xmin)^(1 - alpha)
-      const double below = static_cast<double>(k - start) / tail, above = static_cast<double>(k - start + 1) / tail;
+      const double above = static_cast<double>(k - start + 1) / tail;
       ks = std::max(ks, std::max(std::abs(model - below), std::abs(above - model)));
+      below = above;
     }
-    if (ks < best.ks) best.alpha = alpha, best.xmin = xmin, best.ks = ks, best.start = start;
-  }
+    if (ks < best.ks || (wins_tie && ks == best.ks))
+      best.alpha = alpha, best.xmin = xmin, best.ks = ks, best.start = start;
+  };
+  for (size_t q = 0; q < candidates.size(); q += stride) scan(candidates[q]);
+  for (size_t q = 0; q < candidates.size(); ++q)
+    if (q % stride != 0) scan(candidates[q]);
   return best;
 }
 
@@ -176,16 +188,27 @@ namespace {
 // phi_k(z) = integral over u in [0, 1] of u^k e^(z u), k = 0, 1, 2: the segments' normalising
 // integrals and their derivatives in the exponent, integral_0^H s^k e^(c s) ds = H^(k+1) phi_k(c H).
 // Its series sum_j z^j / (j! (j + k + 1)) where |z| < 1 (the closed forms cancel there).
-double phi(int k, double z) {
+// phi0 alone (the likelihood needs no more), and all three from one exponential (Newton's step);
+// phi0 is the same number either way.
+double phi0(double z) {
   if (std::abs(z) < 1) {
     double term = 1, sum = 0;  // term = z^j / j!
-    for (int j = 0; j < 30; ++j) sum += term / (j + k + 1), term *= z / (j + 1);
+    for (int j = 0; j < 30; ++j) sum += term / (j + 1), term *= z / (j + 1);
     return sum;
   }
+  return std::expm1(z) / z;
+}
+struct Phi {
+  double p0, p1, p2;
+};
+Phi phi012(double z) {
+  if (std::abs(z) < 1) {
+    double term = 1, p0 = 0, p1 = 0, p2 = 0;
+    for (int j = 0; j < 30; ++j) p0 += term / (j + 1), p1 += term / (j + 2), p2 += term / (j + 3), term *= z / (j + 1);
+    return {p0, p1, p2};
+  }
   const double e = std::exp(z);
-  if (k == 0) return std::expm1(z) / z;
-  if (k == 1) return (e * (z - 1) + 1) / (z * z);
-  return (e * (z * z - 2 * z + 2) - 2) / (z * z * z);
+  return {std::expm1(z) / z, (e * (z - 1) + 1) / (z * z), (e * (z * z - 2 * z + 2) - 2) / (z * z * z)};
 }
 
 // The broken power law's sufficient statistics for one break m_b: counts and sums of ln(x / m_b)
@@ -200,19 +223,29 @@ struct BreakStatistics {
 struct Normaliser {
   double log_z, d1, d2, d11, d22, d12;
 };
+// The arguments of phi for the lower segment (in s = -ln(x / m_b)) and the upper one.
+struct SegmentArguments {
+  double zl, zu;
+};
+SegmentArguments segment_arguments(const BreakStatistics& s, double beta_low, double beta) {
+  return {-(1 - beta_low) * s.lower_span, (1 - beta) * s.upper_span};
+}
 Normaliser normaliser(const BreakStatistics& s, double beta_low, double beta) {
   const double lo = s.lower_span, hi = s.upper_span;
-  const double zl = -(1 - beta_low) * lo, zu = (1 - beta) * hi;  // the lower segment in s = -ln(x / m_b)
-  const double z = lo * phi(0, zl) + hi * phi(0, zu);
-  const double z1 = lo * lo * phi(1, zl), z2 = -hi * hi * phi(1, zu);
-  const double z11 = lo * lo * lo * phi(2, zl), z22 = hi * hi * hi * phi(2, zu);
+  const auto [zl, zu] = segment_arguments(s, beta_low, beta);
+  const Phi l = phi012(zl), u = phi012(zu);
+  const double z = lo * l.p0 + hi * u.p0;
+  const double z1 = lo * lo * l.p1, z2 = -hi * hi * u.p1;
+  const double z11 = lo * lo * lo * l.p2, z22 = hi * hi * hi * u.p2;
   return {std::log(z),         z1 / z, z2 / z, z11 / z - (z1 / z) * (z1 / z), z22 / z - (z2 / z) * (z2 / z),
           -(z1 / z) * (z2 / z)};
 }
 
-// The log-likelihood less the constant -n ln m_b.
+// The log-likelihood less the constant -n ln m_b (normaliser(...).log_z, without its derivatives).
 double break_log_likelihood(const BreakStatistics& s, double beta_low, double beta) {
-  return -(s.below + s.above) * normaliser(s, beta_low, beta).log_z - beta_low * s.log_below - beta * s.log_above;
+  const auto [zl, zu] = segment_arguments(s, beta_low, beta);
+  const double log_z = std::log(s.lower_span * phi0(zl) + s.upper_span * phi0(zu));
+  return -(s.below + s.above) * log_z - beta_low * s.log_below - beta * s.log_above;
 }
 
 // Both exponents at their maximum likelihood for one break: Newton's method, halving a step that
