@@ -36,10 +36,15 @@ find_package(CGAL REQUIRED)
 find_package(Threads REQUIRED)
 
 # ---- sim: the simulator core. Depends on Eigen and CGAL only (CGAL in lattice.cpp only).
+# lattice.cpp is compiled on its own with CGAL's usage requirements, -frounding-math among them
+# (CGAL's interval arithmetic needs strict rounding); the rest of the library only links CGAL's
+# libraries. (Linking CGAL::CGAL to the whole library gave every file -frounding-math.)
+add_library(fragsim_lattice OBJECT sim/lattice.cpp)
+target_include_directories(fragsim_lattice PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fragsim_lattice PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
 add_library(fragsim_sim STATIC
   sim/polygon.cpp
   sim/clip.cpp
-  sim/lattice.cpp
   sim/model.cpp
   sim/contact.cpp
   sim/plate.cpp
@@ -52,9 +57,14 @@ add_library(fragsim_sim STATIC
   sim/parallel.cpp
 )
 target_include_directories(fragsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fragsim_sim PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL)
-# CGAL's interval arithmetic needs strict rounding; keep it to the one CGAL file.
-set_source_files_properties(sim/lattice.cpp PROPERTIES COMPILE_OPTIONS "-frounding-math")
+target_link_libraries(fragsim_sim PUBLIC Eigen3::Eigen Threads::Threads PRIVATE fragsim_lattice)
+# Every function of the stepping code starts on a 64-byte line: where it lands in a program
+# otherwise depends on what else is linked, and that alone moved the benchmark by up to 1.2x
+# (the same code in fragsim_bench before and after a function was added to the benchmark:
+# 2.46e6 against 2.66e6 polygon-steps/s at 10^5, the contact kernel 115.6 against 97.2 ns a
+# pair; docs/performance.md#layout). The results are bit for bit the same.
+target_compile_options(fragsim_sim PRIVATE -falign-functions=64)
+target_compile_options(fragsim_lattice PRIVATE -falign-functions=64)
 
 # The app's packages, found here so that their imported targets are visible to tests/ too.
 find_path(TOMLPLUSPLUS_INCLUDE toml++/toml.h REQUIRED)

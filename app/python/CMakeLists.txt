@@ -30,7 +30,7 @@ endif()
 # The static libraries go into a shared object: position-independent code. Without semantic
 # interposition GCC still inlines across their functions, so the CLI built from the same objects
 # steps as fast as before (tests/bench/bench_python.py).
-set(FRAGSIM_PIC_LIBRARIES fragsim_sim fragsim_app fragsim_frames fragsim_render fragsim_draw fragsim_image)
+set(FRAGSIM_PIC_LIBRARIES fragsim_lattice fragsim_sim fragsim_app fragsim_frames fragsim_render fragsim_draw fragsim_image)
 set_target_properties(${FRAGSIM_PIC_LIBRARIES} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 foreach(library ${FRAGSIM_PIC_LIBRARIES})
   target_compile_options(${library} PRIVATE -fno-semantic-interposition)
