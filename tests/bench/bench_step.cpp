@@ -8,6 +8,7 @@
 //                 [--baseline BIN]   (BIN: another fragsim_bench, e.g. built from an earlier commit by
 //                                     tests/bench/baseline.sh; its cases run beside ours, round by round)
 //   fragsim_bench --scaling-diagnosis [--rounds N]   (where the 1e6 / 1e3 cost ratio comes from)
+//   fragsim_bench --clip-pairs [--rounds N]          (the contact kernel alone, ns a pair)
 //   fragsim_bench --callgrind        (200 steps of the paper explosion, for valgrind)
 //
 // Each case runs in a child process (fork), so its peak resident memory (getrusage) is its own.
@@ -33,6 +34,7 @@
 #include "app/lib/assets.h"
 #include "app/lib/run.h"
 #include "app/lib/sweep.h"
+#include "sim/contact.h"
 #include "sim/random.h"
 #include "sim/scene.h"
 
@@ -456,6 +458,78 @@ void print(const Result& r, const char* target) {
 
 }  // namespace
 
+// --clip-pairs: the contact kernel alone, on the pairs that dominate a dense solid's contacts:
+// the overlapping bonded neighbours of the shaken 10^4 disc after 30 steps (its world-frame
+// vertices frozen there), each clipped as the step clips it (from the common side, with its
+// reach from the body frame, the paper's law). Per round, the best of 20 passes over all of them,
+// in ns a pair, for convex_overlap (the clip, area, centroid and crossings) and compute_contact
+// (that and the force law); the medians over the rounds. The sum of the areas, printed to 17
+// digits, tells two builds' arithmetic apart: equal sums, the same overlaps bit for bit (almost
+// surely).
+void clip_pairs(int rounds) {
+  double build_s = 0;
+  Scene scene = shaken_disc(1e4, 1, &build_s);
+  World& world = *scene.world;
+  const Model& m = world.model();
+  shake(world);
+  for (int s = 0; s < 30; ++s) world.step();
+  std::vector<Vec2> v(m.local_vertices.size());
+  for (int k = 0; k < m.polygon_count; ++k) world.world_vertices(k, &v[m.vertex_begin[k]]);
+  struct Pair {
+    int i, j, edge;
+    double reach;
+  };
+  auto contact = [&](const Pair& q, int b, Contact* c) {
+    return compute_contact(&v[m.vertex_begin[q.i]], m.vertex_count(q.i), world.position(q.i),
+                           m.equal_area_diameter[q.i], &v[m.vertex_begin[q.j]], m.vertex_count(q.j),
+                           world.position(q.j), m.equal_area_diameter[q.j], std::min(m.area[q.i], m.area[q.j]), m.Y, c,
+                           q.edge, ContactLaw::kPaper, m.beam_section[b], q.reach);
+  };
+  std::vector<Pair> pairs;
+  std::vector<int> beam_of;
+  for (int b = 0; b < m.beam_count; ++b) {
+    const int j = m.beam_j[b], k = m.beam_edge_j[b];
+    if (k < 0) continue;
+    const Pair q{m.beam_i[b], j, k, edge_reach(&m.local_vertices[m.vertex_begin[j]], m.vertex_count(j), k)};
+    Contact c;
+    if (contact(q, b, &c)) pairs.push_back(q), beam_of.push_back(b);
+  }
+  std::printf("clip pairs: %zu overlapping bonded pairs of %d (the shaken 10^4 disc, %d polygons, after 30 steps)\n",
+              pairs.size(), m.beam_count, m.polygon_count);
+  std::vector<double> overlap_ns, contact_ns;
+  double area_sum = 0;
+  for (int round = 0; round < rounds; ++round) {
+    double best_overlap = INFINITY, best_contact = INFINITY;
+    for (int pass = 0; pass < 20; ++pass) {
+      double sum = 0;
+      auto t0 = Clock::now();
+      for (const Pair& q : pairs) {
+        ConvexOverlap o;
+        convex_overlap(&v[m.vertex_begin[q.i]], m.vertex_count(q.i), &v[m.vertex_begin[q.j]], m.vertex_count(q.j), &o,
+                       0, q.edge, false, q.reach);
+        sum += o.area;
+      }
+      best_overlap = std::min(best_overlap, seconds(t0));
+      t0 = Clock::now();
+      for (size_t p = 0; p < pairs.size(); ++p) {
+        Contact c;
+        contact(pairs[p], beam_of[p], &c);
+        sum += c.force;
+      }
+      best_contact = std::min(best_contact, seconds(t0));
+      area_sum = sum;  // the same every pass
+    }
+    overlap_ns.push_back(1e9 * best_overlap / static_cast<double>(pairs.size()));
+    contact_ns.push_back(1e9 * best_contact / static_cast<double>(pairs.size()));
+    std::printf("round %d: convex_overlap %.1f ns a pair, compute_contact %.1f ns a pair\n", round + 1,
+                overlap_ns.back(), contact_ns.back());
+  }
+  std::printf(
+      "median of %d rounds: convex_overlap %.1f ns a pair, compute_contact %.1f ns a pair; "
+      "sum of areas and forces %.17g\n",
+      rounds, median(overlap_ns), median(contact_ns), area_sum);
+}
+
 int main(int argc, char** argv) {
   bool quick = false;
   std::string csv;
@@ -463,7 +537,7 @@ int main(int argc, char** argv) {
   double max_polygons = 1e6;
   int rounds = 1;
   int table2_seeds = 0;  // > 0: also time the Table 2 sweep with this many seeds per point
-  bool diagnosis = false;
+  bool diagnosis = false, clip = false;
   std::string baseline;  // another fragsim_bench binary whose cases run beside ours, round by round
   bool baseline_given = false;  // (an empty --baseline, say a failed $(baseline.sh ...), is an error)
   for (int k = 1; k < argc; ++k) {
@@ -483,6 +557,8 @@ int main(int argc, char** argv) {
       table2_seeds = k + 1 < argc && std::atoi(argv[k + 1]) >= 1 ? std::atoi(argv[++k]) : 32;
     else if (!std::strcmp(argv[k], "--scaling-diagnosis"))
       diagnosis = true;
+    else if (!std::strcmp(argv[k], "--clip-pairs"))
+      clip = true;
     else if (!std::strcmp(argv[k], "--callgrind")) {
       SceneDef def;
       Scene scene = build_scene(def);
@@ -493,7 +569,7 @@ int main(int argc, char** argv) {
           stderr,
           "usage: fragsim_bench [--quick] [--rounds N] [--table2 [SEEDS]] [--csv FILE] [--max-polygons N] [--only NAME]"
           " [--baseline BIN]"
-          " | --scaling-diagnosis [--rounds N] | --callgrind\n");
+          " | --scaling-diagnosis [--rounds N] | --clip-pairs [--rounds N] | --callgrind\n");
       return 2;
     }
   }
@@ -503,6 +579,10 @@ int main(int argc, char** argv) {
   }
   if (diagnosis) {
     scaling_diagnosis(rounds, 30);
+    return 0;
+  }
+  if (clip) {
+    clip_pairs(rounds);
     return 0;
   }
   if (quick) max_polygons = std::min(max_polygons, 1e5);
