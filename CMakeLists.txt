@@ -36,12 +36,14 @@ find_package(CGAL REQUIRED)
 find_package(Threads REQUIRED)
 
 # ---- sim: the simulator core. Depends on Eigen and CGAL only (CGAL in lattice.cpp only).
-# lattice.cpp is compiled on its own with CGAL's usage requirements, -frounding-math among them
-# (CGAL's interval arithmetic needs strict rounding); the rest of the library only links CGAL's
-# libraries. (Linking CGAL::CGAL to the whole library gave every file -frounding-math.)
+# lattice.cpp is compiled on its own with CGAL's usage requirements and -frounding-math (CGAL's
+# interval arithmetic needs strict rounding; CGAL's cmake adds it for GCC only); the rest of the
+# library only links CGAL's libraries. (Linking CGAL::CGAL to the whole library gave every file
+# -frounding-math.)
 add_library(fragsim_lattice OBJECT sim/lattice.cpp)
 target_include_directories(fragsim_lattice PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fragsim_lattice PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+target_compile_options(fragsim_lattice PRIVATE -frounding-math)
 add_library(fragsim_sim STATIC
   sim/polygon.cpp
   sim/clip.cpp
@@ -58,11 +60,11 @@ add_library(fragsim_sim STATIC
 )
 target_include_directories(fragsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fragsim_sim PUBLIC Eigen3::Eigen Threads::Threads PRIVATE fragsim_lattice)
-# Every function of the stepping code starts on a 64-byte line: where it lands in a program
-# otherwise depends on what else is linked, and that alone moved the benchmark by up to 1.2x
-# (the same code in fragsim_bench before and after a function was added to the benchmark:
-# 2.46e6 against 2.66e6 polygon-steps/s at 10^5, the contact kernel 115.6 against 97.2 ns a
-# pair; docs/performance.md#layout). The results are bit for bit the same.
+# Every function of the library starts on a 64-byte line: where it lands in a program otherwise
+# depends on what else is linked, and that alone moved the benchmark by up to 1.2x for the same
+# code (fragsim_bench, unaligned against aligned: the contact kernel 115.6 against 97.2 ns a
+# pair, the 10^5 disc 2.46e6 against 2.66e6 polygon-steps/s; docs/performance.md#layout).
+# The results are bit for bit the same.
 target_compile_options(fragsim_sim PRIVATE -falign-functions=64)
 target_compile_options(fragsim_lattice PRIVATE -falign-functions=64)
 

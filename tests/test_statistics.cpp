@@ -338,9 +338,10 @@ TEST(Statistics, XminScansEveryCandidate) {
 // The scan's shortcuts (candidates visited coarse-first, each stopped once it cannot win) give
 // exactly the fit of a full scan of every candidate in rank order, with the same arithmetic and
 // ties to the smaller x_min: alpha, x_min and the KS distance compared bit for bit, on power laws
-// above contamination and on masses rounded to few values (many equal data and candidates). A scan
-// stopped even 3 % early fails it; two candidates at exactly the same distance do not occur in
-// these data, so the tie rule is the full scan's by its construction, not by this test.
+// above contamination, on masses rounded to few values (many equal data and candidates), on pure
+// power laws and on resamples with replacement. A scan stopped 3 % early fails it, and so does
+// one that skips the coarse candidates; two candidates at exactly the same distance do not occur
+// in these data, so the tie rule is the full scan's by its construction, not by this test.
 struct FullScan {
   double alpha = 0, xmin = 0, ks = INFINITY;
 };
@@ -369,12 +370,18 @@ FullScan full_rank_order_scan(std::vector<double> x, int min_tail) {
 }
 
 TEST(Statistics, XminShortcutsGiveTheFullScansFit) {
-  for (uint64_t seed = 1; seed <= 12; ++seed) {
-    std::vector<double> x = power_law_sample(1.6 + 0.1 * static_cast<double>(seed), 5.0, 1500, 100 + seed);
+  for (uint64_t seed = 1; seed <= 24; ++seed) {
+    std::vector<double> x = power_law_sample(1.6 + 0.05 * static_cast<double>(seed), 5.0, 1500, 100 + seed);
     Random rng(200 + seed);
-    for (int k = 0; k < 500; ++k) x.push_back(1 + 4 * rng.uniform());
-    if (seed % 3 == 0)
-      for (double& v : x) v = std::round(v);  // few distinct values
+    if (seed <= 12) {
+      for (int k = 0; k < 500; ++k) x.push_back(1 + 4 * rng.uniform());  // contamination below x_min
+      if (seed % 3 == 0)
+        for (double& v : x) v = std::round(v);  // few distinct values
+    } else if (seed > 18) {
+      // A resample with replacement, as the bootstrap draws: many equal data.
+      const std::vector<double> original(x.begin(), x.begin() + 600);
+      for (double& v : x) v = original[static_cast<size_t>(rng.uniform() * 600)];
+    }  // seeds 13-18: a pure power law, whose best x_min lies among the first candidates
     const FullScan reference = full_rank_order_scan(x, 10);
     const PowerLawFit fit = fit_power_law(x, 10, 0);
     ASSERT_TRUE(fit.valid) << "seed " << seed;

@@ -188,8 +188,8 @@ namespace {
 // phi_k(z) = integral over u in [0, 1] of u^k e^(z u), k = 0, 1, 2: the segments' normalising
 // integrals and their derivatives in the exponent, integral_0^H s^k e^(c s) ds = H^(k+1) phi_k(c H).
 // Its series sum_j z^j / (j! (j + k + 1)) where |z| < 1 (the closed forms cancel there).
-// phi0 alone (the likelihood needs no more), and all three from one exponential (Newton's step);
-// phi0 is the same number either way.
+// phi0 alone (the likelihood needs no more), and all three from one exp and one expm1 (Newton's
+// step); phi0 is the same number either way.
 double phi0(double z) {
   if (std::abs(z) < 1) {
     double term = 1, sum = 0;  // term = z^j / j!

@@ -20,11 +20,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <string>
 #include <thread>
 #include <vector>
@@ -461,11 +463,34 @@ void print(const Result& r, const char* target) {
 // --clip-pairs: the contact kernel alone, on the pairs that dominate a dense solid's contacts:
 // the overlapping bonded neighbours of the shaken 10^4 disc after 30 steps (its world-frame
 // vertices frozen there), each clipped as the step clips it (from the common side, with its
-// reach from the body frame, the paper's law). Per round, the best of 20 passes over all of them,
-// in ns a pair, for convex_overlap (the clip, area, centroid and crossings) and compute_contact
-// (that and the force law); the medians over the rounds. The sum of the areas, printed to 17
-// digits, tells two builds' arithmetic apart: equal sums, the same overlaps bit for bit (almost
-// surely).
+// reach from the body frame, the paper's law), the pairs the step gives that hint to (both
+// edges known). Per round, the best of 20 passes over all of them, in ns a pair, for
+// convex_overlap (the clip, area, centroid and crossings) and compute_contact (that and the
+// force law); the medians over the rounds. These are the kernel's figures in isolation, its data
+// in the cache, for comparing builds of it, not the step's cost per pair. A checksum of every
+// field of every result (their bit patterns, FNV-1a) tells two builds' arithmetic apart: equal
+// checksums, the same results bit for bit (but for a hash collision).
+uint64_t fnv1a(uint64_t hash, const void* data, size_t size) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (size_t k = 0; k < size; ++k) hash = (hash ^ bytes[k]) * 1099511628211ull;
+  return hash;
+}
+uint64_t hash_doubles(uint64_t hash, std::initializer_list<double> values) {
+  for (double v : values) hash = fnv1a(hash, &v, sizeof v);
+  return hash;
+}
+uint64_t hash_overlap(uint64_t h, const ConvexOverlap& o) {
+  h = fnv1a(h, &o.crossing_count, sizeof o.crossing_count);
+  return hash_doubles(h, {o.area, o.centroid.x(), o.centroid.y(), o.first_crossing.x(), o.first_crossing.y(),
+                          o.second_crossing.x(), o.second_crossing.y(), o.chord_sum.x(), o.chord_sum.y(),
+                          o.b_normal_sum.x(), o.b_normal_sum.y(), o.b_moment});
+}
+uint64_t hash_contact(uint64_t h, const Contact& c) {
+  const int kind = static_cast<int>(c.kind);
+  h = fnv1a(h, &kind, sizeof kind);
+  return hash_doubles(h, {c.area, c.normal.x(), c.normal.y(), c.point.x(), c.point.y(), c.force, c.energy, c.stiffness});
+}
+
 void clip_pairs(int rounds) {
   double build_s = 0;
   Scene scene = shaken_disc(1e4, 1, &build_s);
@@ -485,11 +510,12 @@ void clip_pairs(int rounds) {
                            world.position(q.j), m.equal_area_diameter[q.j], std::min(m.area[q.i], m.area[q.j]), m.Y, c,
                            q.edge, ContactLaw::kPaper, m.beam_section[b], q.reach);
   };
+  auto hinted = [](int edge) { return edge >= 0 && edge <= INT8_MAX; };  // as World::update_pairs
   std::vector<Pair> pairs;
   std::vector<int> beam_of;
   for (int b = 0; b < m.beam_count; ++b) {
     const int j = m.beam_j[b], k = m.beam_edge_j[b];
-    if (k < 0) continue;
+    if (!hinted(m.beam_edge_i[b]) || !hinted(k)) continue;
     const Pair q{m.beam_i[b], j, k, edge_reach(&m.local_vertices[m.vertex_begin[j]], m.vertex_count(j), k)};
     Contact c;
     if (contact(q, b, &c)) pairs.push_back(q), beam_of.push_back(b);
@@ -497,37 +523,34 @@ void clip_pairs(int rounds) {
   std::printf("clip pairs: %zu overlapping bonded pairs of %d (the shaken 10^4 disc, %d polygons, after 30 steps)\n",
               pairs.size(), m.beam_count, m.polygon_count);
   std::vector<double> overlap_ns, contact_ns;
-  double area_sum = 0;
+  std::vector<ConvexOverlap> overlaps(pairs.size());
+  std::vector<Contact> contacts(pairs.size());
   for (int round = 0; round < rounds; ++round) {
     double best_overlap = INFINITY, best_contact = INFINITY;
     for (int pass = 0; pass < 20; ++pass) {
-      double sum = 0;
       auto t0 = Clock::now();
-      for (const Pair& q : pairs) {
-        ConvexOverlap o;
-        convex_overlap(&v[m.vertex_begin[q.i]], m.vertex_count(q.i), &v[m.vertex_begin[q.j]], m.vertex_count(q.j), &o,
-                       0, q.edge, false, q.reach);
-        sum += o.area;
+      for (size_t p = 0; p < pairs.size(); ++p) {
+        const Pair& q = pairs[p];
+        convex_overlap(&v[m.vertex_begin[q.i]], m.vertex_count(q.i), &v[m.vertex_begin[q.j]], m.vertex_count(q.j),
+                       &overlaps[p], 0, q.edge, false, q.reach);
       }
       best_overlap = std::min(best_overlap, seconds(t0));
       t0 = Clock::now();
-      for (size_t p = 0; p < pairs.size(); ++p) {
-        Contact c;
-        contact(pairs[p], beam_of[p], &c);
-        sum += c.force;
-      }
+      for (size_t p = 0; p < pairs.size(); ++p) contact(pairs[p], beam_of[p], &contacts[p]);
       best_contact = std::min(best_contact, seconds(t0));
-      area_sum = sum;  // the same every pass
     }
     overlap_ns.push_back(1e9 * best_overlap / static_cast<double>(pairs.size()));
     contact_ns.push_back(1e9 * best_contact / static_cast<double>(pairs.size()));
     std::printf("round %d: convex_overlap %.1f ns a pair, compute_contact %.1f ns a pair\n", round + 1,
                 overlap_ns.back(), contact_ns.back());
   }
+  uint64_t checksum = 14695981039346656037ull;  // of the last pass's results (every pass gives the same)
+  for (const ConvexOverlap& o : overlaps) checksum = hash_overlap(checksum, o);
+  for (const Contact& c : contacts) checksum = hash_contact(checksum, c);
   std::printf(
-      "median of %d rounds: convex_overlap %.1f ns a pair, compute_contact %.1f ns a pair; "
-      "sum of areas and forces %.17g\n",
-      rounds, median(overlap_ns), median(contact_ns), area_sum);
+      "median of %d rounds: convex_overlap %.1f ns a pair, compute_contact %.1f ns a pair; checksum of every "
+      "result %016llx\n",
+      rounds, median(overlap_ns), median(contact_ns), static_cast<unsigned long long>(checksum));
 }
 
 int main(int argc, char** argv) {
@@ -577,12 +600,16 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fragsim_bench: --baseline '%s': not an executable file\n", baseline.c_str());
     return 2;
   }
-  if (diagnosis) {
-    scaling_diagnosis(rounds, 30);
+  if (clip) {
+    if (diagnosis || !csv.empty() || baseline_given || quick || table2_seeds > 0 || !only.empty()) {
+      std::fprintf(stderr, "fragsim_bench: --clip-pairs takes only --rounds N\n");
+      return 2;
+    }
+    clip_pairs(rounds);
     return 0;
   }
-  if (clip) {
-    clip_pairs(rounds);
+  if (diagnosis) {
+    scaling_diagnosis(rounds, 30);
     return 0;
   }
   if (quick) max_polygons = std::min(max_polygons, 1e5);
