@@ -292,56 +292,9 @@ TEST(Statistics, HistogramKeepsMassesAtTheEdges) {
   EXPECT_EQ(exact.size(), 9u);
 }
 
-// Reference: CSN's x_min by a plain scan of every distinct candidate, KS distance from std::pow.
-double reference_xmin(std::vector<double> x, int min_tail) {
-  std::sort(x.begin(), x.end());
-  const size_t n = x.size();
-  double best_ks = INFINITY, best_xmin = 0;
-  for (size_t start = 0; start + min_tail <= n; ++start) {
-    if (start > 0 && x[start] == x[start - 1]) continue;
-    double log_sum = 0;
-    for (size_t k = start; k < n; ++k) log_sum += std::log(x[k] / x[start]);
-    const double tail = static_cast<double>(n - start), alpha = 1 + tail / log_sum;
-    double ks = 0;
-    for (size_t k = start; k < n; ++k) {
-      const double model = 1 - std::pow(x[k] / x[start], 1 - alpha);
-      ks = std::max({ks, std::abs(model - (k - start) / tail), std::abs((k - start + 1) / tail - model)});
-    }
-    if (ks < best_ks) best_ks = ks, best_xmin = x[start];
-  }
-  return best_xmin;
-}
-
-// x_min is the KS minimiser over every distinct candidate, also for data sets with thousands of
-// them (a scan thinned to 400 of these ~2990 candidates, as before, picked 4.97544 instead of 4.9669).
-// Within the work limit every candidate is scanned; beyond it, kXminScanBudget / n of them, and
-// the fit says how many of how many.
-TEST(Statistics, XminScanIsThinnedOnlyBeyondItsBudget) {
-  const PowerLawFit small = fit_power_law(power_law_sample(2.3, 14.0, 5500, 21), 10, 0);
-  EXPECT_EQ(small.candidates, 5491);
-  EXPECT_EQ(small.scanned, 5491);
-  const PowerLawFit large = fit_power_law(power_law_sample(2.3, 14.0, 20000, 22), 10, 0);
-  EXPECT_EQ(large.candidates, 19991);
-  EXPECT_EQ(large.scanned, static_cast<int>(kXminScanBudget / 20000));
-  EXPECT_NEAR(large.beta, 2.3, 4 * 1.3 / std::sqrt(20000.0 * 0.5));
-}
-
-TEST(Statistics, XminScansEveryCandidate) {
-  std::vector<double> x = power_law_sample(2.0, 5.0, 2000, 11);
-  Random rng(12);
-  for (int k = 0; k < 1000; ++k) x.push_back(1 + 4 * rng.uniform());
-  const PowerLawFit fit = fit_power_law(x, 10, 0);
-  ASSERT_TRUE(fit.valid);
-  EXPECT_EQ(fit.xmin, reference_xmin(x, 10));
-}
-
-// The scan's shortcuts (candidates visited coarse-first, each stopped once it cannot win) give
-// exactly the fit of a full scan of every candidate in rank order, with the same arithmetic and
-// ties to the smaller x_min: alpha, x_min and the KS distance compared bit for bit, on power laws
-// above contamination, on masses rounded to few values (many equal data and candidates), on pure
-// power laws and on resamples with replacement. A scan stopped 3 % early fails it, and so does
-// one that skips the coarse candidates; two candidates at exactly the same distance do not occur
-// in these data, so the tie rule is the full scan's by its construction, not by this test.
+// Reference: CSN's fit by a plain scan of every distinct candidate in rank order, without
+// shortcuts, ties to the smaller x_min, in the fit's arithmetic (so alpha and the KS distance can
+// be compared bit for bit).
 struct FullScan {
   double alpha = 0, xmin = 0, ks = INFINITY;
 };
@@ -369,6 +322,35 @@ FullScan full_rank_order_scan(std::vector<double> x, int min_tail) {
   return best;
 }
 
+// x_min is the KS minimiser over every distinct candidate, also for data sets with thousands of
+// them (a scan thinned to 400 of these ~2990 candidates, as before, picked 4.97544 instead of 4.9669).
+// Within the work limit every candidate is scanned; beyond it, kXminScanBudget / n of them, and
+// the fit says how many of how many.
+TEST(Statistics, XminScanIsThinnedOnlyBeyondItsBudget) {
+  const PowerLawFit small = fit_power_law(power_law_sample(2.3, 14.0, 5500, 21), 10, 0);
+  EXPECT_EQ(small.candidates, 5491);
+  EXPECT_EQ(small.scanned, 5491);
+  const PowerLawFit large = fit_power_law(power_law_sample(2.3, 14.0, 20000, 22), 10, 0);
+  EXPECT_EQ(large.candidates, 19991);
+  EXPECT_EQ(large.scanned, static_cast<int>(kXminScanBudget / 20000));
+  EXPECT_NEAR(large.beta, 2.3, 4 * 1.3 / std::sqrt(20000.0 * 0.5));
+}
+
+TEST(Statistics, XminScansEveryCandidate) {
+  std::vector<double> x = power_law_sample(2.0, 5.0, 2000, 11);
+  Random rng(12);
+  for (int k = 0; k < 1000; ++k) x.push_back(1 + 4 * rng.uniform());
+  const PowerLawFit fit = fit_power_law(x, 10, 0);
+  ASSERT_TRUE(fit.valid);
+  EXPECT_EQ(fit.xmin, full_rank_order_scan(x, 10).xmin);
+}
+
+// The scan's shortcuts (candidates visited coarse-first, each stopped once it cannot win) give
+// exactly the full scan's fit: alpha, x_min and the KS distance, bit for bit, on power laws above
+// contamination, on masses rounded to few values (many equal data and candidates), on pure power
+// laws and on resamples with replacement. A scan stopped 3 % early fails it, and so does one that
+// skips the coarse candidates; two candidates at exactly the same distance do not occur in these
+// data, so the tie rule is the full scan's by its construction, not by this test.
 TEST(Statistics, XminShortcutsGiveTheFullScansFit) {
   for (uint64_t seed = 1; seed <= 24; ++seed) {
     std::vector<double> x = power_law_sample(1.6 + 0.05 * static_cast<double>(seed), 5.0, 1500, 100 + seed);

@@ -219,9 +219,10 @@ struct BreakStatistics {
   double lower_span = 0, upper_span = 0;  // ln(m_b / x_min), ln(largest / m_b)
 };
 
-// ln Z and its gradient and Hessian in (beta_low, beta): Z = integral of (x / m_b)^-beta(x) d(x / m_b).
+// The gradient and Hessian of ln Z in (beta_low, beta), Z = integral of (x / m_b)^-beta(x)
+// d(x / m_b) (ln Z itself: break_log_likelihood).
 struct Normaliser {
-  double log_z, d1, d2, d11, d22, d12;
+  double d1, d2, d11, d22, d12;
 };
 // The arguments of phi for the lower segment (in s = -ln(x / m_b)) and the upper one.
 struct SegmentArguments {
@@ -237,11 +238,10 @@ Normaliser normaliser(const BreakStatistics& s, double beta_low, double beta) {
   const double z = lo * l.p0 + hi * u.p0;
   const double z1 = lo * lo * l.p1, z2 = -hi * hi * u.p1;
   const double z11 = lo * lo * lo * l.p2, z22 = hi * hi * hi * u.p2;
-  return {std::log(z),         z1 / z, z2 / z, z11 / z - (z1 / z) * (z1 / z), z22 / z - (z2 / z) * (z2 / z),
-          -(z1 / z) * (z2 / z)};
+  return {z1 / z, z2 / z, z11 / z - (z1 / z) * (z1 / z), z22 / z - (z2 / z) * (z2 / z), -(z1 / z) * (z2 / z)};
 }
 
-// The log-likelihood less the constant -n ln m_b (normaliser(...).log_z, without its derivatives).
+// The log-likelihood less the constant -n ln m_b.
 double break_log_likelihood(const BreakStatistics& s, double beta_low, double beta) {
   const auto [zl, zu] = segment_arguments(s, beta_low, beta);
   const double log_z = std::log(s.lower_span * phi0(zl) + s.upper_span * phi0(zu));
