@@ -34,6 +34,7 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(Threads REQUIRED)
+find_package(HWY 1.0 REQUIRED)  # Highway (libhwy-dev): the contact kernel's vector lanes, sim/clip_lanes.cpp
 
 # ---- sim: the simulator core. Depends on Eigen and CGAL only (CGAL in lattice.cpp only).
 # lattice.cpp is compiled on its own with CGAL's usage requirements and -frounding-math (CGAL's
@@ -47,6 +48,7 @@ target_compile_options(fragsim_lattice PRIVATE -frounding-math)
 add_library(fragsim_sim STATIC
   sim/polygon.cpp
   sim/clip.cpp
+  sim/clip_lanes.cpp
   sim/model.cpp
   sim/contact.cpp
   sim/plate.cpp
@@ -59,7 +61,10 @@ add_library(fragsim_sim STATIC
   sim/parallel.cpp
 )
 target_include_directories(fragsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fragsim_sim PUBLIC Eigen3::Eigen Threads::Threads PRIVATE fragsim_lattice)
+target_link_libraries(fragsim_sim PUBLIC Eigen3::Eigen Threads::Threads PRIVATE fragsim_lattice hwy::hwy)
+# The lanes must do the scalar clipper's arithmetic exactly: no fused multiply-add (Highway turns
+# on the AVX-512 target, which has it, inside that file).
+set_source_files_properties(sim/clip_lanes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # Every function of the library starts on a 64-byte line: where it lands in a program otherwise
 # depends on what else is linked, and that alone moved the benchmark by up to 1.2x for the same
 # code (fragsim_bench, unaligned against aligned: the contact kernel 115.6 against 97.2 ns a

@@ -53,6 +53,13 @@ bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec
   if (!convex_overlap(a, na, b, nb, &overlap, kTouchingAreaFraction * min_area, first_edge,
                       law == ContactLaw::kPotential, first_edge_reach))
     return false;
+  contact_from_overlap(overlap, ca, ra, cb, rb, Y, out, law, shared_side);
+  return true;
+}
+
+void contact_from_overlap(const ConvexOverlap& overlap, const Vec2& ca, double ra, const Vec2& cb, double rb, double Y,
+                          Contact* out, ContactLaw law, double shared_side) {
+  *out = Contact{};
   const double inverse_length = 0.5 * (1.0 / ra + 1.0 / rb);  // 1/L_c
   const Vec2 centre_line = cb - ca;
   if (law == ContactLaw::kPotential && overlap.crossing_count >= 2) {
@@ -75,7 +82,7 @@ bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec
       out->force = k * overlap.area * gradient_length;
       out->energy = 0.5 * k * overlap.area * overlap.area;
       out->stiffness = k * gradient_length * gradient_length;
-      return true;
+      return;
     }
   }
   Vec2 normal;
@@ -125,7 +132,6 @@ bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec
   out->point = point;
   out->force = Y * overlap.area * inverse_length;
   out->stiffness = Y * chord_length * inverse_length;
-  return true;
 }
 
 }  // namespace fragsim

@@ -58,4 +58,10 @@ bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec
                      double min_area, double Y, Contact* out, int facing_edge = -1, ContactLaw law = ContactLaw::kPaper,
                      double shared_side = 0, double facing_edge_reach = NAN);
 
+// The contact of an overlap that convex_overlap found (it returned true; with area_gradient for
+// the potential law): compute_contact's second half, for callers that clip the pairs themselves
+// (World's bonded neighbours, eight at a time: clip_lanes.h).
+void contact_from_overlap(const ConvexOverlap& overlap, const Vec2& ca, double ra, const Vec2& cb, double rb, double Y,
+                          Contact* out, ContactLaw law = ContactLaw::kPaper, double shared_side = 0);
+
 }  // namespace fragsim

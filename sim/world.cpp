@@ -13,6 +13,7 @@
 #include <string>
 #include <utility>
 
+#include "sim/clip_lanes.h"
 #include "sim/contact.h"
 #include "sim/gear.h"
 #include "sim/parallel.h"
@@ -455,23 +456,16 @@ void World::update_pairs() {
 // streamed them from memory four times).
 
 // Clips the sifted pairs candidates[0, count) and writes their results; returns how many overlap.
-int World::clip_candidates(const int* candidates, int count) {
+// bonded: they are bonded neighbours (hinted pairs); under the paper's contact law their overlaps
+// are then clipped eight at a time where the CPU allows (clip_lanes.h: the same results bit for
+// bit), the pairs the lanes do not take one by one.
+int World::clip_candidates(const int* candidates, int count, bool bonded) {
   const bool damping = def_.damping_enabled && def_.contact_damping_ratio > 0;
   const double inv_dt = 1.0 / state_.dt;
   int active = 0;
-  for (int c = 0; c < count; ++c) {
-    const int p = candidates[c];
+  auto record = [&](int p, const Contact& contact) {
     const int i = pairs_[p].i, j = pairs_[p].j;
-    const int vi = model_.vertex_begin[i], vj = model_.vertex_begin[j];
-    const int ni = model_.vertex_count(i), nj = model_.vertex_count(j);
-    const int beam = pair_beam_[p];
     const Vec2 ci = position(i), cj = position(j);
-    Contact contact;
-    if (!compute_contact(&vertices_[vi], ni, ci, model_.equal_area_diameter[i], &vertices_[vj], nj, cj,
-                         model_.equal_area_diameter[j], std::min(model_.area[i], model_.area[j]), model_.Y, &contact,
-                         pair_hint_j_[p], def_.contact_law, beam >= 0 ? model_.beam_section[beam] : 0.0,
-                         pair_hint_j_[p] >= 0 ? beam_reach_j_[beam] : NAN))
-      continue;
     ++active;
     const Vec2 arm_i = contact.point - ci, arm_j = contact.point - cj;
     // Relative normal velocity of the contact point (j relative to i), predicted velocities.
@@ -488,7 +482,55 @@ int World::clip_candidates(const int* candidates, int count) {
     forces_[p] = {force_j.x(), force_j.y(), {cross(arm_j, force_j), -cross(arm_i, force_j)}};
     contact_active_[p] = 1;
     contact_power_pair_[p] = f * approach;
+  };
+  auto clip_one = [&](int p) {
+    const int i = pairs_[p].i, j = pairs_[p].j;
+    const int vi = model_.vertex_begin[i], vj = model_.vertex_begin[j];
+    const int ni = model_.vertex_count(i), nj = model_.vertex_count(j);
+    const int beam = pair_beam_[p];
+    Contact contact;
+    if (compute_contact(&vertices_[vi], ni, position(i), model_.equal_area_diameter[i], &vertices_[vj], nj, position(j),
+                        model_.equal_area_diameter[j], std::min(model_.area[i], model_.area[j]), model_.Y, &contact,
+                        pair_hint_j_[p], def_.contact_law, beam >= 0 ? model_.beam_section[beam] : 0.0,
+                        pair_hint_j_[p] >= 0 ? beam_reach_j_[beam] : NAN))
+      record(p, contact);
+  };
+  int c = 0;
+  if (bonded && def_.contact_law == ContactLaw::kPaper && overlap_lanes_enabled()) {
+    OverlapBatch batch;
+    ConvexOverlap overlaps[kOverlapLanes];
+    bool overlapping[kOverlapLanes];
+    for (; c < count; c += batch.used) {
+      batch.used = std::min(kOverlapLanes, count - c);
+      for (int lane = 0; lane < batch.used; ++lane) {
+        const int p = candidates[c + lane];
+        const int i = pairs_[p].i, j = pairs_[p].j;
+        batch.a_begin[lane] = model_.vertex_begin[i];
+        batch.na[lane] = model_.vertex_count(i);
+        batch.b_begin[lane] = model_.vertex_begin[j];
+        batch.nb[lane] = model_.vertex_count(j);
+        batch.first_edge[lane] = pair_hint_j_[p];
+        batch.first_edge_reach[lane] = beam_reach_j_[pair_beam_[p]];
+        batch.area_tolerance[lane] = kTouchingAreaFraction * std::min(model_.area[i], model_.area[j]);
+      }
+      const unsigned done = convex_overlap_lanes(vertices_.data(), batch, overlaps, overlapping);
+      for (int lane = 0; lane < batch.used; ++lane) {
+        const int p = candidates[c + lane];
+        if (!(done >> lane & 1)) {
+          clip_one(p);
+          continue;
+        }
+        if (!overlapping[lane]) continue;
+        const int i = pairs_[p].i, j = pairs_[p].j;
+        Contact contact;
+        contact_from_overlap(overlaps[lane], position(i), model_.equal_area_diameter[i], position(j),
+                             model_.equal_area_diameter[j], model_.Y, &contact, ContactLaw::kPaper,
+                             model_.beam_section[pair_beam_[p]]);
+        record(p, contact);
+      }
+    }
   }
+  for (; c < count; ++c) clip_one(candidates[c]);
   return active;
 }
 
@@ -529,7 +571,7 @@ int World::contact_block(size_t* h, size_t* q, int z) {
     candidates[count] = p;
     count += boxes_overlap(i, j) & (deepest > beam_touch_limit_[pair_beam_[p]]);
   }
-  int active = clip_candidates(candidates, count);
+  int active = clip_candidates(candidates, count, true);
   candidates = contact_candidates_.data() + hinted_pairs_.size() + *q;
   count = 0;
   for (; *q < plain_pairs_.size(); ++*q) {
@@ -540,7 +582,7 @@ int World::contact_block(size_t* h, size_t* q, int z) {
     candidates[count] = p;
     count += boxes_overlap(i, pairs_[p].j);
   }
-  return active + clip_candidates(candidates, count);
+  return active + clip_candidates(candidates, count, false);
 }
 
 // Reads predicted x, y, phi and beam_intact; writes the force, strain, angles and breaking ratio

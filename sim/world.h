@@ -210,7 +210,7 @@ class World {
   };
   RangeCounts force_range(int64_t begin, int64_t end, double* stage);  // one thread's share of force_pass
   int contact_block(size_t* h, size_t* q, int z);
-  int clip_candidates(const int* candidates, int count);
+  int clip_candidates(const int* candidates, int count, bool bonded);
   void beam_block(int* next, int z, int* intact, int* broke);
   void sum_polygon(int k);
   void build_incidences();

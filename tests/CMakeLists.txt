@@ -5,6 +5,7 @@ find_package(GTest REQUIRED)
 add_executable(fragsim_tests
   test_polygon.cpp
   test_clip.cpp
+  test_clip_lanes.cpp
   test_lattice.cpp
   test_contact.cpp
   test_plate.cpp

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The step (sim/world.h): conservation on a beam-only lattice, determinism, stability estimate.
+#include "sim/clip_lanes.h"
 #include "sim/world.h"
 
 #include <gtest/gtest.h>
@@ -372,6 +373,25 @@ TEST(World, BitIdenticalAcrossThreadCounts) {
       }
     for (size_t k = 1; k < hashes.size(); ++k) EXPECT_EQ(hashes[0], hashes[k]) << "run " << k;
   }
+}
+
+// The contact kernel's lanes (sim/clip_lanes.h, AVX-512) clip the bonded neighbours eight at a
+// time with the scalar clipper's arithmetic: a breaking run steps bit for bit as with them off.
+TEST(World, ContactLanesStepAsTheScalarClipper) {
+  if (!overlap_lanes_available()) GTEST_SKIP() << "this CPU has no AVX-512: the lanes take no pair";
+  LatticeDef lattice;
+  lattice.diameter = 24;
+  const Model model = build_model(build_lattice(lattice), 5.0, 5e9, 1e10, lattice.cell);
+  PhysicsDef def;
+  const KickedRun on = run_kicked(model, def, 2, 256, 5, 400);
+  set_overlap_lanes_enabled(false);
+  const KickedRun off = run_kicked(model, def, 2, 256, 5, 400);
+  set_overlap_lanes_enabled(true);
+  EXPECT_LT(on.intact_beams, model.beam_count);  // something broke
+  EXPECT_GT(on.contacts, 0);
+  EXPECT_EQ(on.hash, off.hash);
+  EXPECT_EQ(on.contacts, off.contacts);
+  EXPECT_EQ(on.intact_beams, off.intact_beams);
 }
 
 // The same with the contacts off (beams alone) and with them switched on halfway through (the

@@ -36,6 +36,7 @@
 #include "app/lib/assets.h"
 #include "app/lib/run.h"
 #include "app/lib/sweep.h"
+#include "sim/clip_lanes.h"
 #include "sim/contact.h"
 #include "sim/random.h"
 #include "sim/scene.h"
@@ -522,12 +523,49 @@ void clip_pairs(int rounds) {
   }
   std::printf("clip pairs: %zu overlapping bonded pairs of %d (the shaken 10^4 disc, %d polygons, after 30 steps)\n",
               pairs.size(), m.beam_count, m.polygon_count);
-  std::vector<double> overlap_ns, contact_ns;
-  std::vector<ConvexOverlap> overlaps(pairs.size());
+  std::vector<double> overlap_ns, contact_ns, lanes_ns;
+  std::vector<ConvexOverlap> overlaps(pairs.size()), lane_overlaps(pairs.size());
   std::vector<Contact> contacts(pairs.size());
+  const bool lanes = overlap_lanes_enabled();
+  size_t lanes_taken = 0;
+  // The same overlaps eight pairs at a time (sim/clip_lanes.h), as World clips them; the pairs
+  // the lanes leave, one by one.
+  auto clip_in_lanes = [&] {
+    lanes_taken = 0;
+    OverlapBatch batch;
+    bool overlapping[kOverlapLanes];
+    for (size_t first = 0; first < pairs.size(); first += kOverlapLanes) {
+      batch.used = static_cast<int>(std::min<size_t>(kOverlapLanes, pairs.size() - first));
+      for (int lane = 0; lane < batch.used; ++lane) {
+        const Pair& q = pairs[first + lane];
+        batch.a_begin[lane] = m.vertex_begin[q.i];
+        batch.na[lane] = m.vertex_count(q.i);
+        batch.b_begin[lane] = m.vertex_begin[q.j];
+        batch.nb[lane] = m.vertex_count(q.j);
+        batch.first_edge[lane] = q.edge;
+        batch.first_edge_reach[lane] = q.reach;
+        batch.area_tolerance[lane] = 0;
+      }
+      const unsigned done = convex_overlap_lanes(v.data(), batch, &lane_overlaps[first], overlapping);
+      for (int lane = 0; lane < batch.used; ++lane) {
+        const Pair& q = pairs[first + lane];
+        if (done >> lane & 1) {
+          ++lanes_taken;
+          continue;
+        }
+        convex_overlap(&v[m.vertex_begin[q.i]], m.vertex_count(q.i), &v[m.vertex_begin[q.j]], m.vertex_count(q.j),
+                       &lane_overlaps[first + lane], 0, q.edge, false, q.reach);
+      }
+    }
+  };
   for (int round = 0; round < rounds; ++round) {
-    double best_overlap = INFINITY, best_contact = INFINITY;
+    double best_overlap = INFINITY, best_contact = INFINITY, best_lanes = INFINITY;
     for (int pass = 0; pass < 20; ++pass) {
+      if (lanes) {
+        auto t0 = Clock::now();
+        clip_in_lanes();
+        best_lanes = std::min(best_lanes, seconds(t0));
+      }
       auto t0 = Clock::now();
       for (size_t p = 0; p < pairs.size(); ++p) {
         const Pair& q = pairs[p];
@@ -541,8 +579,20 @@ void clip_pairs(int rounds) {
     }
     overlap_ns.push_back(1e9 * best_overlap / static_cast<double>(pairs.size()));
     contact_ns.push_back(1e9 * best_contact / static_cast<double>(pairs.size()));
-    std::printf("round %d: convex_overlap %.1f ns a pair, compute_contact %.1f ns a pair\n", round + 1,
-                overlap_ns.back(), contact_ns.back());
+    lanes_ns.push_back(1e9 * best_lanes / static_cast<double>(pairs.size()));
+    std::printf("round %d: convex_overlap %.1f ns a pair, compute_contact %.1f ns a pair, convex_overlap in lanes %.1f\n",
+                round + 1, overlap_ns.back(), contact_ns.back(), lanes ? lanes_ns.back() : NAN);
+  }
+  if (lanes) {
+    uint64_t scalar_sum = 14695981039346656037ull, lanes_sum = scalar_sum;
+    for (const ConvexOverlap& o : overlaps) scalar_sum = hash_overlap(scalar_sum, o);
+    for (const ConvexOverlap& o : lane_overlaps) lanes_sum = hash_overlap(lanes_sum, o);
+    std::printf("lanes (AVX-512, 8 pairs at a time): %zu of the %zu pairs taken, the rest one by one; median %.1f ns a "
+                "pair, %.2fx convex_overlap; results %s\n",
+                lanes_taken, pairs.size(), median(lanes_ns), median(overlap_ns) / median(lanes_ns),
+                scalar_sum == lanes_sum ? "the same bit for bit" : "DIFFERENT");
+  } else {
+    std::printf("lanes: off (%s)\n", overlap_lanes_available() ? "switched off" : "this CPU has no AVX-512");
   }
   uint64_t checksum = 14695981039346656037ull;  // of the last pass's results (every pass gives the same)
   for (const ConvexOverlap& o : overlaps) checksum = hash_overlap(checksum, o);

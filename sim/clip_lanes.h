@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// convex_overlap for eight pressed bonded neighbours at once, one pair in each lane of a vector
+// (AVX-512, chosen at run time through Highway's dynamic dispatch). docs/performance.md#lanes.
+//
+// It takes the clipper's thin-overlap path (clip.cpp) with the same arithmetic in the same order,
+// so each pair's ConvexOverlap is the scalar convex_overlap's bit for bit (test
+// ClipLanes.MatchesTheScalarClipperBitForBit). Pairs it does not take (polygons of more than 8
+// vertices, overlaps that are not thin, NaN, more than two crossings, a CPU without AVX-512)
+// are left to the caller, which clips them with convex_overlap.
+#pragma once
+
+#include <cstdint>
+
+#include "sim/clip.h"
+
+namespace fragsim {
+
+inline constexpr int kOverlapLanes = 8;
+
+// The pairs of a batch: A = base[a_begin .. a_begin + na), B = base[b_begin .. b_begin + nb),
+// B's first edge and its reach (edge_reach; it must be a number: the bonded neighbours keep it),
+// and the touching tolerance, as convex_overlap takes them (area_gradient false). Lanes past
+// `used` are ignored but must hold values of the right type (the struct is value-initialised).
+struct OverlapBatch {
+  int64_t a_begin[kOverlapLanes] = {};
+  int64_t na[kOverlapLanes] = {};
+  int64_t b_begin[kOverlapLanes] = {};
+  int64_t nb[kOverlapLanes] = {};
+  int64_t first_edge[kOverlapLanes] = {};
+  double first_edge_reach[kOverlapLanes] = {};
+  double area_tolerance[kOverlapLanes] = {};
+  int used = 0;
+};
+
+// Computes the pairs it takes: for each lane L in the returned mask, out[L] and overlaps[L] are
+// what convex_overlap(A, na, B, nb, &out[L], area_tolerance, first_edge, false, reach) would give
+// (out and its return value). Returns 0 without touching out when lanes are off or unavailable.
+unsigned convex_overlap_lanes(const Vec2* base, const OverlapBatch& batch, ConvexOverlap* out, bool* overlaps);
+
+// Whether this CPU runs the lane path (AVX-512), and whether it is switched on (the default).
+// The switch is process-wide, for tests and the benchmark that compare the two paths.
+bool overlap_lanes_available();
+bool overlap_lanes_enabled();
+void set_overlap_lanes_enabled(bool on);
+
+}  // namespace fragsim
