@@ -77,19 +77,11 @@ int cut(const LanePolygon& p, int rows, const V* s, V not_k, LanePolygon* out, M
     ptag = hn::IfThenElse(is_last, p.tag[r], ptag);
     ps = hn::IfThenElse(is_last, s[r], ps);
   }
-  V end = zero;                                // each lane's output count so far
-  int end_max = 0;                             // the most of them
-  int cleared = 0;                             // rows of out given a value
-  auto place = [&](M take, V x, V y, V tag) {  // out[end] = candidate where take (rows up to end_max)
-    const int reach = std::min(end_max + 1, kRows);
-    for (; cleared < reach; ++cleared) out->x[cleared] = out->y[cleared] = out->tag[cleared] = zero;
-    for (int r = 0; r < reach; ++r) {
-      const M at = hn::And(take, hn::Eq(end, row_index(r)));
-      out->x[r] = hn::IfThenElse(at, x, out->x[r]);
-      out->y[r] = hn::IfThenElse(at, y, out->y[r]);
-      out->tag[r] = hn::IfThenElse(at, tag, out->tag[r]);
-    }
-  };
+  // Every candidate (a crossing and a vertex for each row) with the output row it takes in its
+  // lane, -1 where it is not taken; taken candidates of a lane have distinct rows, 0, 1, 2, ...
+  V cand_x[2 * kRows], cand_y[2 * kRows], cand_tag[2 * kRows], cand_row[2 * kRows];
+  const V none = hn::Set(d, -1.0);
+  V end = zero;  // each lane's output count so far
   for (int i = 0; i < rows; ++i) {
     const M active = hn::Lt(row_index(i), p.n);
     const V wx = p.x[i], wy = p.y[i], wtag = p.tag[i], ws = s[i];
@@ -99,19 +91,33 @@ int cut(const LanePolygon& p, int rows, const V* s, V not_k, LanePolygon* out, M
     const V t = hn::Div(ps, denominator);
     const M crossing = hn::And(active, hn::Xor(v_in, w_in));
     const M keep = hn::And(active, w_in);
-    end_max = static_cast<int>(hn::GetLane(hn::MaxOfLanes(d, end)));
     // Leaving B's half-plane (v inside): the boundary continues along B's edge, tag ~k.
-    place(crossing, hn::Add(px, hn::Mul(t, hn::Sub(wx, px))), hn::Add(py, hn::Mul(t, hn::Sub(wy, py))),
-          hn::IfThenElse(v_in, not_k, ptag));
+    cand_x[2 * i] = hn::Add(px, hn::Mul(t, hn::Sub(wx, px)));
+    cand_y[2 * i] = hn::Add(py, hn::Mul(t, hn::Sub(wy, py)));
+    cand_tag[2 * i] = hn::IfThenElse(v_in, not_k, ptag);
+    cand_row[2 * i] = hn::IfThenElse(crossing, end, none);
     end = hn::Add(end, hn::IfThenElseZero(crossing, one));
-    ++end_max;
-    place(keep, wx, wy, wtag);
+    cand_x[2 * i + 1] = wx, cand_y[2 * i + 1] = wy, cand_tag[2 * i + 1] = wtag;
+    cand_row[2 * i + 1] = hn::IfThenElse(keep, end, none);
     end = hn::Add(end, hn::IfThenElseZero(keep, one));
     px = wx, py = wy, ptag = wtag, ps = ws;
   }
+  // Row r of the output: the candidate that took it (candidate c can take rows <= c only).
+  const int out_rows = std::min(kRows, static_cast<int>(hn::GetLane(hn::MaxOfLanes(d, end))));
+  for (int r = 0; r < out_rows; ++r) {
+    V x = zero, y = zero, tag = zero;
+    const V row = row_index(r);
+    for (int c = r; c < 2 * rows; ++c) {
+      const M at = hn::Eq(cand_row[c], row);
+      x = hn::IfThenElse(at, cand_x[c], x);
+      y = hn::IfThenElse(at, cand_y[c], y);
+      tag = hn::IfThenElse(at, cand_tag[c], tag);
+    }
+    out->x[r] = x, out->y[r] = y, out->tag[r] = tag;
+  }
   *overflow = hn::Or(*overflow, hn::Gt(end, hn::Set(d, kRows)));
   out->n = end;
-  return std::min(cleared, static_cast<int>(hn::GetLane(hn::MaxOfLanes(d, end))));
+  return out_rows;
 }
 
 unsigned Kernel(const Vec2* base, const OverlapBatch& batch, ConvexOverlap* out, bool* overlaps) {
@@ -191,43 +197,59 @@ unsigned Kernel(const Vec2* base, const OverlapBatch& batch, ConvexOverlap* out,
   rows = cut(p, rows, s, edge_tag(k_last), &q, &fallback);
   empty = hn::Or(empty, hn::Lt(q.n, three));
 
-  // Zero-length segments dropped (q into p): result[m] = v; m advances when |w - v| exceeds the
-  // tolerance, w the next vertex (cyclically).
+  // Zero-length segments dropped: result[m] = v; m advances when |w - v| exceeds the tolerance,
+  // w the next vertex (cyclically). Nearly always nothing is dropped and the polygon is q itself.
+  const LanePolygon* overlap = &q;
   {
     const V tolerance = hn::Mul(hn::Set(d, 1e-13), scale);
     const V tolerance_sq = hn::Mul(tolerance, tolerance);
     const V last = hn::Sub(q.n, one);
-    V end = zero;
+    M keep[kRows];
+    M dropped = hn::Lt(one, zero);  // none
     for (int i = 0; i < rows; ++i) {
       const M active = hn::Lt(row_index(i), q.n);
       const M wraps = hn::Eq(last, row_index(i));
       const V wx = i + 1 < rows ? hn::IfThenElse(wraps, q.x[0], q.x[i + 1]) : q.x[0];
       const V wy = i + 1 < rows ? hn::IfThenElse(wraps, q.y[0], q.y[i + 1]) : q.y[0];
       const V dx = hn::Sub(wx, q.x[i]), dy = hn::Sub(wy, q.y[i]);
-      const M keep = hn::And(active, hn::Gt(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)), tolerance_sq));
-      p.x[i] = p.y[i] = p.tag[i] = zero;
-      for (int r = 0; r <= i; ++r) {
-        const M at = hn::And(active, hn::Eq(end, row_index(r)));
-        p.x[r] = hn::IfThenElse(at, q.x[i], p.x[r]);
-        p.y[r] = hn::IfThenElse(at, q.y[i], p.y[r]);
-        p.tag[r] = hn::IfThenElse(at, q.tag[i], p.tag[r]);
-      }
-      end = hn::Add(end, hn::IfThenElseZero(keep, one));
+      keep[i] = hn::And(active, hn::Gt(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)), tolerance_sq));
+      dropped = hn::Or(dropped, hn::AndNot(keep[i], active));
     }
-    p.n = end;
-    empty = hn::Or(empty, hn::Lt(end, three));
+    if (!hn::AllFalse(d, hn::AndNot(empty, dropped))) {
+      // Row r of the result: the last vertex written at r (vertex i is written at m, then kept
+      // or overwritten by the next).
+      V end = zero, row_of[kRows];
+      for (int i = 0; i < rows; ++i) {
+        row_of[i] = hn::IfThenElse(hn::Lt(row_index(i), q.n), end, hn::Set(d, -1.0));
+        end = hn::Add(end, hn::IfThenElseZero(keep[i], one));
+      }
+      for (int r = 0; r < rows; ++r) {
+        V x = zero, y = zero, tag = zero;
+        for (int i = r; i < rows; ++i) {
+          const M at = hn::Eq(row_of[i], row_index(r));
+          x = hn::IfThenElse(at, q.x[i], x);
+          y = hn::IfThenElse(at, q.y[i], y);
+          tag = hn::IfThenElse(at, q.tag[i], tag);
+        }
+        p.x[r] = x, p.y[r] = y, p.tag[r] = tag;
+      }
+      p.n = end;
+      overlap = &p;
+    }
   }
+  const LanePolygon& o_poly = *overlap;
+  empty = hn::Or(empty, hn::Lt(o_poly.n, three));
 
   // convex_overlap: area and centroid moment about the first vertex o.
-  const V ox = p.x[0], oy = p.y[0];
-  const V last = hn::Sub(p.n, one);
+  const V ox = o_poly.x[0], oy = o_poly.y[0];
+  const V last = hn::Sub(o_poly.n, one);
   V twice_area = zero, moment_x = zero, moment_y = zero;
   for (int i = 0; i < rows; ++i) {
-    const M active = hn::Lt(row_index(i), p.n);
+    const M active = hn::Lt(row_index(i), o_poly.n);
     const M wraps = hn::Eq(last, row_index(i));
-    const V next_x = i + 1 < rows ? hn::IfThenElse(wraps, p.x[0], p.x[i + 1]) : p.x[0];
-    const V next_y = i + 1 < rows ? hn::IfThenElse(wraps, p.y[0], p.y[i + 1]) : p.y[0];
-    const V px = hn::Sub(p.x[i], ox), py = hn::Sub(p.y[i], oy);
+    const V next_x = i + 1 < rows ? hn::IfThenElse(wraps, o_poly.x[0], o_poly.x[i + 1]) : o_poly.x[0];
+    const V next_y = i + 1 < rows ? hn::IfThenElse(wraps, o_poly.y[0], o_poly.y[i + 1]) : o_poly.y[0];
+    const V px = hn::Sub(o_poly.x[i], ox), py = hn::Sub(o_poly.y[i], oy);
     const V qx = hn::Sub(next_x, ox), qy = hn::Sub(next_y, oy);
     const V w = hn::Sub(hn::Mul(px, qy), hn::Mul(py, qx));
     twice_area = hn::IfThenElse(active, hn::Add(twice_area, w), twice_area);
@@ -240,27 +262,28 @@ unsigned Kernel(const Vec2* base, const OverlapBatch& batch, ConvexOverlap* out,
   const M none = hn::Lt(one, zero);
   M have_start = none, have_end = none, have_after = none;
   {
-    V previous_tag = p.tag[0];
-    for (int r = 1; r < rows; ++r) previous_tag = hn::IfThenElse(hn::Eq(last, row_index(r)), p.tag[r], previous_tag);
+    V previous_tag = o_poly.tag[0];
+    for (int r = 1; r < rows; ++r)
+      previous_tag = hn::IfThenElse(hn::Eq(last, row_index(r)), o_poly.tag[r], previous_tag);
     M previous_on_a = hn::Ge(previous_tag, zero);
     for (int i = 0; i < rows; ++i) {
-      const M active = hn::Lt(row_index(i), p.n);
-      const M on_a = hn::Ge(p.tag[i], zero);
+      const M active = hn::Lt(row_index(i), o_poly.n);
+      const M on_a = hn::Ge(o_poly.tag[i], zero);
       const M change = hn::And(active, hn::Xor(on_a, previous_on_a));
       const M starts = hn::And(change, on_a), ends = hn::AndNot(on_a, change);
       crossings = hn::Add(crossings, hn::IfThenElseZero(change, one));
-      const V rx = hn::Sub(p.x[i], ox), ry = hn::Sub(p.y[i], oy);
+      const V rx = hn::Sub(o_poly.x[i], ox), ry = hn::Sub(o_poly.y[i], oy);
       chord_x = hn::IfThenElse(starts, hn::Sub(chord_x, rx), hn::IfThenElse(ends, hn::Add(chord_x, rx), chord_x));
       chord_y = hn::IfThenElse(starts, hn::Sub(chord_y, ry), hn::IfThenElse(ends, hn::Add(chord_y, ry), chord_y));
       const M first_start = hn::AndNot(have_start, starts);
-      start_x = hn::IfThenElse(first_start, p.x[i], start_x);
-      start_y = hn::IfThenElse(first_start, p.y[i], start_y);
+      start_x = hn::IfThenElse(first_start, o_poly.x[i], start_x);
+      start_y = hn::IfThenElse(first_start, o_poly.y[i], start_y);
       const M first_end = hn::AndNot(have_end, ends);
-      end_x = hn::IfThenElse(first_end, p.x[i], end_x);
-      end_y = hn::IfThenElse(first_end, p.y[i], end_y);
+      end_x = hn::IfThenElse(first_end, o_poly.x[i], end_x);
+      end_y = hn::IfThenElse(first_end, o_poly.y[i], end_y);
       const M end_after_start = hn::And(hn::AndNot(have_after, ends), have_start);
-      after_x = hn::IfThenElse(end_after_start, p.x[i], after_x);
-      after_y = hn::IfThenElse(end_after_start, p.y[i], after_y);
+      after_x = hn::IfThenElse(end_after_start, o_poly.x[i], after_x);
+      after_y = hn::IfThenElse(end_after_start, o_poly.y[i], after_y);
       have_start = hn::Or(have_start, starts);
       have_end = hn::Or(have_end, ends);
       have_after = hn::Or(have_after, end_after_start);

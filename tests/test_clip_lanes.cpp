@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The contact kernel's vector lanes (sim/clip_lanes.h) against the scalar convex_overlap, pair by
-// pair and bit for bit, on 10^4 random pairs: pressed neighbours (the pairs the lanes are for,
-// as a lattice makes them: a polygon and its mirror image across a common side, pushed together,
-// turned and slid a little) and pairs the lanes must leave to the scalar code or get right
-// anyway (generic overlaps, disjoint and far pairs, polygons of up to 12 vertices, NaN).
+// pair and bit for bit, on 10^4 random pairs and 500 constructed ones: pressed neighbours (the
+// pairs the lanes are for, as a lattice makes them: a polygon and its mirror image across a
+// common side, pushed together, turned and slid a little), pairs the lanes must leave to the
+// scalar code or get right anyway (generic overlaps, disjoint and far pairs, polygons of up to
+// 12 vertices, NaN), and pressed pairs with a zero-length segment for the clipper to drop.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -74,6 +75,32 @@ TestPair pressed_pair(TestRandom& rng, const Polygon& a) {
   const Vec2 mid = 0.5 * (e0 + e1), shift = depth * perp(d) + slide * d;
   for (Vec2& v : b) v = mid + rotate(v - mid, std::cos(turn), std::sin(turn)) + shift;
   return {a, b, (2 * n - 2 - edge) % n};  // a[edge + 1] -> a[edge] is b's edge n - 2 - edge
+}
+
+// A pressed pair whose overlap has a (nearly) zero-length segment for the clipper to drop: B an
+// axis-parallel rectangle pressed into A's top, A with vertices on the lines of B's two side
+// edges or just inside them (dyadic coordinates: the side values are exact), both turned by a
+// multiple of 90 degrees and moved (exactly), A's list started anywhere.
+TestPair pair_with_a_zero_length_segment(TestRandom& rng) {
+  auto dyadic = [&](double lo, double hi) { return std::ldexp(std::round(std::ldexp(rng.uniform(lo, hi), 6)), -6); };
+  const double left = dyadic(0.5, 1.5), right = left + dyadic(0.5, 1.5), width = right + dyadic(0.5, 1.5);
+  const double depth = std::ldexp(1.0, -rng.integer(4, 20));
+  // On the side lines or within the clipper's duplicate tolerance inside them (1e-13 of A's
+  // extent, here ~2^-41): exact duplicates change nothing when dropped, near ones the round-off.
+  auto nudge = [&] { return rng.uniform() < 0.3 ? 0.0 : std::ldexp(1.0, -rng.integer(44, 50)); };
+  Polygon a{{0, 0}, {width, 0}, {width, 1}, {right - nudge(), 1}, {left + nudge(), 1}, {0, 1}};
+  if (rng.uniform() < 0.5) a[3].y() = a[4].y() = 1 - depth / 2;  // the vertices inside B
+  Polygon b{{left, 1 - depth}, {right, 1 - depth}, {right, 3}, {left, 3}};
+  const int quarter = rng.integer(0, 3), start = rng.integer(0, 5);
+  const Vec2 shift(std::ldexp(rng.integer(-64, 64), -3), std::ldexp(rng.integer(-64, 64), -3));
+  auto place = [&](Vec2 v) {
+    for (int k = 0; k < quarter; ++k) v = Vec2(-v.y(), v.x());
+    return v + shift;
+  };
+  Polygon a_placed, b_placed;
+  for (int k = 0; k < 6; ++k) a_placed.push_back(place(a[(start + k) % 6]));
+  for (const Vec2& v : b) b_placed.push_back(place(v));
+  return {a_placed, b_placed, 0};
 }
 
 struct Reference {
@@ -147,9 +174,10 @@ Tally compare(const std::vector<TestPair>& pairs) {
 TEST(ClipLanes, MatchesTheScalarClipperBitForBit) {
   if (!overlap_lanes_available()) GTEST_SKIP() << "this CPU has no AVX-512: the lanes take no pair";
   TestRandom rng(20261222);
-  // 10^4 pairs: 7000 pressed neighbours of 3..8 vertices, 1000 of up to 12 (the lanes take A of
+  // 10^4 random pairs: 7000 pressed neighbours of 3..8 vertices, 1000 of up to 12 (the lanes take A of
   // at most 8), 1000 generic pairs near each other (most not thin: left to scalar; the first
-  // edge at random), 500 far from the origin, 500 with a NaN coordinate.
+  // edge at random), 500 far from the origin, 500 with a NaN coordinate; then 500 constructed
+  // pressed pairs with a (nearly) zero-length segment.
   std::vector<TestPair> pressed, wide, generic;
   for (int k = 0; k < 7000; ++k)
     pressed.push_back(pressed_pair(rng, random_convex(rng, Vec2(rng.uniform(-50, 50), rng.uniform(-50, 50)), 0.6, 8)));
@@ -163,8 +191,11 @@ TEST(ClipLanes, MatchesTheScalarClipperBitForBit) {
     if (k >= 1000 && k < 1500) p.a[rng.integer(0, static_cast<int>(p.a.size()) - 1)].x() = NAN;
     generic.push_back(p);
   }
+  std::vector<TestPair> zero_length;
+  for (int k = 0; k < 500; ++k) zero_length.push_back(pair_with_a_zero_length_segment(rng));
   const Tally t_pressed = compare(pressed), t_wide = compare(wide), t_generic = compare(generic);
-  EXPECT_EQ(t_pressed.differ + t_wide.differ + t_generic.differ, 0);
+  const Tally t_zero = compare(zero_length);
+  EXPECT_EQ(t_pressed.differ + t_wide.differ + t_generic.differ + t_zero.differ, 0);
   // The lanes must really take the pressed neighbours, or this test compares nothing: every one
   // that the scalar clipper takes through its thin path (clip.cpp: B of more than 3 vertices, A's
   // deepest vertex past B's first edge at most half as deep as B's other vertices), for A of at
@@ -190,6 +221,9 @@ TEST(ClipLanes, MatchesTheScalarClipperBitForBit) {
   EXPECT_EQ(t_pressed.overlapping, t_pressed.taken);
   // Up to 12 vertices: A of more than 8 goes to scalar (measured: 505 of 1000 taken).
   EXPECT_EQ(t_wide.taken, thin_path(wide));
+  // The constructed ones are all thin with two crossings: taken (measured: all 500; with the
+  // lanes' dropping of short segments skipped, 342 of them differ).
+  EXPECT_EQ(t_zero.taken, t_zero.pairs);
   // Generic pairs: the lanes take the thin ones and the empty ones, not the others and not NaN
   // (measured 212 of 2000, 35 of them overlapping).
   EXPECT_GT(t_generic.taken, 0);
