@@ -10,11 +10,16 @@
 // - a cut that removes nothing gives its input back unchanged (every candidate is kept in
 //   order), so the lanes always cut, where the scalar code skips such cuts;
 // - the scalar cut writes each candidate at the output's end and advances the end when it is
-//   kept; in the lanes the end is a vector (one per pair) and a candidate is blended into the
-//   output row equal to it, for every row up to the most any lane has reached;
+//   kept; in the lanes the end is a vector (one per pair): every candidate is computed with the
+//   row it takes in its lane (or none), then each output row is blended from the candidates
+//   that took it;
 // - a polygon's vertices are rows of vectors (row r: vertex r of every pair); a lane whose
 //   polygon is shorter than the others ignores the rows past its count.
-// Floating-point contraction is off for this file (CMakeLists.txt): the scalar code has none.
+// Floating-point contraction is off for this file and for clip.cpp (CMakeLists.txt): an AVX-512
+// target has fused multiply-add, and a build for another baseline could fuse the scalar code.
+// NaN: Highway's Ne is an ordered compare (false for NaN, where C++'s != is true), so the tests
+// that must treat NaN as C++ does use Eq and IsNaN.
+// Test: ClipLanes.MatchesTheScalarClipperBitForBit (tests/test_clip_lanes.cpp).
 #include "sim/clip_lanes.h"
 
 #include <algorithm>
@@ -104,6 +109,7 @@ int cut(const LanePolygon& p, int rows, const V* s, V not_k, LanePolygon* out, M
   }
   // Row r of the output: the candidate that took it (candidate c can take rows <= c only).
   const int out_rows = std::min(kRows, static_cast<int>(hn::GetLane(hn::MaxOfLanes(d, end))));
+  out->x[0] = out->y[0] = out->tag[0] = zero;  // read as each lane's first vertex even when every lane is empty
   for (int r = 0; r < out_rows; ++r) {
     V x = zero, y = zero, tag = zero;
     const V row = row_index(r);
@@ -136,26 +142,26 @@ unsigned Kernel(const Vec2* base, const OverlapBatch& batch, ConvexOverlap* out,
   uint8_t usable_bits[8] = {};
   hn::StoreMaskBits(d, usable, usable_bits);
   if (usable_bits[0] == 0) return 0;
-  // Lanes not taken read lane data of a valid shape: a triangle of A and B's first four vertices
-  // at base[0] (results discarded).
+  // Lanes not taken read no vertex of A (count 0) and B's first four vertices at base[0]
+  // (results discarded; base holds at least four vertices, clip_lanes.h).
   const auto take = hn::RebindMask(di, usable);
   const VI n_a = hn::IfThenElseZero(take, na), n_b = hn::IfThenElse(take, nb, hn::Set(di, 4));
   const VI a_begin = hn::IfThenElseZero(take, hn::LoadU(di, batch.a_begin));
   const VI b_begin = hn::IfThenElseZero(take, hn::LoadU(di, batch.b_begin));
   const VI k0 = hn::IfThenElseZero(take, hn::LoadU(di, batch.first_edge));
-  auto successor = [&](VI k) {
+  auto successor = [&](VI k) HWY_ATTR {
     const VI next = hn::Add(k, one_i);
     return hn::IfThenElseZero(hn::Lt(next, n_b), next);
   };
   const VI k1 = successor(k0), k2 = successor(k1);
   const VI k_last = hn::IfThenElse(hn::Eq(k0, zero_i), hn::Sub(n_b, one_i), hn::Sub(k0, one_i));
-  auto gather_x = [&](VI vertex) { return hn::GatherIndex(d, xy, hn::Add(vertex, vertex)); };
-  auto gather_y = [&](VI vertex) { return hn::GatherIndex(d, xy + 1, hn::Add(vertex, vertex)); };
+  auto gather_x = [&](VI vertex) HWY_ATTR { return hn::GatherIndex(d, xy, hn::Add(vertex, vertex)); };
+  auto gather_y = [&](VI vertex) HWY_ATTR { return hn::GatherIndex(d, xy + 1, hn::Add(vertex, vertex)); };
   const V b0x = gather_x(hn::Add(b_begin, k0)), b0y = gather_y(hn::Add(b_begin, k0));
   const V b1x = gather_x(hn::Add(b_begin, k1)), b1y = gather_y(hn::Add(b_begin, k1));
   const V b2x = gather_x(hn::Add(b_begin, k2)), b2y = gather_y(hn::Add(b_begin, k2));
   const V blx = gather_x(hn::Add(b_begin, k_last)), bly = gather_y(hn::Add(b_begin, k_last));
-  auto edge_tag = [&](VI k) { return hn::ConvertTo(d, hn::Not(k)); };  // ~k
+  auto edge_tag = [&](VI k) HWY_ATTR { return hn::ConvertTo(d, hn::Not(k)); };  // ~k
 
   // A's vertices into rows; rows past a lane's count repeat its last vertex (read, never kept).
   const int a_rows = std::max(3, static_cast<int>(hn::GetLane(hn::MaxOfLanes(di, n_a))));
@@ -179,7 +185,11 @@ unsigned Kernel(const Vec2* base, const OverlapBatch& batch, ConvexOverlap* out,
   V deepest = hn::Set(d, -INFINITY), scale = zero;
   M fallback = nan_sides(p, a_rows, s);
   for (int r = 0; r < a_rows; ++r) {
+    // vmaxpd, not std::max: they differ for NaN (those lanes go to scalar) and for -0 against +0,
+    // which only meets the comparison 2 deepest <= reach, where the two zeros are equal.
     deepest = hn::Max(deepest, s[r]);
+    // Also vmaxpd: the values are >= +0, or NaN only where a coordinate is infinite, which makes
+    // the lane not thin (deepest infinite) or a later side value NaN: scalar either way.
     scale = hn::Max(scale, hn::Max(hn::Abs(hn::Sub(p.x[r], p.x[0])), hn::Abs(hn::Sub(p.y[r], p.y[0]))));
   }
   int rows = cut(p, a_rows, s, edge_tag(k0), &q, &fallback);

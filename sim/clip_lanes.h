@@ -4,9 +4,10 @@
 //
 // It takes the clipper's thin-overlap path (clip.cpp) with the same arithmetic in the same order,
 // so each pair's ConvexOverlap is the scalar convex_overlap's bit for bit (test
-// ClipLanes.MatchesTheScalarClipperBitForBit). Pairs it does not take (polygons of more than 8
-// vertices, overlaps that are not thin, NaN, more than two crossings, a CPU without AVX-512)
-// are left to the caller, which clips them with convex_overlap.
+// ClipLanes.MatchesTheScalarClipperBitForBit). Pairs it does not take (A of more than 8 or B of
+// 3 vertices, overlaps that are not thin, a NaN reach or side value, more than two crossings, an
+// overlap of more than 12 vertices, a CPU without AVX-512) are left to the caller, which clips
+// them with convex_overlap.
 #pragma once
 
 #include <cstdint>
@@ -21,6 +22,7 @@ inline constexpr int kOverlapLanes = 8;
 // B's first edge and its reach (edge_reach; it must be a number: the bonded neighbours keep it),
 // and the touching tolerance, as convex_overlap takes them (area_gradient false). Lanes past
 // `used` are ignored but must hold values of the right type (the struct is value-initialised).
+// base must hold at least four vertices (lanes not taken read base[0..3]).
 struct OverlapBatch {
   int64_t a_begin[kOverlapLanes] = {};
   int64_t na[kOverlapLanes] = {};

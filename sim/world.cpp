@@ -459,7 +459,7 @@ void World::update_pairs() {
 // bonded: they are bonded neighbours (hinted pairs); under the paper's contact law their overlaps
 // are then clipped eight at a time where the CPU allows (clip_lanes.h: the same results bit for
 // bit), the pairs the lanes do not take one by one.
-int World::clip_candidates(const int* candidates, int count, bool bonded) {
+int World::clip_candidates(const int* candidates, int count, bool bonded, int* lanes) {
   const bool damping = def_.damping_enabled && def_.contact_damping_ratio > 0;
   const double inv_dt = 1.0 / state_.dt;
   int active = 0;
@@ -514,6 +514,7 @@ int World::clip_candidates(const int* candidates, int count, bool bonded) {
         batch.area_tolerance[lane] = kTouchingAreaFraction * std::min(model_.area[i], model_.area[j]);
       }
       const unsigned done = convex_overlap_lanes(vertices_.data(), batch, overlaps, overlapping);
+      *lanes += __builtin_popcount(done);
       for (int lane = 0; lane < batch.used; ++lane) {
         const int p = candidates[c + lane];
         if (!(done >> lane & 1)) {
@@ -542,7 +543,7 @@ int World::clip_candidates(const int* candidates, int count, bool bonded) {
 // reaches past the common side is data-dependent and mispredicts often) into a list of the
 // pairs that may overlap, which are then clipped. Bonded neighbours (the pairs with a common
 // side) and the others are sifted in separate loops, so the kind of test is not a branch either.
-int World::contact_block(size_t* h, size_t* q, int z) {
+int World::contact_block(size_t* h, size_t* q, int z, int* lanes) {
   auto boxes_overlap = [this](int i, int j) {
     return !((box_min_x_[i] > box_max_x_[j]) | (box_min_x_[j] > box_max_x_[i]) | (box_min_y_[i] > box_max_y_[j]) |
              (box_min_y_[j] > box_max_y_[i]));
@@ -571,7 +572,7 @@ int World::contact_block(size_t* h, size_t* q, int z) {
     candidates[count] = p;
     count += boxes_overlap(i, j) & (deepest > beam_touch_limit_[pair_beam_[p]]);
   }
-  int active = clip_candidates(candidates, count, true);
+  int active = clip_candidates(candidates, count, true, lanes);
   candidates = contact_candidates_.data() + hinted_pairs_.size() + *q;
   count = 0;
   for (; *q < plain_pairs_.size(); ++*q) {
@@ -582,7 +583,7 @@ int World::contact_block(size_t* h, size_t* q, int z) {
     candidates[count] = p;
     count += boxes_overlap(i, pairs_[p].j);
   }
-  return active + clip_candidates(candidates, count, false);
+  return active + clip_candidates(candidates, count, false, lanes);
 }
 
 // Reads predicted x, y, phi and beam_intact; writes the force, strain, angles and breaking ratio
@@ -712,7 +713,7 @@ World::RangeCounts World::force_range(int64_t begin, int64_t end, double* stage)
       frontier = std::min(end, z + reach);
     }
     if (stage) t0 = Clock::now();
-    if (contacts) counts.active += contact_block(&h, &q, z);
+    if (contacts) counts.active += contact_block(&h, &q, z, &counts.lanes);
     if (stage) t1 = Clock::now();
     if (beams) beam_block(&b, z, &counts.intact, &counts.broke);
     if (stage) t2 = Clock::now();
@@ -740,7 +741,7 @@ World::RangeCounts World::force_range(int64_t begin, int64_t end, double* stage)
 void World::force_pass() {
   const bool contacts = def_.contacts_enabled, beams = def_.beams_enabled;
   const int n = model_.polygon_count;
-  std::atomic<int> active_count{0}, intact_count{0}, break_count{0};
+  std::atomic<int> active_count{0}, intact_count{0}, break_count{0}, lane_count{0};
   double stage[4] = {0, 0, 0, 0};  // the calling thread's seconds in contacts, beams, sums, geometry
   if (contacts) {
     // Each range's first `reach` polygons: the earlier range's last pairs reach them.
@@ -756,6 +757,7 @@ void World::force_pass() {
     active_count += c.active;
     intact_count += c.intact;
     break_count += c.broke;
+    lane_count += c.lanes;
   });
   // The polygons whose pairs began in an earlier range (none on one thread). Their order in the
   // list depends on the threads' timing, but each is summed alone, in its fixed order.
@@ -772,6 +774,7 @@ void World::force_pass() {
   profile_.accumulate += stage[2] * scale + late;
   profile_.geometry += stage[3] * scale;
   contact_count_ = active_count;
+  lane_pair_count_ = lane_count;
   if (beams) intact_beams_ = intact_count;
   if (contacts) {
     // Power summed in pair order: the same for any thread count.

@@ -341,13 +341,14 @@ std::unique_ptr<World> kicked_world(const Model& model, const PhysicsDef& def, i
 // A kicked world after `steps` steps: its state hash, and what it ran with and came to.
 struct KickedRun {
   uint64_t hash;
-  int threads, contacts, intact_beams;
+  int threads, contacts, intact_beams, lane_pairs;
 };
 KickedRun run_kicked(const Model& model, const PhysicsDef& def, int threads, int block, uint64_t seed, int steps,
                      int grain = 8) {
   const auto world = kicked_world(model, def, threads, block, seed, grain);
   for (int s = 0; s < steps; ++s) world->step();
-  return {state_hash(world->state()), world->thread_count(), world->contact_count(), world->intact_beam_count()};
+  return {state_hash(world->state()), world->thread_count(), world->contact_count(), world->intact_beam_count(),
+          world->lane_pair_count()};
 }
 
 // Performance issue acceptance: the state after N steps is bit-identical with 1 and 2 threads
@@ -389,6 +390,9 @@ TEST(World, ContactLanesStepAsTheScalarClipper) {
   set_overlap_lanes_enabled(true);
   EXPECT_LT(on.intact_beams, model.beam_count);  // something broke
   EXPECT_GT(on.contacts, 0);
+  // The lanes really clipped pairs (most of the contacts), and none with them off.
+  EXPECT_GT(on.lane_pairs, on.contacts / 2);
+  EXPECT_EQ(off.lane_pairs, 0);
   EXPECT_EQ(on.hash, off.hash);
   EXPECT_EQ(on.contacts, off.contacts);
   EXPECT_EQ(on.intact_beams, off.intact_beams);
