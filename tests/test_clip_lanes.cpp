@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The contact kernel's vector lanes (sim/clip_lanes.h) against the scalar convex_overlap, pair by
-// pair and bit for bit, on 10^4 random pairs and 500 constructed ones: pressed neighbours (the
+// pair and bit for bit, on 11,000 random pairs and 500 constructed ones: pressed neighbours (the
 // pairs the lanes are for, as a lattice makes them: a polygon and its mirror image across a
 // common side, pushed together, turned and slid a little), pairs the lanes must leave to the
 // scalar code or get right anyway (generic overlaps, disjoint and far pairs, polygons of up to
-// 12 vertices, NaN), and pressed pairs with a zero-length segment for the clipper to drop.
+// 12 vertices, NaN), pressed pairs whose B has fewer vertices than A, and pressed pairs with a
+// zero-length segment for the clipper to drop.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -103,6 +104,21 @@ TestPair pair_with_a_zero_length_segment(TestRandom& rng) {
   return {a_placed, b_placed, 0};
 }
 
+// A pressed pair whose B has fewer vertices than A: one or two of B's vertices off the common
+// side removed (B stays convex), its first edge renumbered.
+TestPair pressed_pair_fewer_in_b(TestRandom& rng, const Polygon& a) {
+  TestPair p = pressed_pair(rng, a);
+  for (int removals = rng.integer(1, 2); removals > 0 && p.b.size() > 4; --removals) {
+    const int n = static_cast<int>(p.b.size());
+    const int k = p.first_edge, k1 = (k + 1) % n;
+    int r = rng.integer(0, n - 1);
+    while (r == k || r == k1) r = (r + 1) % n;
+    p.b.erase(p.b.begin() + r);
+    if (r < k) --p.first_edge;
+  }
+  return p;
+}
+
 struct Reference {
   ConvexOverlap overlap;
   bool overlaps;
@@ -177,7 +193,8 @@ TEST(ClipLanes, MatchesTheScalarClipperBitForBit) {
   // 10^4 random pairs: 7000 pressed neighbours of 3..8 vertices, 1000 of up to 12 (the lanes take A of
   // at most 8), 1000 generic pairs near each other (most not thin: left to scalar; the first
   // edge at random), 500 far from the origin, 500 with a NaN coordinate; then 500 constructed
-  // pressed pairs with a (nearly) zero-length segment.
+  // pressed pairs with a (nearly) zero-length segment and 1000 pressed pairs whose B has one or
+  // two vertices fewer than A.
   std::vector<TestPair> pressed, wide, generic;
   for (int k = 0; k < 7000; ++k)
     pressed.push_back(pressed_pair(rng, random_convex(rng, Vec2(rng.uniform(-50, 50), rng.uniform(-50, 50)), 0.6, 8)));
@@ -191,11 +208,13 @@ TEST(ClipLanes, MatchesTheScalarClipperBitForBit) {
     if (k >= 1000 && k < 1500) p.a[rng.integer(0, static_cast<int>(p.a.size()) - 1)].x() = NAN;
     generic.push_back(p);
   }
-  std::vector<TestPair> zero_length;
+  std::vector<TestPair> zero_length, fewer_in_b;
   for (int k = 0; k < 500; ++k) zero_length.push_back(pair_with_a_zero_length_segment(rng));
+  for (int k = 0; k < 1000; ++k)
+    fewer_in_b.push_back(pressed_pair_fewer_in_b(rng, random_convex(rng, Vec2::Zero(), 0.6, 8)));
   const Tally t_pressed = compare(pressed), t_wide = compare(wide), t_generic = compare(generic);
-  const Tally t_zero = compare(zero_length);
-  EXPECT_EQ(t_pressed.differ + t_wide.differ + t_generic.differ + t_zero.differ, 0);
+  const Tally t_zero = compare(zero_length), t_fewer = compare(fewer_in_b);
+  EXPECT_EQ(t_pressed.differ + t_wide.differ + t_generic.differ + t_zero.differ + t_fewer.differ, 0);
   // The lanes must really take the pressed neighbours, or this test compares nothing: every one
   // that the scalar clipper takes through its thin path (clip.cpp: B of more than 3 vertices, A's
   // deepest vertex past B's first edge at most half as deep as B's other vertices), for A of at
@@ -221,6 +240,9 @@ TEST(ClipLanes, MatchesTheScalarClipperBitForBit) {
   EXPECT_EQ(t_pressed.overlapping, t_pressed.taken);
   // Up to 12 vertices: A of more than 8 goes to scalar (measured: 505 of 1000 taken).
   EXPECT_EQ(t_wide.taken, thin_path(wide));
+  // B with fewer vertices than A, as most bonded pairs have (measured: 845 of 1000 taken).
+  EXPECT_EQ(t_fewer.taken, thin_path(fewer_in_b));
+  EXPECT_GT(t_fewer.taken, 700);
   // The constructed ones are all thin with two crossings: taken (measured: all 500; with the
   // lanes' dropping of short segments skipped, 342 of them differ).
   EXPECT_EQ(t_zero.taken, t_zero.pairs);
