@@ -16,7 +16,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <iterator>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -24,6 +23,7 @@
 #include "sim/lattice.h"
 #include "sim/model.h"
 #include "sim/polygon.h"
+#include "test_random.h"
 
 namespace fragsim {
 namespace {
@@ -52,18 +52,6 @@ double exact_intersection_area(const Polygon& a, const Polygon& b) {
   }
   return CGAL::to_double(total);
 }
-
-// Deterministic random numbers (std distributions are implementation-defined).
-class TestRandom {
- public:
-  explicit TestRandom(uint64_t seed) : engine_(seed) {}
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  int integer(int lo, int hi) { return lo + static_cast<int>(uniform() * (hi - lo + 1)); }  // [lo, hi]
-
- private:
-  std::mt19937_64 engine_;
-};
 
 // Rounds to a multiple of 2^-20: sums and midpoints of such coordinates (|x| < 2^10) are exact.
 double dyadic(double x) { return std::ldexp(std::round(std::ldexp(x, 20)), -20); }

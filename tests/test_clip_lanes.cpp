@@ -12,26 +12,15 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <random>
 #include <vector>
 
 #include "sim/clip.h"
 #include "sim/clip_lanes.h"
 #include "sim/vec2.h"
+#include "test_random.h"
 
 namespace fragsim {
 namespace {
-
-class TestRandom {  // deterministic (std distributions are implementation-defined)
- public:
-  explicit TestRandom(uint64_t seed) : engine_(seed) {}
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  int integer(int lo, int hi) { return lo + static_cast<int>(uniform() * (hi - lo + 1)); }  // [lo, hi]
-
- private:
-  std::mt19937_64 engine_;
-};
 
 using Polygon = std::vector<Vec2>;
 
