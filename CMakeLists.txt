@@ -34,10 +34,10 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(Threads REQUIRED)
-find_package(HWY 1.0 REQUIRED)  # Highway (libhwy-dev): the contact kernel's vector lanes, sim/clip_lanes.cpp
+find_package(HWY 1.0 REQUIRED)  # Highway (libhwy-dev): vector lanes, sim/*_lanes.cpp
 
 # ---- sim: the simulator core. Depends on Eigen, CGAL and Highway only (CGAL in lattice.cpp only,
-# Highway in clip_lanes.cpp).
+# Highway in the *_lanes.cpp files).
 # lattice.cpp is compiled on its own with CGAL's usage requirements and -frounding-math (CGAL's
 # interval arithmetic needs strict rounding; CGAL's cmake adds it for GCC only); the rest of the
 # library only links CGAL's libraries. (Linking CGAL::CGAL to the whole library gave every file
@@ -50,6 +50,8 @@ add_library(fragsim_sim STATIC
   sim/polygon.cpp
   sim/clip.cpp
   sim/clip_lanes.cpp
+  sim/beam_lanes.cpp
+  sim/gear_lanes.cpp
   sim/model.cpp
   sim/contact.cpp
   sim/plate.cpp
@@ -63,10 +65,11 @@ add_library(fragsim_sim STATIC
 )
 target_include_directories(fragsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fragsim_sim PUBLIC Eigen3::Eigen Threads::Threads PRIVATE fragsim_lattice hwy::hwy)
-# The lanes must do the scalar clipper's arithmetic exactly: no fused multiply-add in either
-# (Highway turns on the AVX-512 target, which has it, inside clip_lanes.cpp; a build for a newer
-# baseline than x86-64 would have it in clip.cpp).
-set_source_files_properties(sim/clip.cpp sim/clip_lanes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The lanes must do the scalar code's arithmetic exactly: no fused multiply-add in either
+# (Highway turns on the AVX-512 target, which has it, inside the lane files; a build for a newer
+# baseline than x86-64 would have it in clip.cpp and in world.cpp, which evaluates the beams).
+set_source_files_properties(sim/clip.cpp sim/clip_lanes.cpp sim/world.cpp sim/beam_lanes.cpp sim/gear_lanes.cpp
+                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # Every function of the library starts on a 64-byte line: where it lands in a program otherwise
 # depends on what else is linked, and that alone moved the benchmark by up to 1.2x for the same
 # code (fragsim_bench, unaligned against aligned: the contact kernel 115.6 against 97.2 ns a

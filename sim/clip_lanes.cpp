@@ -364,15 +364,15 @@ namespace {
 std::atomic<bool> lanes_on{true};
 }
 
-bool overlap_lanes_available() {
+bool lanes_available() {
   static const bool available = HWY_DYNAMIC_DISPATCH(Width)() == kOverlapLanes;
   return available;
 }
-bool overlap_lanes_enabled() { return lanes_on.load(std::memory_order_relaxed) && overlap_lanes_available(); }
-void set_overlap_lanes_enabled(bool on) { lanes_on.store(on, std::memory_order_relaxed); }
+bool lanes_enabled() { return lanes_on.load(std::memory_order_relaxed) && lanes_available(); }
+void set_lanes_enabled(bool on) { lanes_on.store(on, std::memory_order_relaxed); }
 
 unsigned convex_overlap_lanes(const Vec2* base, const OverlapBatch& batch, ConvexOverlap* out, bool* overlaps) {
-  if (!overlap_lanes_enabled()) return 0;
+  if (!lanes_enabled()) return 0;
   return HWY_DYNAMIC_DISPATCH(Kernel)(base, batch, out, overlaps);
 }
 }  // namespace fragsim

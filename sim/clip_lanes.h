@@ -13,10 +13,11 @@
 #include <cstdint>
 
 #include "sim/clip.h"
+#include "sim/lanes.h"
 
 namespace fragsim {
 
-inline constexpr int kOverlapLanes = 8;
+inline constexpr int kOverlapLanes = kLanes;
 
 // The pairs of a batch: A = base[a_begin .. a_begin + na), B = base[b_begin .. b_begin + nb),
 // B's first edge and its reach (edge_reach; it must be a number: the bonded neighbours keep it),
@@ -36,13 +37,8 @@ struct OverlapBatch {
 
 // Computes the pairs it takes: for each lane L in the returned mask, out[L] and overlaps[L] are
 // what convex_overlap(A, na, B, nb, &out[L], area_tolerance, first_edge, false, reach) would give
-// (out and its return value). Returns 0 without touching out when lanes are off or unavailable.
+// (out and its return value). Returns 0 without touching out when lanes are off or unavailable
+// (lanes.h).
 unsigned convex_overlap_lanes(const Vec2* base, const OverlapBatch& batch, ConvexOverlap* out, bool* overlaps);
-
-// Whether this CPU runs the lane path (AVX-512), and whether it is switched on (the default).
-// The switch is process-wide, for tests and the benchmark that compare the two paths.
-bool overlap_lanes_available();
-bool overlap_lanes_enabled();
-void set_overlap_lanes_enabled(bool on);
 
 }  // namespace fragsim

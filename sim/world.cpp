@@ -13,9 +13,10 @@
 #include <string>
 #include <utility>
 
+#include "sim/beam_lanes.h"
 #include "sim/clip_lanes.h"
 #include "sim/contact.h"
-#include "sim/gear.h"
+#include "sim/gear_lanes.h"
 #include "sim/parallel.h"
 
 namespace fragsim {
@@ -315,8 +316,9 @@ void World::predict() {
   // Element-wise: each polygon's derivatives only.
   GearArrays* coordinates[3] = {&state_.x, &state_.y, &state_.phi};
   for (GearArrays* r : coordinates) {
-    pool_->parallel_for(model_.polygon_count, grain_,
-                        [r](int64_t begin, int64_t end) { gear_predict(*r, begin, end); });
+    pool_->parallel_for(model_.polygon_count, grain_, [r](int64_t begin, int64_t end) {
+      if (!gear_predict_lanes(*r, begin, end)) gear_predict(*r, begin, end);
+    });
   }
 }
 
@@ -496,7 +498,7 @@ int World::clip_candidates(const int* candidates, int count, bool bonded, int* l
       record(p, contact);
   };
   int c = 0;
-  if (bonded && def_.contact_law == ContactLaw::kPaper && overlap_lanes_enabled()) {
+  if (bonded && def_.contact_law == ContactLaw::kPaper && lanes_enabled()) {
     OverlapBatch batch;
     ConvexOverlap overlaps[kOverlapLanes];
     bool overlapping[kOverlapLanes];
@@ -589,17 +591,18 @@ int World::contact_block(size_t* h, size_t* q, int z, int* lanes) {
 // Reads predicted x, y, phi and beam_intact; writes the force, strain, angles and breaking ratio
 // of the beams from *next whose first polygon i is below z, moving *next past them, and breaks
 // beams (the events are collected in beam order by collect_breaks). Counts the intact and the
-// broken beams into *intact and *broke.
-void World::beam_block(int* next, int z, int* intact, int* broke) {
+// broken beams into *intact and *broke, and those the lanes took into *lanes. Without damping,
+// eight beams at a time go to the vector lanes (beam_lanes.h), which leave the beams that may
+// break, and the rare others, to the scalar code here; the results are the same bit for bit.
+void World::beam_block(int* next, int z, int* intact, int* broke, int* lanes) {
   const bool damping = def_.damping_enabled && def_.beam_damping_ratio > 0;
   const double inv_dt = 1.0 / state_.dt;
   PairForce* beam_force = forces_.data() + beam_slot0_;
-  for (; *next < model_.beam_count && model_.beam_i[*next] < z; ++*next) {
-    const int b = *next;
+  auto evaluate = [&](int b) {
     beam_broke_[b] = 0;
     if (!state_.beam_intact[b]) {
       beam_force[b] = PairForce{};
-      continue;
+      return;
     }
     const int i = model_.beam_i[b], j = model_.beam_j[b];
     const Vec2 d(state_.x[0][j] - state_.x[0][i], state_.y[0][j] - state_.y[0][i]);
@@ -618,7 +621,7 @@ void World::beam_block(int* next, int z, int* intact, int* broke) {
       beam_broke_[b] = 1;
       beam_force[b] = PairForce{};
       ++*broke;
-      continue;
+      return;
     }
     ++*intact;
     Vec2 force_j = e.force_j;
@@ -630,7 +633,34 @@ void World::beam_block(int* next, int z, int* intact, int* broke) {
       force_j -= 2.0 * def_.beam_damping_ratio * std::sqrt(model_.beam[b].alpha * reduced_mass) * rate * unit;
     }
     beam_force[b] = {force_j.x(), force_j.y(), {e.torque_j, e.torque_i}};
+  };
+  if (!damping && lanes_enabled()) {
+    static_assert(sizeof(PairForce) == 4 * sizeof(double), "PairForce: fx, fy, torque on j, torque on i");
+    BeamArrays a;
+    a.x = state_.x[0].data(), a.y = state_.y[0].data(), a.phi = state_.phi[0].data();
+    a.cos_phi = cos_phi_.data(), a.sin_phi = sin_phi_.data();
+    a.beam_i = model_.beam_i.data(), a.beam_j = model_.beam_j.data();
+    a.constants = model_.beam.data(), a.length = model_.beam_length.data(), a.direction0 = beam_direction0_.data();
+    a.intact = state_.beam_intact.data();
+    a.t_eps = def_.t_eps, a.t_theta = def_.t_theta, a.stretch_mode = def_.break_mode == BreakMode::kStretch;
+    a.strain = beam_strain_.data(), a.theta_i = beam_theta_i_.data(), a.theta_j = beam_theta_j_.data();
+    a.ratio = beam_ratio_.data(), a.energy = beam_energy_.data(), a.force = reinterpret_cast<double*>(beam_force);
+    // Beams are sorted by i: the block's are those before the first with i >= z.
+    const int end = static_cast<int>(std::lower_bound(model_.beam_i.begin() + *next, model_.beam_i.end(), z) -
+                                     model_.beam_i.begin());
+    uint8_t taken[64];  // per batch, the lanes the kernel took
+    for (int batches; (batches = std::min<int>(64, (end - *next) / kLanes)) > 0;) {
+      const int64_t count = evaluate_beams_lanes(a, *next, batches, taken);
+      if (count < 0) break;  // lanes off
+      std::memset(&beam_broke_[*next], 0, static_cast<size_t>(batches) * kLanes);
+      *intact += static_cast<int>(count);
+      *lanes += static_cast<int>(count);
+      for (int n = 0; n < batches; ++n, *next += kLanes)
+        for (int lane = 0; lane < kLanes; ++lane)
+          if (!(taken[n] >> lane & 1)) evaluate(*next + lane);
+    }
   }
+  for (; *next < model_.beam_count && model_.beam_i[*next] < z; ++*next) evaluate(*next);
 }
 
 // Polygon k's force and torque: its contacts (in pair order), then its beams (in beam order).
@@ -715,7 +745,7 @@ World::RangeCounts World::force_range(int64_t begin, int64_t end, double* stage)
     if (stage) t0 = Clock::now();
     if (contacts) counts.active += contact_block(&h, &q, z, &counts.lanes);
     if (stage) t1 = Clock::now();
-    if (beams) beam_block(&b, z, &counts.intact, &counts.broke);
+    if (beams) beam_block(&b, z, &counts.intact, &counts.broke, &counts.lane_beams);
     if (stage) t2 = Clock::now();
     for (int k = static_cast<int>(a); k < z; ++k) {
       if (first_partner_[k] >= begin)
@@ -741,7 +771,7 @@ World::RangeCounts World::force_range(int64_t begin, int64_t end, double* stage)
 void World::force_pass() {
   const bool contacts = def_.contacts_enabled, beams = def_.beams_enabled;
   const int n = model_.polygon_count;
-  std::atomic<int> active_count{0}, intact_count{0}, break_count{0}, lane_count{0};
+  std::atomic<int> active_count{0}, intact_count{0}, break_count{0}, lane_count{0}, lane_beam_count{0};
   double stage[4] = {0, 0, 0, 0};  // the calling thread's seconds in contacts, beams, sums, geometry
   if (contacts) {
     // Each range's first `reach` polygons: the earlier range's last pairs reach them.
@@ -758,6 +788,7 @@ void World::force_pass() {
     intact_count += c.intact;
     break_count += c.broke;
     lane_count += c.lanes;
+    lane_beam_count += c.lane_beams;
   });
   // The polygons whose pairs began in an earlier range (none on one thread). Their order in the
   // list depends on the threads' timing, but each is summed alone, in its fixed order.
@@ -775,6 +806,7 @@ void World::force_pass() {
   profile_.geometry += stage[3] * scale;
   contact_count_ = active_count;
   lane_pair_count_ = lane_count;
+  lane_beam_count_ = lane_beam_count;
   if (beams) intact_beams_ = intact_count;
   if (contacts) {
     // Power summed in pair order: the same for any thread count.
@@ -820,7 +852,8 @@ void World::correct() {
                          {&state_.phi, torque_.data(), model_.inertia.data()}};
   for (const Part& part : parts)
     pool_->parallel_for(model_.polygon_count, grain_, [&](int64_t begin, int64_t end) {
-      gear_correct(*part.r, part.force, part.inertia, half_dt2, c0, begin, end);
+      if (!gear_correct_lanes(*part.r, part.force, part.inertia, half_dt2, c0, begin, end))
+        gear_correct(*part.r, part.force, part.inertia, half_dt2, c0, begin, end);
     });
   // Work against the overlap forces, from their power at the predicted state.
   contact_work_ -= contact_power_ * state_.dt;

@@ -150,6 +150,9 @@ class World {
   // The bonded neighbours whose overlap the contact lanes clipped, eight at a time, at the last
   // force evaluation (sim/clip_lanes.h; 0 without AVX-512 or with the lanes off).
   int lane_pair_count() const { return lane_pair_count_; }
+  // The beams the beam lanes evaluated, eight at a time, at the last force evaluation
+  // (sim/beam_lanes.h; 0 without AVX-512, with the lanes off or with beam damping).
+  int lane_beam_count() const { return lane_beam_count_; }
   // The rigid frictionless plate (sim/plate.h), a contact partner of every polygon whether or not
   // contacts.enabled (which switches the pairs); none by default. Its work counts in contact_work,
   // its energy in contact_energy(), its contacts in contact_count() and the stability estimate.
@@ -211,11 +214,12 @@ class World {
   struct RangeCounts {
     int active = 0, intact = 0, broke = 0;  // overlapping pairs, intact and broken beams
     int lanes = 0;                          // pairs the contact lanes clipped (clip_lanes.h)
+    int lane_beams = 0;                     // beams the beam lanes evaluated (beam_lanes.h)
   };
   RangeCounts force_range(int64_t begin, int64_t end, double* stage);  // one thread's share of force_pass
   int contact_block(size_t* h, size_t* q, int z, int* lanes);
   int clip_candidates(const int* candidates, int count, bool bonded, int* lanes);
-  void beam_block(int* next, int z, int* intact, int* broke);
+  void beam_block(int* next, int z, int* intact, int* broke, int* lanes);
   void sum_polygon(int k);
   void build_incidences();
   void update_first_partners();
@@ -280,6 +284,7 @@ class World {
   int intact_beams_ = 0;
   int contact_count_ = 0;
   int lane_pair_count_ = 0;
+  int lane_beam_count_ = 0;
   std::optional<Plate> plate_;
   std::vector<int> plate_candidates_;  // scratch of the plate pass
   int plate_contacts_ = 0;

@@ -177,7 +177,7 @@ Tally compare(const std::vector<TestPair>& pairs) {
 }
 
 TEST(ClipLanes, MatchesTheScalarClipperBitForBit) {
-  if (!overlap_lanes_available()) GTEST_SKIP() << "this CPU has no AVX-512: the lanes take no pair";
+  if (!lanes_available()) GTEST_SKIP() << "this CPU has no AVX-512: the lanes take no pair";
   TestRandom rng(20261222);
   // 10^4 random pairs: 7000 pressed neighbours of 3..8 vertices, 1000 of up to 12 (the lanes take A of
   // at most 8), 1000 generic pairs near each other (most not thin: left to scalar; the first
@@ -242,7 +242,7 @@ TEST(ClipLanes, MatchesTheScalarClipperBitForBit) {
 }
 
 TEST(ClipLanes, SwitchedOffTakesNothing) {
-  set_overlap_lanes_enabled(false);
+  set_lanes_enabled(false);
   const Polygon a{{0, 0}, {1, 0}, {1, 1}, {0, 1}}, b{{0, 0.99}, {1, 0.99}, {1, 2}, {0, 2}};
   std::vector<Vec2> base(a);
   base.insert(base.end(), b.begin(), b.end());
@@ -254,10 +254,10 @@ TEST(ClipLanes, SwitchedOffTakesNothing) {
   ConvexOverlap out[kOverlapLanes];
   bool overlaps[kOverlapLanes];
   EXPECT_EQ(convex_overlap_lanes(base.data(), batch, out, overlaps), 0u);
-  EXPECT_FALSE(overlap_lanes_enabled());
-  set_overlap_lanes_enabled(true);
-  EXPECT_EQ(overlap_lanes_enabled(), overlap_lanes_available());
-  if (overlap_lanes_available()) {
+  EXPECT_FALSE(lanes_enabled());
+  set_lanes_enabled(true);
+  EXPECT_EQ(lanes_enabled(), lanes_available());
+  if (lanes_available()) {
     ASSERT_EQ(convex_overlap_lanes(base.data(), batch, out, overlaps), 1u);
     EXPECT_TRUE(overlaps[0]);
     EXPECT_NEAR(out[0].area, 0.01, 1e-15);  // the strip 0.99 <= y <= 1

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The step (sim/world.h): conservation on a beam-only lattice, determinism, stability estimate.
-#include "sim/clip_lanes.h"
+#include "sim/lanes.h"
 #include "sim/world.h"
 
 #include <gtest/gtest.h>
@@ -341,14 +341,14 @@ std::unique_ptr<World> kicked_world(const Model& model, const PhysicsDef& def, i
 // A kicked world after `steps` steps: its state hash, and what it ran with and came to.
 struct KickedRun {
   uint64_t hash;
-  int threads, contacts, intact_beams, lane_pairs;
+  int threads, contacts, intact_beams, lane_pairs, lane_beams;
 };
 KickedRun run_kicked(const Model& model, const PhysicsDef& def, int threads, int block, uint64_t seed, int steps,
                      int grain = 8) {
   const auto world = kicked_world(model, def, threads, block, seed, grain);
   for (int s = 0; s < steps; ++s) world->step();
   return {state_hash(world->state()), world->thread_count(), world->contact_count(), world->intact_beam_count(),
-          world->lane_pair_count()};
+          world->lane_pair_count(), world->lane_beam_count()};
 }
 
 // Performance issue acceptance: the state after N steps is bit-identical with 1 and 2 threads
@@ -376,23 +376,27 @@ TEST(World, BitIdenticalAcrossThreadCounts) {
   }
 }
 
-// The contact kernel's lanes (sim/clip_lanes.h, AVX-512) clip the bonded neighbours eight at a
-// time with the scalar clipper's arithmetic: a breaking run steps bit for bit as with them off.
-TEST(World, ContactLanesStepAsTheScalarClipper) {
-  if (!overlap_lanes_available()) GTEST_SKIP() << "this CPU has no AVX-512: the lanes take no pair";
+// The vector lanes (AVX-512) clip the bonded neighbours (sim/clip_lanes.h), evaluate the beams
+// (sim/beam_lanes.h) and step the Gear integrator (sim/gear_lanes.h) eight at a time with the
+// scalar code's arithmetic: a breaking run steps bit for bit as with them off.
+TEST(World, LanesStepAsTheScalarCode) {
+  if (!lanes_available()) GTEST_SKIP() << "this CPU has no AVX-512: the lanes take no pair";
   LatticeDef lattice;
   lattice.diameter = 24;
   const Model model = build_model(build_lattice(lattice), 5.0, 5e9, 1e10, lattice.cell);
   PhysicsDef def;
   const KickedRun on = run_kicked(model, def, 2, 256, 5, 400);
-  set_overlap_lanes_enabled(false);
+  set_lanes_enabled(false);
   const KickedRun off = run_kicked(model, def, 2, 256, 5, 400);
-  set_overlap_lanes_enabled(true);
+  set_lanes_enabled(true);
   EXPECT_LT(on.intact_beams, model.beam_count);  // something broke
   EXPECT_GT(on.contacts, 0);
   // The lanes really clipped pairs (most of the contacts), and none with them off.
   EXPECT_GT(on.lane_pairs, on.contacts / 2);
   EXPECT_EQ(off.lane_pairs, 0);
+  // And most of the intact beams (those that may break go to the scalar code).
+  EXPECT_GT(on.lane_beams, on.intact_beams / 2);
+  EXPECT_EQ(off.lane_beams, 0);
   EXPECT_EQ(on.hash, off.hash);
   EXPECT_EQ(on.contacts, off.contacts);
   EXPECT_EQ(on.intact_beams, off.intact_beams);

@@ -526,7 +526,7 @@ void clip_pairs(int rounds) {
   std::vector<double> overlap_ns, contact_ns, lanes_ns;
   std::vector<ConvexOverlap> overlaps(pairs.size()), lane_overlaps(pairs.size());
   std::vector<Contact> contacts(pairs.size());
-  const bool lanes = overlap_lanes_enabled();
+  const bool lanes = lanes_enabled();
   size_t lanes_taken = 0;
   // The same overlaps eight pairs at a time (sim/clip_lanes.h), as World clips them; the pairs
   // the lanes leave, one by one.
@@ -592,7 +592,7 @@ void clip_pairs(int rounds) {
                 lanes_taken, pairs.size(), median(lanes_ns), median(overlap_ns) / median(lanes_ns),
                 scalar_sum == lanes_sum ? "the same bit for bit" : "DIFFERENT");
   } else {
-    std::printf("lanes: off (%s)\n", overlap_lanes_available() ? "switched off" : "this CPU has no AVX-512");
+    std::printf("lanes: off (%s)\n", lanes_available() ? "switched off" : "this CPU has no AVX-512");
   }
   uint64_t checksum = 14695981039346656037ull;  // of the last pass's results (every pass gives the same)
   for (const ConvexOverlap& o : overlaps) checksum = hash_overlap(checksum, o);

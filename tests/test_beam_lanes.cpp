@@ -1,0 +1,262 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The beams' vector lanes (sim/beam_lanes.h) against the scalar evaluate_beam, breaking_ratio and
+// counted_ratio (sim/beam.h), beam by beam and bit for bit, on 10^4 random beams: bonded
+// neighbours stretched, compressed and bent as in a vibrating solid (the beams the lanes are
+// for), beams near their breaking threshold, polygons turned far together or apart, bending past
+// the small-angle arctangent, broken beams, far positions and NaN. And the Gear lanes
+// (sim/gear_lanes.h) against gear.h's loops.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "sim/beam.h"
+#include "sim/beam_lanes.h"
+#include "sim/gear_lanes.h"
+#include "sim/model.h"
+#include "test_random.h"
+
+namespace fragsim {
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Beams b, each between its own polygons 2b and 2b + 1, and the kernel's inputs and outputs.
+struct BeamSet {
+  std::vector<double> x, y, phi, cos_phi, sin_phi;
+  std::vector<int> beam_i, beam_j;
+  std::vector<BeamConstants> constants;
+  std::vector<double> length;
+  std::vector<Vec2> direction0;
+  std::vector<uint8_t> intact;
+  std::vector<double> strain, theta_i, theta_j, ratio, energy, force;
+
+  // l0 and psi0 at random; the beam then stretched by `strain`, its direction turned by `turn`,
+  // the polygons turned by phi_i and phi_j; the centre of i at `centre`.
+  void add(TestRandom& rng, Vec2 centre, double strain0, double turn, double phi_i, double phi_j, bool is_intact) {
+    const int b = static_cast<int>(beam_i.size());
+    const double l0 = rng.uniform(0.5, 1.5), psi0 = rng.uniform(-M_PI, M_PI);
+    const double l = l0 * (1 + strain0), psi = psi0 + turn;
+    x.push_back(centre.x()), y.push_back(centre.y());
+    x.push_back(centre.x() + l * std::cos(psi)), y.push_back(centre.y() + l * std::sin(psi));
+    phi.push_back(phi_i), phi.push_back(phi_j);
+    beam_i.push_back(2 * b), beam_j.push_back(2 * b + 1);
+    constants.push_back(beam_constants(rng.uniform(1e9, 1e10), l0, rng.uniform(0.3, 1.2)));
+    length.push_back(l0);
+    direction0.push_back(Vec2(std::cos(psi0), std::sin(psi0)));
+    intact.push_back(is_intact);
+  }
+  // cos and sin per polygon, as the world keeps them; the outputs filled with a sentinel.
+  void finish() {
+    for (double p : phi) cos_phi.push_back(std::cos(p)), sin_phi.push_back(std::sin(p));
+    const size_t m = beam_i.size();
+    for (auto* v : {&strain, &theta_i, &theta_j, &ratio, &energy}) v->assign(m, -123.0);
+    force.assign(4 * m, -123.0);
+  }
+  BeamArrays arrays(double t_eps, double t_theta, bool stretch_mode) {
+    BeamArrays a;
+    a.x = x.data(), a.y = y.data(), a.phi = phi.data(), a.cos_phi = cos_phi.data(), a.sin_phi = sin_phi.data();
+    a.beam_i = beam_i.data(), a.beam_j = beam_j.data(), a.constants = constants.data(), a.length = length.data();
+    a.direction0 = direction0.data(), a.intact = intact.data();
+    a.t_eps = t_eps, a.t_theta = t_theta, a.stretch_mode = stretch_mode;
+    a.strain = strain.data(), a.theta_i = theta_i.data(), a.theta_j = theta_j.data(), a.ratio = ratio.data();
+    a.energy = energy.data(), a.force = force.data();
+    return a;
+  }
+};
+
+struct Tally {
+  int beams = 0, taken = 0, expected = 0, differ = 0, touched = 0;
+};
+
+// Runs the lanes over every whole batch from `begin` and compares each beam with the scalar code.
+// A beam must be taken exactly when the scalar code evaluates it without its slow paths and it
+// cannot break: intact, small_angle_atan2's series (x > 0, |y| <= x/8), wrap_angle's fast path
+// and a counted ratio below 1.
+Tally compare(BeamSet& s, int begin, double t_eps, double t_theta, BreakMode mode) {
+  s.finish();
+  const BeamArrays a = s.arrays(t_eps, t_theta, mode == BreakMode::kStretch);
+  const int batches = (static_cast<int>(s.beam_i.size()) - begin) / kLanes;
+  std::vector<uint8_t> taken(batches);
+  const int64_t count = evaluate_beams_lanes(a, begin, batches, taken.data());
+  Tally t;
+  t.beams = batches * kLanes;
+  int64_t sum = 0;
+  for (int n = 0; n < batches; ++n) sum += __builtin_popcount(taken[n]);
+  EXPECT_EQ(count, sum);
+  for (int b = begin; b < begin + batches * kLanes; ++b) {
+    const int i = s.beam_i[b], j = s.beam_j[b];
+    const Vec2 d(s.x[j] - s.x[i], s.y[j] - s.y[i]);
+    const BeamEvaluation e =
+        evaluate_beam(s.constants[b], s.length[b], s.direction0[b], d, s.phi[i], s.phi[j], s.cos_phi[i], s.sin_phi[i]);
+    const double ratio = counted_ratio(breaking_ratio(e.strain, e.theta_i, e.theta_j, t_eps, t_theta), e.strain, mode);
+    const Vec2 u_i = rotate(s.direction0[b], s.cos_phi[i], s.sin_phi[i]);
+    const double ay = cross(u_i, d), ax = u_i.dot(d);
+    const double theta_j = s.phi[j] - s.phi[i] + e.theta_i;
+    const bool expected =
+        s.intact[b] && ax > 0 && std::abs(ay) <= 0.125 * ax && theta_j >= -M_PI && theta_j <= M_PI && ratio < 1;
+    const bool lane = taken[(b - begin) / kLanes] >> ((b - begin) % kLanes) & 1;
+    t.expected += expected;
+    t.taken += lane;
+    if (lane != expected) ++t.differ;
+    if (lane) {
+      const double* f = &s.force[4 * b];
+      const bool same = same_bits(s.strain[b], e.strain) && same_bits(s.theta_i[b], e.theta_i) &&
+                        same_bits(s.theta_j[b], e.theta_j) && same_bits(s.ratio[b], ratio) &&
+                        same_bits(s.energy[b], e.energy) && same_bits(f[0], e.force_j.x()) &&
+                        same_bits(f[1], e.force_j.y()) && same_bits(f[2], e.torque_j) && same_bits(f[3], e.torque_i);
+      if (!same) {
+        ++t.differ;
+        ADD_FAILURE() << "beam " << b << ": strain " << s.strain[b] << " vs " << e.strain << ", theta_i "
+                      << s.theta_i[b] << " vs " << e.theta_i << ", force " << f[0] << " vs " << e.force_j.x();
+      }
+    } else {
+      // Not taken: only its force slot may have been written.
+      t.touched += s.strain[b] != -123.0 || s.theta_i[b] != -123.0 || s.theta_j[b] != -123.0 || s.ratio[b] != -123.0 ||
+                   s.energy[b] != -123.0;
+    }
+  }
+  // Nothing outside the batches.
+  for (int b = 0; b < begin; ++b) t.touched += s.strain[b] != -123.0 || s.force[4 * b] != -123.0;
+  for (size_t b = begin + batches * kLanes; b < s.beam_i.size(); ++b)
+    t.touched += s.strain[b] != -123.0 || s.force[4 * b] != -123.0;
+  return t;
+}
+
+Vec2 near_origin(TestRandom& rng) { return Vec2(rng.uniform(-50, 50), rng.uniform(-50, 50)); }
+
+TEST(BeamLanes, MatchesTheScalarBeamBitForBit) {
+  if (!lanes_available()) GTEST_SKIP() << "this CPU has no AVX-512: the lanes take no beam";
+  TestRandom rng(20261222);
+  // 10^4 beams (the paper's thresholds, t_eps 0.03 and t_theta 4 degrees): 6000 of a vibrating
+  // solid, 1000 near the threshold, 500 turned far together, 500 turned far apart, 500 bent past
+  // 1/8 rad, 500 broken, 500 far from the origin, 500 with a NaN.
+  const double t_eps = 0.03, t_theta = 4.0 * M_PI / 180;
+  BeamSet s;
+  for (int k = 0; k < 6000; ++k) {
+    const double turn = rng.uniform(-0.03, 0.03);
+    s.add(rng, near_origin(rng), rng.uniform(-0.02, 0.02), turn, rng.uniform(-0.03, 0.03), rng.uniform(-0.03, 0.03),
+          true);
+  }
+  for (int k = 0; k < 1000; ++k)
+    s.add(rng, near_origin(rng), rng.uniform(0.02, 0.04), 0, rng.uniform(-0.06, 0.06), rng.uniform(-0.06, 0.06), true);
+  for (int k = 0; k < 500; ++k) {
+    const double turn = rng.uniform(-20, 20);  // the solid's piece turned as a whole
+    s.add(rng, near_origin(rng), rng.uniform(-0.01, 0.01), turn, turn + rng.uniform(-0.02, 0.02),
+          turn + rng.uniform(-0.02, 0.02), true);
+  }
+  for (int k = 0; k < 500; ++k) s.add(rng, near_origin(rng), 0.001, 0, rng.uniform(-4, 4), rng.uniform(-4, 4), true);
+  for (int k = 0; k < 500; ++k)
+    s.add(rng, near_origin(rng), 0.001, rng.uniform(0.12, 0.2) * (k % 2 ? 1 : -1), 0, 0, true);
+  for (int k = 0; k < 500; ++k) s.add(rng, near_origin(rng), 0.001, 0.01, 0.01, 0.01, false);
+  for (int k = 0; k < 500; ++k)
+    s.add(rng, Vec2(rng.uniform(-1e4, 1e4), rng.uniform(-1e4, 1e4)), rng.uniform(-0.02, 0.02), 0.01, 0.01, -0.01, true);
+  for (int k = 0; k < 500; ++k) {
+    s.add(rng, near_origin(rng), 0.001, 0.01, 0.01, -0.01, true);
+    const int b = static_cast<int>(s.beam_i.size()) - 1;
+    switch (k % 4) {
+      case 0:
+        s.x[s.beam_j[b]] = NAN;
+        break;
+      case 1:
+        s.y[s.beam_i[b]] = NAN;
+        break;
+      case 2:
+        s.phi[s.beam_j[b]] = NAN;
+        break;
+      default:
+        s.phi[s.beam_i[b]] = NAN;
+        break;  // its cos and sin NaN too
+    }
+  }
+  // Shuffled, so that the batches mix the kinds (beam order does not matter to the lanes).
+  const int m = static_cast<int>(s.beam_i.size());
+  for (int b = m - 1; b > 0; --b) {
+    const int c = rng.integer(0, b);
+    std::swap(s.beam_i[b], s.beam_i[c]), std::swap(s.beam_j[b], s.beam_j[c]);
+    std::swap(s.constants[b], s.constants[c]), std::swap(s.length[b], s.length[c]);
+    std::swap(s.direction0[b], s.direction0[c]), std::swap(s.intact[b], s.intact[c]);
+  }
+  BeamSet all_mode = s;
+  const Tally t = compare(s, 0, t_eps, t_theta, BreakMode::kStretch);
+  EXPECT_EQ(t.beams, 10000);
+  EXPECT_EQ(t.differ, 0);
+  EXPECT_EQ(t.touched, 0);
+  // The lanes must really take most beams, or this test compares nothing (measured: 7008; 6921
+  // in mode "all").
+  EXPECT_EQ(t.taken, t.expected);
+  EXPECT_GT(t.taken, 6500);
+  EXPECT_LT(t.taken, 9000);  // and leave the others (broken, NaN, bent, about to break)
+  // Mode "all" (a compressed beam counts too), from an odd first beam (a batch not on 8).
+  const Tally u = compare(all_mode, 3, t_eps, t_theta, BreakMode::kAll);
+  EXPECT_EQ(u.beams, 9992);
+  EXPECT_EQ(u.differ, 0);
+  EXPECT_EQ(u.touched, 0);
+  EXPECT_EQ(u.taken, u.expected);
+  EXPECT_GT(u.taken, 6000);
+}
+
+TEST(BeamLanes, SwitchedOffTakesNothing) {
+  TestRandom rng(7);
+  BeamSet s;
+  for (int k = 0; k < kLanes; ++k) s.add(rng, Vec2::Zero(), 0.001, 0.001, 0.001, 0.001, true);
+  s.finish();
+  uint8_t taken = 0xff;
+  set_lanes_enabled(false);
+  EXPECT_EQ(evaluate_beams_lanes(s.arrays(0.03, 0.07, true), 0, 1, &taken), -1);
+  set_lanes_enabled(true);
+  EXPECT_EQ(taken, 0xff);
+  EXPECT_EQ(s.strain[0], -123.0);
+  EXPECT_EQ(s.force[0], -123.0);
+  if (lanes_available()) {
+    EXPECT_EQ(evaluate_beams_lanes(s.arrays(0.03, 0.07, true), 0, 1, &taken), kLanes);
+    EXPECT_EQ(taken, 0xff);
+    EXPECT_NEAR(s.strain[0], 0.001, 1e-12);
+  }
+}
+
+// gear_predict_lanes and gear_correct_lanes against gear.h's loops, on ranges that start and end
+// off a vector's width and on values of every size (and a NaN, an infinity and zeros).
+TEST(GearLanes, MatchTheScalarGearBitForBit) {
+  if (!lanes_available()) GTEST_SKIP() << "this CPU has no AVX-512: the lanes do no polygon";
+  TestRandom rng(11);
+  const size_t n = 1000;
+  GearArrays r;
+  for (auto& a : r) {
+    a.resize(n);
+    for (double& v : a) v = rng.uniform(-1, 1) * std::pow(10.0, rng.uniform(-12, 12));
+  }
+  r[3][17] = NAN, r[5][100] = INFINITY, r[1][200] = 0.0, r[2][201] = -0.0;
+  std::vector<double> force(n), mass(n);
+  for (size_t k = 0; k < n; ++k) force[k] = rng.uniform(-1e9, 1e9), mass[k] = rng.uniform(1e-3, 10);
+  struct Range {
+    size_t begin, end;
+  };
+  for (const Range range : {Range{0, n}, Range{3, 997}, Range{5, 12}, Range{0, 7}, Range{8, 16}, Range{500, 500}}) {
+    GearArrays lanes = r, scalar = r;
+    ASSERT_TRUE(gear_predict_lanes(lanes, range.begin, range.end));
+    gear_predict(scalar, range.begin, range.end);
+    ASSERT_TRUE(
+        gear_correct_lanes(lanes, force.data(), mass.data(), 3.7e-9, kGearCorrector[0], range.begin, range.end));
+    gear_correct(scalar, force.data(), mass.data(), 3.7e-9, kGearCorrector[0], range.begin, range.end);
+    int differ = 0, changed = 0;
+    for (int k = 0; k < 6; ++k)
+      for (size_t e = 0; e < n; ++e) {
+        differ += !same_bits(lanes[k][e], scalar[k][e]);
+        changed += !same_bits(lanes[k][e], r[k][e]);
+      }
+    EXPECT_EQ(differ, 0) << "range " << range.begin << ".." << range.end;
+    // Most of the range's elements change (a check that the loops ran; an addend far below an
+    // element's ulp leaves it as it was).
+    EXPECT_GE(changed, 3 * static_cast<int>(range.end - range.begin)) << "range " << range.begin << ".." << range.end;
+  }
+  set_lanes_enabled(false);
+  EXPECT_FALSE(gear_predict_lanes(r, 0, n));
+  EXPECT_FALSE(gear_correct_lanes(r, force.data(), mass.data(), 1, kGearCorrector[0], 0, n));
+  set_lanes_enabled(true);
+}
+
+}  // namespace
+}  // namespace fragsim
