@@ -32,36 +32,44 @@ namespace hn = hwy::HWY_NAMESPACE;
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX3
 
 using D = hn::FixedTag<double, kLanes>;
-using DI = hn::RebindToSigned<D>;
-using D32 = hn::Rebind<int32_t, DI>;
 using V = hn::Vec<D>;
 using M = hn::Mask<D>;
 
 static_assert(sizeof(BeamConstants) == 4 * sizeof(double), "BeamConstants: alpha, beta, delta, c");
 static_assert(sizeof(Vec2) == 2 * sizeof(double), "Vec2: x, y");
 
-// Beams [b, b + kLanes): returns the lanes taken.
-HWY_INLINE unsigned Batch(const BeamArrays& a, int64_t b) {
+// Beams [b, b + kLanes): returns the lanes done (the broken beams among them) and adds the intact
+// beams it evaluated to *evaluated.
+HWY_INLINE unsigned Batch(const BeamArrays& a, int64_t b, int64_t* evaluated) {
   const D d;
-  const DI di;
-  const D32 d32;
   auto k = [&](double value) HWY_ATTR { return hn::Set(d, value); };
   uint8_t intact_bits[8] = {};
   for (int lane = 0; lane < kLanes; ++lane) intact_bits[0] |= static_cast<uint8_t>((a.intact[b + lane] != 0) << lane);
-  if (intact_bits[0] == 0) return 0;
+  if (intact_bits[0] == 0) {  // all broken: zero forces (what the scalar code writes for a broken beam)
+    for (int r = 0; r < 4; ++r) hn::StoreU(hn::Zero(d), d, a.force + 4 * b + r * kLanes);
+    return 0xff;
+  }
   const M intact = hn::LoadMaskBits(d, intact_bits);
 
-  const auto i = hn::PromoteTo(di, hn::LoadU(d32, a.beam_i + b));
-  const auto j = hn::PromoteTo(di, hn::LoadU(d32, a.beam_j + b));
+  const int* i = a.beam_i + b;
+  const int* j = a.beam_j + b;
+  // Per-element loads, not gathers: a gather of eight doubles costs more than eight loads on the
+  // machine measured (docs/performance.md#lanes; the explosion's beams 0.28 s with gathers,
+  // 0.23 s so).
+  auto gather = [&](const double* base, const int* index) HWY_ATTR {
+    alignas(64) double t[kLanes];
+    for (int lane = 0; lane < kLanes; ++lane) t[lane] = base[index[lane]];
+    return hn::Load(d, t);
+  };
   V alpha, beta, delta, c_flex;
   hn::LoadInterleaved4(d, &a.constants[b].alpha, alpha, beta, delta, c_flex);
   V u0x, u0y;
   hn::LoadInterleaved2(d, a.direction0[b].data(), u0x, u0y);
   const V l0 = hn::LoadU(d, a.length + b);
-  const V phi_i = hn::GatherIndex(d, a.phi, i), phi_j = hn::GatherIndex(d, a.phi, j);
-  const V cos_i = hn::GatherIndex(d, a.cos_phi, i), sin_i = hn::GatherIndex(d, a.sin_phi, i);
-  const V dx = hn::Sub(hn::GatherIndex(d, a.x, j), hn::GatherIndex(d, a.x, i));
-  const V dy = hn::Sub(hn::GatherIndex(d, a.y, j), hn::GatherIndex(d, a.y, i));
+  const V phi_i = gather(a.phi, i), phi_j = gather(a.phi, j);
+  const V cos_i = gather(a.cos_phi, i), sin_i = gather(a.sin_phi, i);
+  const V dx = hn::Sub(gather(a.x, j), gather(a.x, i));
+  const V dy = hn::Sub(gather(a.y, j), gather(a.y, i));
 
   // evaluate_beam.
   const V l = hn::Sqrt(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)));
@@ -111,21 +119,21 @@ HWY_INLINE unsigned Batch(const BeamArrays& a, int64_t b) {
   hn::BlendedStore(theta_j, taken, d, a.theta_j + b);
   hn::BlendedStore(counted, taken, d, a.ratio + b);
   hn::BlendedStore(energy, taken, d, a.energy + b);
-  hn::StoreInterleaved4(fx, fy, torque_j, torque_i, d, a.force + 4 * b);
+  // The force: zero for a broken beam (its other outputs untouched, as in the scalar code).
+  hn::StoreInterleaved4(hn::IfThenElseZero(intact, fx), hn::IfThenElseZero(intact, fy),
+                        hn::IfThenElseZero(intact, torque_j), hn::IfThenElseZero(intact, torque_i), d, a.force + 4 * b);
   uint8_t taken_bits[8] = {};
   hn::StoreMaskBits(d, taken, taken_bits);
-  return taken_bits[0];
+  *evaluated += __builtin_popcount(taken_bits[0]);
+  return taken_bits[0] | static_cast<uint8_t>(~intact_bits[0]);
 }
 
 // One loop over the batches, so that the out-of-order core overlaps one batch's long chain
-// (gathers, square root, three divisions in a row) with the next.
-int64_t BeamKernel(const BeamArrays& a, int64_t begin, int64_t batches, uint8_t* taken) {
-  int64_t count = 0;
-  for (int64_t n = 0; n < batches; ++n) {
-    taken[n] = static_cast<uint8_t>(Batch(a, begin + n * kLanes));
-    count += __builtin_popcount(taken[n]);
-  }
-  return count;
+// (square root, three divisions in a row) with the next.
+int64_t BeamKernel(const BeamArrays& a, int64_t begin, int64_t batches, uint8_t* done) {
+  int64_t evaluated = 0;
+  for (int64_t n = 0; n < batches; ++n) done[n] = static_cast<uint8_t>(Batch(a, begin + n * kLanes, &evaluated));
+  return evaluated;
 }
 
 #else  // no kernel for this target
@@ -142,9 +150,9 @@ HWY_AFTER_NAMESPACE();
 namespace fragsim {
 HWY_EXPORT(BeamKernel);
 
-int64_t evaluate_beams_lanes(const BeamArrays& a, int64_t begin, int64_t batches, uint8_t* taken) {
+int64_t evaluate_beams_lanes(const BeamArrays& a, int64_t begin, int64_t batches, uint8_t* done) {
   if (!lanes_enabled()) return -1;
-  return HWY_DYNAMIC_DISPATCH(BeamKernel)(a, begin, batches, taken);
+  return HWY_DYNAMIC_DISPATCH(BeamKernel)(a, begin, batches, done);
 }
 }  // namespace fragsim
 #endif

@@ -5,7 +5,7 @@
 // Each lane does evaluate_beam, breaking_ratio and counted_ratio (beam.h) with the same
 // arithmetic in the same order, so what it stores is the scalar code's bit for bit (test
 // BeamLanes.MatchesTheScalarBeamBitForBit). The beams it does not take are left to the caller:
-// broken ones, bending angles past the small-angle arctangent or the wrap's fast path, and any
+// bending angles past the small-angle arctangent or the wrap's fast path, and any
 // whose counted breaking ratio is not below 1 (it may break; NaN too).
 #pragma once
 
@@ -34,12 +34,13 @@ struct BeamArrays {
   double* force = nullptr;
 };
 
-// The beams [begin, begin + kLanes batches), kLanes at a time: taken[n] is the mask of batch n's
-// lanes (bit L: beam begin + kLanes n + L) whose strain, angles, ratio, energy and force it wrote
-// as the scalar code would for an intact beam that does not break. The other beams' force slots
-// are written with values to be overwritten; their other outputs are untouched. Each beam's
-// outputs depend on its own inputs only, so the caller may evaluate the others afterwards.
-// Returns how many beams it took, or -1 (writing nothing) when lanes are off or unavailable.
-int64_t evaluate_beams_lanes(const BeamArrays& a, int64_t begin, int64_t batches, uint8_t* taken);
+// The beams [begin, begin + kLanes batches), kLanes at a time: done[n] is the mask of batch n's
+// lanes (bit L: beam begin + kLanes n + L) it did as the scalar code would: the intact beams that
+// do not break (their strain, angles, ratio, energy and force written) and the broken beams
+// (their force zero, their other outputs untouched). The other beams' force slots are written
+// with values to be overwritten; their other outputs are untouched. Each beam's outputs depend
+// on its own inputs only, so the caller may evaluate the others afterwards. Returns how many
+// intact beams it evaluated, or -1 (writing nothing) when lanes are off or unavailable.
+int64_t evaluate_beams_lanes(const BeamArrays& a, int64_t begin, int64_t batches, uint8_t* done);
 
 }  // namespace fragsim

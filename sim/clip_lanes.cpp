@@ -155,12 +155,21 @@ unsigned Kernel(const Vec2* base, const OverlapBatch& batch, ConvexOverlap* out,
   };
   const VI k1 = successor(k0), k2 = successor(k1);
   const VI k_last = hn::IfThenElse(hn::Eq(k0, zero_i), hn::Sub(n_b, one_i), hn::Sub(k0, one_i));
-  auto gather_x = [&](VI vertex) HWY_ATTR { return hn::GatherIndex(d, xy, hn::Add(vertex, vertex)); };
-  auto gather_y = [&](VI vertex) HWY_ATTR { return hn::GatherIndex(d, xy + 1, hn::Add(vertex, vertex)); };
-  const V b0x = gather_x(hn::Add(b_begin, k0)), b0y = gather_y(hn::Add(b_begin, k0));
-  const V b1x = gather_x(hn::Add(b_begin, k1)), b1y = gather_y(hn::Add(b_begin, k1));
-  const V b2x = gather_x(hn::Add(b_begin, k2)), b2y = gather_y(hn::Add(b_begin, k2));
-  const V blx = gather_x(hn::Add(b_begin, k_last)), bly = gather_y(hn::Add(b_begin, k_last));
+  // Each lane's vertex, x into *x and y into *y: per-element loads, not two gathers (a gather of
+  // eight doubles costs more than eight loads on the machine measured, docs/performance.md#lanes).
+  auto gather = [&](VI vertex, V* x, V* y) HWY_ATTR {
+    alignas(64) int64_t index[kOverlapLanes];
+    alignas(64) double tx[kOverlapLanes], ty[kOverlapLanes];
+    hn::Store(vertex, di, index);
+    for (int lane = 0; lane < kOverlapLanes; ++lane) tx[lane] = xy[2 * index[lane]], ty[lane] = xy[2 * index[lane] + 1];
+    *x = hn::Load(d, tx);
+    *y = hn::Load(d, ty);
+  };
+  V b0x, b0y, b1x, b1y, b2x, b2y, blx, bly;
+  gather(hn::Add(b_begin, k0), &b0x, &b0y);
+  gather(hn::Add(b_begin, k1), &b1x, &b1y);
+  gather(hn::Add(b_begin, k2), &b2x, &b2y);
+  gather(hn::Add(b_begin, k_last), &blx, &bly);
   auto edge_tag = [&](VI k) HWY_ATTR { return hn::ConvertTo(d, hn::Not(k)); };  // ~k
 
   // A's vertices into rows; rows past a lane's count repeat its last vertex (read, never kept).
@@ -170,8 +179,7 @@ unsigned Kernel(const Vec2* base, const OverlapBatch& batch, ConvexOverlap* out,
     const VI last = hn::Max(hn::Sub(n_a, one_i), zero_i);
     for (int r = 0; r < a_rows; ++r) {
       const VI vertex = hn::Add(a_begin, hn::Min(hn::Set(di, r), last));
-      p.x[r] = gather_x(vertex);
-      p.y[r] = gather_y(vertex);
+      gather(vertex, &p.x[r], &p.y[r]);
       p.tag[r] = row_index(r);
     }
   }

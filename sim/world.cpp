@@ -648,16 +648,17 @@ void World::beam_block(int* next, int z, int* intact, int* broke, int* lanes) {
     // Beams are sorted by i: the block's are those before the first with i >= z.
     const int end = static_cast<int>(std::lower_bound(model_.beam_i.begin() + *next, model_.beam_i.end(), z) -
                                      model_.beam_i.begin());
-    uint8_t taken[64];  // per batch, the lanes the kernel took
+    uint8_t done[64];  // per batch, the lanes the kernel did
     for (int batches; (batches = std::min<int>(64, (end - *next) / kLanes)) > 0;) {
-      const int64_t count = evaluate_beams_lanes(a, *next, batches, taken);
+      const int64_t count = evaluate_beams_lanes(a, *next, batches, done);
       if (count < 0) break;  // lanes off
       std::memset(&beam_broke_[*next], 0, static_cast<size_t>(batches) * kLanes);
       *intact += static_cast<int>(count);
       *lanes += static_cast<int>(count);
       for (int n = 0; n < batches; ++n, *next += kLanes)
-        for (int lane = 0; lane < kLanes; ++lane)
-          if (!(taken[n] >> lane & 1)) evaluate(*next + lane);
+        if (done[n] != 0xff)
+          for (int lane = 0; lane < kLanes; ++lane)
+            if (!(done[n] >> lane & 1)) evaluate(*next + lane);
     }
   }
   for (; *next < model_.beam_count && model_.beam_i[*next] < z; ++*next) evaluate(*next);

@@ -68,25 +68,33 @@ struct BeamSet {
 };
 
 struct Tally {
-  int beams = 0, taken = 0, expected = 0, differ = 0, touched = 0;
+  int beams = 0, taken = 0, expected = 0, differ = 0, touched = 0, broken = 0;
 };
 
 // Runs the lanes over every whole batch from `begin` and compares each beam with the scalar code.
-// A beam must be taken exactly when the scalar code evaluates it without its slow paths and it
-// cannot break: intact, small_angle_atan2's series (x > 0, |y| <= x/8), wrap_angle's fast path
-// and a counted ratio below 1.
+// An intact beam must be taken exactly when the scalar code evaluates it without its slow paths
+// and it cannot break: small_angle_atan2's series (x > 0, |y| <= x/8), wrap_angle's fast path and
+// a counted ratio below 1. A broken beam must be done too: its force zero, nothing else written.
 Tally compare(BeamSet& s, int begin, double t_eps, double t_theta, BreakMode mode) {
   s.finish();
   const BeamArrays a = s.arrays(t_eps, t_theta, mode == BreakMode::kStretch);
   const int batches = (static_cast<int>(s.beam_i.size()) - begin) / kLanes;
-  std::vector<uint8_t> taken(batches);
-  const int64_t count = evaluate_beams_lanes(a, begin, batches, taken.data());
+  std::vector<uint8_t> done(batches);
+  const int64_t count = evaluate_beams_lanes(a, begin, batches, done.data());
   Tally t;
   t.beams = batches * kLanes;
-  int64_t sum = 0;
-  for (int n = 0; n < batches; ++n) sum += __builtin_popcount(taken[n]);
-  EXPECT_EQ(count, sum);
   for (int b = begin; b < begin + batches * kLanes; ++b) {
+    const bool lane = done[(b - begin) / kLanes] >> ((b - begin) % kLanes) & 1;
+    const double* f = &s.force[4 * b];
+    const bool untouched = s.strain[b] == -123.0 && s.theta_i[b] == -123.0 && s.theta_j[b] == -123.0 &&
+                           s.ratio[b] == -123.0 && s.energy[b] == -123.0;
+    if (!s.intact[b]) {
+      ++t.broken;
+      const bool zero = same_bits(f[0], 0.0) && same_bits(f[1], 0.0) && same_bits(f[2], 0.0) && same_bits(f[3], 0.0);
+      t.differ += !lane || !zero;
+      t.touched += !untouched;
+      continue;
+    }
     const int i = s.beam_i[b], j = s.beam_j[b];
     const Vec2 d(s.x[j] - s.x[i], s.y[j] - s.y[i]);
     const BeamEvaluation e =
@@ -95,14 +103,11 @@ Tally compare(BeamSet& s, int begin, double t_eps, double t_theta, BreakMode mod
     const Vec2 u_i = rotate(s.direction0[b], s.cos_phi[i], s.sin_phi[i]);
     const double ay = cross(u_i, d), ax = u_i.dot(d);
     const double theta_j = s.phi[j] - s.phi[i] + e.theta_i;
-    const bool expected =
-        s.intact[b] && ax > 0 && std::abs(ay) <= 0.125 * ax && theta_j >= -M_PI && theta_j <= M_PI && ratio < 1;
-    const bool lane = taken[(b - begin) / kLanes] >> ((b - begin) % kLanes) & 1;
+    const bool expected = ax > 0 && std::abs(ay) <= 0.125 * ax && theta_j >= -M_PI && theta_j <= M_PI && ratio < 1;
     t.expected += expected;
     t.taken += lane;
     if (lane != expected) ++t.differ;
     if (lane) {
-      const double* f = &s.force[4 * b];
       const bool same = same_bits(s.strain[b], e.strain) && same_bits(s.theta_i[b], e.theta_i) &&
                         same_bits(s.theta_j[b], e.theta_j) && same_bits(s.ratio[b], ratio) &&
                         same_bits(s.energy[b], e.energy) && same_bits(f[0], e.force_j.x()) &&
@@ -113,11 +118,10 @@ Tally compare(BeamSet& s, int begin, double t_eps, double t_theta, BreakMode mod
                       << s.theta_i[b] << " vs " << e.theta_i << ", force " << f[0] << " vs " << e.force_j.x();
       }
     } else {
-      // Not taken: only its force slot may have been written.
-      t.touched += s.strain[b] != -123.0 || s.theta_i[b] != -123.0 || s.theta_j[b] != -123.0 || s.ratio[b] != -123.0 ||
-                   s.energy[b] != -123.0;
+      t.touched += !untouched;  // not taken: only its force slot may have been written
     }
   }
+  EXPECT_EQ(count, t.taken);  // the intact beams evaluated
   // Nothing outside the batches.
   for (int b = 0; b < begin; ++b) t.touched += s.strain[b] != -123.0 || s.force[4 * b] != -123.0;
   for (size_t b = begin + batches * kLanes; b < s.beam_i.size(); ++b)
@@ -182,13 +186,14 @@ TEST(BeamLanes, MatchesTheScalarBeamBitForBit) {
   BeamSet all_mode = s;
   const Tally t = compare(s, 0, t_eps, t_theta, BreakMode::kStretch);
   EXPECT_EQ(t.beams, 10000);
+  EXPECT_EQ(t.broken, 500);
   EXPECT_EQ(t.differ, 0);
   EXPECT_EQ(t.touched, 0);
   // The lanes must really take most beams, or this test compares nothing (measured: 7008; 6921
   // in mode "all").
   EXPECT_EQ(t.taken, t.expected);
   EXPECT_GT(t.taken, 6500);
-  EXPECT_LT(t.taken, 9000);  // and leave the others (broken, NaN, bent, about to break)
+  EXPECT_LT(t.taken, 9000);  // and leave the others (NaN, bent, about to break)
   // Mode "all" (a compressed beam counts too), from an odd first beam (a batch not on 8).
   const Tally u = compare(all_mode, 3, t_eps, t_theta, BreakMode::kAll);
   EXPECT_EQ(u.beams, 9992);
@@ -214,6 +219,23 @@ TEST(BeamLanes, SwitchedOffTakesNothing) {
     EXPECT_EQ(evaluate_beams_lanes(s.arrays(0.03, 0.07, true), 0, 1, &taken), kLanes);
     EXPECT_EQ(taken, 0xff);
     EXPECT_NEAR(s.strain[0], 0.001, 1e-12);
+  }
+}
+
+// A batch of broken beams only: done, forces zero, nothing else written, none evaluated.
+TEST(BeamLanes, BrokenBatchZeroesItsForces) {
+  if (!lanes_available()) GTEST_SKIP() << "this CPU has no AVX-512: the lanes take no beam";
+  TestRandom rng(8);
+  BeamSet s;
+  for (int k = 0; k < 2 * kLanes; ++k) s.add(rng, Vec2::Zero(), 0.001, 0.001, 0.001, 0.001, k < kLanes);
+  s.finish();
+  uint8_t done[2] = {0, 0};
+  EXPECT_EQ(evaluate_beams_lanes(s.arrays(0.03, 0.07, true), 0, 2, done), kLanes);
+  EXPECT_EQ(done[0], 0xff);
+  EXPECT_EQ(done[1], 0xff);
+  for (int b = kLanes; b < 2 * kLanes; ++b) {
+    EXPECT_EQ(s.strain[b], -123.0);
+    for (int c = 0; c < 4; ++c) EXPECT_TRUE(same_bits(s.force[4 * b + c], 0.0));
   }
 }
 
