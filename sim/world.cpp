@@ -17,6 +17,7 @@
 #include "sim/clip_lanes.h"
 #include "sim/contact.h"
 #include "sim/gear_lanes.h"
+#include "sim/geometry_lanes.h"
 #include "sim/parallel.h"
 
 namespace fragsim {
@@ -353,21 +354,13 @@ void World::evaluate_forces() {
 // Polygons [begin, end): reads predicted x, y, phi; writes cos and sin of phi, the world-frame
 // vertices and the bounding boxes.
 void World::geometry_range(int64_t begin, int64_t end) {
-  for (int k = static_cast<int>(begin); k < end; ++k) {
-    const double c = std::cos(state_.phi[0][k]), s = std::sin(state_.phi[0][k]);
-    cos_phi_[k] = c;
-    sin_phi_[k] = s;
-    // The vertices (as world_vertices) and their bounding box in one pass.
-    const Vec2 centre = position(k);
-    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-    for (int v = model_.vertex_begin[k]; v < model_.vertex_begin[k + 1]; ++v) {
-      const Vec2 p = centre + rotate(model_.local_vertices[v], c, s);
-      vertices_[v] = p;
-      x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
-      y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
-    }
-    box_min_x_[k] = x0, box_max_x_[k] = x1, box_min_y_[k] = y0, box_max_y_[k] = y1;
-  }
+  GeometryArrays g;
+  g.x = state_.x[0].data(), g.y = state_.y[0].data(), g.phi = state_.phi[0].data();
+  g.vertex_begin = model_.vertex_begin.data(), g.local = model_.local_vertices.data(), g.world = vertices_.data();
+  g.cos_phi = cos_phi_.data(), g.sin_phi = sin_phi_.data();
+  g.box_min_x = box_min_x_.data(), g.box_max_x = box_max_x_.data();
+  g.box_min_y = box_min_y_.data(), g.box_max_y = box_max_y_.data();
+  if (!geometry_lanes(g, begin, end)) geometry_scalar(g, begin, end);
 }
 
 // Reads centroids; rebuilds the Verlet pair list, its beam lookup and its CSR when needed.

@@ -6,7 +6,7 @@ add_executable(fragsim_tests
   test_polygon.cpp
   test_clip.cpp
   test_clip_lanes.cpp
-  test_beam_lanes.cpp
+  test_lanes.cpp
   test_lattice.cpp
   test_contact.cpp
   test_plate.cpp

@@ -3,8 +3,9 @@
 // counted_ratio (sim/beam.h), beam by beam and bit for bit, on 10^4 random beams: bonded
 // neighbours stretched, compressed and bent as in a vibrating solid (the beams the lanes are
 // for), beams near their breaking threshold, polygons turned far together or apart, bending past
-// the small-angle arctangent, broken beams, far positions and NaN. And the Gear lanes
-// (sim/gear_lanes.h) against gear.h's loops.
+// the small-angle arctangent, broken beams, far positions and NaN. The Gear lanes
+// (sim/gear_lanes.h) against gear.h's loops, and the geometry lanes (sim/geometry_lanes.h)
+// against the scalar geometry. (The contact lanes have their own file, test_clip_lanes.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "sim/beam.h"
 #include "sim/beam_lanes.h"
 #include "sim/gear_lanes.h"
+#include "sim/geometry_lanes.h"
 #include "sim/model.h"
 #include "test_random.h"
 
@@ -278,6 +280,68 @@ TEST(GearLanes, MatchTheScalarGearBitForBit) {
   EXPECT_FALSE(gear_predict_lanes(r, 0, n));
   EXPECT_FALSE(gear_correct_lanes(r, force.data(), mass.data(), 1, kGearCorrector[0], 0, n));
   set_lanes_enabled(true);
+}
+
+// geometry_lanes against geometry_scalar on 2000 random polygons of 3 to 14 vertices (two
+// vectors' worth past 8), turned by any angle, near and far from the origin, a few with a NaN
+// vertex; over a range that starts and ends inside the list, so that the vertices around it must
+// stay untouched.
+TEST(GeometryLanes, MatchesTheScalarGeometry) {
+  if (!lanes_available()) GTEST_SKIP() << "this CPU has no AVX-512: the lanes do no polygon";
+  TestRandom rng(12);
+  const int n = 2000;
+  std::vector<double> x(n), y(n), phi(n);
+  std::vector<int> begin{0};
+  std::vector<Vec2> local;
+  for (int k = 0; k < n; ++k) {
+    const double scale = k % 10 == 0 ? 1e4 : 50;
+    x[k] = rng.uniform(-scale, scale), y[k] = rng.uniform(-scale, scale), phi[k] = rng.uniform(-40, 40);
+    const int m = rng.integer(3, 14);
+    for (int v = 0; v < m; ++v) {
+      const double a = 2 * M_PI * v / m;
+      local.push_back(Vec2(rng.uniform(0.3, 1) * std::cos(a), rng.uniform(0.3, 1) * std::sin(a)));
+    }
+    if (k % 97 == 5) local[local.size() - 1 - k % 3].x() = NAN;  // the box leaves it out
+    begin.push_back(static_cast<int>(local.size()));
+  }
+  struct Out {
+    std::vector<Vec2> world;
+    std::vector<double> c, s, x0, x1, y0, y1;
+  };
+  auto run = [&](bool lanes) {
+    Out o;
+    o.world.assign(local.size(), Vec2(-7, -7));
+    for (auto* v : {&o.c, &o.s, &o.x0, &o.x1, &o.y0, &o.y1}) v->assign(n, -7);
+    GeometryArrays g;
+    g.x = x.data(), g.y = y.data(), g.phi = phi.data(), g.vertex_begin = begin.data(), g.local = local.data();
+    g.world = o.world.data(), g.cos_phi = o.c.data(), g.sin_phi = o.s.data();
+    g.box_min_x = o.x0.data(), g.box_max_x = o.x1.data(), g.box_min_y = o.y0.data(), g.box_max_y = o.y1.data();
+    if (lanes)
+      EXPECT_TRUE(geometry_lanes(g, 3, n - 2));
+    else
+      geometry_scalar(g, 3, n - 2);
+    return o;
+  };
+  const Out a = run(true), b = run(false);
+  int differ = 0, untouched = 0;
+  for (size_t v = 0; v < local.size(); ++v) {
+    differ += !same_bits(a.world[v].x(), b.world[v].x()) || !same_bits(a.world[v].y(), b.world[v].y());
+    untouched += a.world[v].x() == -7 && a.world[v].y() == -7;
+  }
+  int box_differ = 0;
+  for (int k = 0; k < n; ++k) {
+    differ += !same_bits(a.c[k], b.c[k]) || !same_bits(a.s[k], b.s[k]);
+    // The same number (the sign of a zero aside): == on the values, and neither is NaN.
+    box_differ += !(a.x0[k] == b.x0[k] && a.x1[k] == b.x1[k] && a.y0[k] == b.y0[k] && a.y1[k] == b.y1[k]);
+  }
+  EXPECT_EQ(differ, 0);
+  EXPECT_EQ(box_differ, 0);
+  // The vertices of polygons 0-2 and n-2, n-1 only, untouched by both.
+  const int outside = begin[3] + (begin[n] - begin[n - 2]);
+  EXPECT_EQ(untouched, outside);
+  EXPECT_EQ(a.c[2], -7.0);
+  EXPECT_EQ(a.c[n - 2], -7.0);
+  EXPECT_NE(a.c[3], -7.0);
 }
 
 }  // namespace
