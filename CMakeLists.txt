@@ -53,6 +53,7 @@ add_library(fragsim_sim STATIC
   sim/beam_lanes.cpp
   sim/gear_lanes.cpp
   sim/geometry_lanes.cpp
+  sim/separation_lanes.cpp
   sim/model.cpp
   sim/contact.cpp
   sim/plate.cpp
@@ -70,7 +71,8 @@ target_link_libraries(fragsim_sim PUBLIC Eigen3::Eigen Threads::Threads PRIVATE 
 # (Highway turns on the AVX-512 target, which has it, inside the lane files; a build for a newer
 # baseline than x86-64 would have it in clip.cpp and in world.cpp, which evaluates the beams).
 set_source_files_properties(sim/clip.cpp sim/clip_lanes.cpp sim/world.cpp sim/beam_lanes.cpp sim/gear_lanes.cpp
-                            sim/geometry_lanes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+                            sim/geometry_lanes.cpp
+                            sim/separation_lanes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # Every function of the library starts on a 64-byte line: where it lands in a program otherwise
 # depends on what else is linked, and that alone moved the benchmark by up to 1.2x for the same
 # code (fragsim_bench, unaligned against aligned: the contact kernel 115.6 against 97.2 ns a

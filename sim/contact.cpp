@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/separation_lanes.h"
+
 namespace fragsim {
 
 namespace {
@@ -32,6 +34,13 @@ bool outside_edge(const Vec2* edges, int ne, int k, const Vec2* points, int np, 
 
 }  // namespace
 
+int separated_scalar(const Vec2* a, int na, const Vec2& ca, const Vec2* b, int nb, const Vec2& cb, double depth,
+                     int* b_facing) {
+  *b_facing = facing(b, nb, ca - cb);
+  if (outside_edge(b, nb, *b_facing, a, na, depth)) return 1;
+  return outside_edge(a, na, facing(a, na, cb - ca), b, nb, depth) ? 1 : 0;
+}
+
 bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec2* b, int nb, const Vec2& cb, double rb,
                      double min_area, double Y, Contact* out, int facing_edge, ContactLaw law, double shared_side,
                      double facing_edge_reach) {
@@ -44,10 +53,11 @@ bool compute_contact(const Vec2* a, int na, const Vec2& ca, double ra, const Vec
     // strip, ~2.5e-12 min_area, far below the clipper's touching tolerance: the full clip would
     // also report no contact. The edges tried are those facing the other polygon.
     const double depth = kTouchingDepthFraction * std::sqrt(min_area);
-    first_edge = facing(b, nb, ca - cb);
     first_edge_reach = NAN;
-    if (outside_edge(b, nb, first_edge, a, na, depth)) return false;
-    if (outside_edge(a, na, facing(a, na, cb - ca), b, nb, depth)) return false;
+    // With each polygon's vertices in vector lanes (separation_lanes.h), or one by one.
+    int separated = separated_lanes(a, na, ca, b, nb, cb, depth, &first_edge);
+    if (separated < 0) separated = separated_scalar(a, na, ca, b, nb, cb, depth, &first_edge);
+    if (separated) return false;
   }
   ConvexOverlap overlap;
   if (!convex_overlap(a, na, b, nb, &overlap, kTouchingAreaFraction * min_area, first_edge,

@@ -47,6 +47,13 @@ inline constexpr double kTouchingAreaFraction = 1e-10;
 // sqrt(min_area), as touching: the overlap is then at most ~2.5e-12 min_area, below the above.
 inline constexpr double kTouchingDepthFraction = 1e-12;
 
+// compute_contact's early out for a pair without a known facing edge: *b_facing is the edge of
+// b whose outward normal points most towards ca - cb (the first such); returns 1 when a lies
+// outside that edge's line up to `depth` (cm), or b outside the line of a's edge facing cb - ca,
+// else 0. (separation_lanes.h does the same in vector lanes.)
+int separated_scalar(const Vec2* a, int na, const Vec2& ca, const Vec2* b, int nb, const Vec2& cb, double depth,
+                     int* b_facing);
+
 // a, b: world-frame CCW vertices; ca, cb: centroids; ra, rb: equal-area diameters (cm);
 // min_area: the smaller polygon's area (cm^2); Y: dyn/cm^2.
 // facing_edge: b's edge facing a, if known (bonded neighbours: their common side); then the

@@ -5,7 +5,8 @@
 // for), beams near their breaking threshold, polygons turned far together or apart, bending past
 // the small-angle arctangent, broken beams, far positions and NaN. The Gear lanes
 // (sim/gear_lanes.h) against gear.h's loops, and the geometry lanes (sim/geometry_lanes.h)
-// against the scalar geometry. (The contact lanes have their own file, test_clip_lanes.cpp.)
+// against the scalar geometry, and the separation lanes (sim/separation_lanes.h) against
+// separated_scalar. (The contact lanes have their own file, test_clip_lanes.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,9 +16,11 @@
 
 #include "sim/beam.h"
 #include "sim/beam_lanes.h"
+#include "sim/contact.h"
 #include "sim/gear_lanes.h"
 #include "sim/geometry_lanes.h"
 #include "sim/model.h"
+#include "sim/separation_lanes.h"
 #include "test_random.h"
 
 namespace fragsim {
@@ -342,6 +345,89 @@ TEST(GeometryLanes, MatchesTheScalarGeometry) {
   EXPECT_EQ(a.c[2], -7.0);
   EXPECT_EQ(a.c[n - 2], -7.0);
   EXPECT_NE(a.c[3], -7.0);
+}
+
+// A convex CCW polygon of n vertices around `centre` (radius about `size`, turned at random).
+std::vector<Vec2> random_polygon(TestRandom& rng, const Vec2& centre, double size, int n) {
+  std::vector<Vec2> p;
+  const double turn = rng.uniform(0, 2 * M_PI), rx = size * rng.uniform(0.5, 1), ry = size * rng.uniform(0.5, 1);
+  for (int v = 0; v < n; ++v) {
+    const double a = 2 * M_PI * (v + rng.uniform(-0.3, 0.3)) / n;
+    p.push_back(centre + rotate(Vec2(rx * std::cos(a), ry * std::sin(a)), std::cos(turn), std::sin(turn)));
+  }
+  return p;
+}
+
+Vec2 centroid_of(const std::vector<Vec2>& p) {
+  Vec2 c = Vec2::Zero();
+  for (const Vec2& v : p) c += v;
+  return c / static_cast<double>(p.size());
+}
+
+// separated_lanes against separated_scalar on 10^4 random pairs of 3 to 8 vertices: apart, near,
+// overlapping, touching along a common side (B the mirror image of A across one of A's edges,
+// moved off by about the touching depth either way), touching at a corner (one vertex of A
+// just past B's side or just short of it), with a NaN, and far from the origin; both
+// the answer and B's facing edge must agree. Polygons of more than 8 vertices go to the scalar
+// code (-1).
+TEST(SeparationLanes, MatchesTheScalarEarlyOut) {
+  if (!lanes_available()) GTEST_SKIP() << "this CPU has no AVX-512: the lanes do no pair";
+  TestRandom rng(13);
+  int differ = 0, separated = 0, not_separated = 0, near_depth = 0;
+  for (int k = 0; k < 10000; ++k) {
+    const int kind = k % 6;
+    const Vec2 centre = kind == 4 ? Vec2(rng.uniform(-1e4, 1e4), rng.uniform(-1e4, 1e4)) : Vec2::Zero();
+    const std::vector<Vec2> a = random_polygon(rng, centre, 1.0, rng.integer(3, 8));
+    std::vector<Vec2> b;
+    double depth = 1e-12;
+    if (kind == 3) {
+      // The mirror image across edge e of A (reversed: counter-clockwise again), moved off.
+      const int e = rng.integer(0, static_cast<int>(a.size()) - 1);
+      const Vec2 p0 = a[e], u = (a[(e + 1) % a.size()] - p0).normalized(), normal(u.y(), -u.x());
+      const double off = rng.uniform(-3, 3) * depth;
+      for (auto it = a.rbegin(); it != a.rend(); ++it) {
+        const Vec2 r = *it - p0;
+        b.push_back(p0 + r.dot(u) * u - r.dot(normal) * normal + off * normal);
+      }
+      ++near_depth;
+    } else if (kind == 5) {
+      // A square B with a side across A's furthest vertex along a random direction n, which pokes
+      // past it by about the touching depth or stops short of it: that vertex decides alone.
+      const double t = rng.uniform(0, 2 * M_PI);
+      const Vec2 n(std::cos(t), std::sin(t)), u(-n.y(), n.x());
+      double reach = -INFINITY;
+      for (const Vec2& v : a) reach = std::max(reach, v.dot(n));
+      const double h =
+          reach + rng.uniform(-3, 3) * depth * 4;  // the side's distance along n (1/4 of the edge's length)
+      const Vec2 base = h * n + u * rng.uniform(-0.5, 0.5);
+      b = {base - 2 * u, base + 2 * u, base + 2 * u + 4 * n, base - 2 * u + 4 * n};  // counter-clockwise
+      ++near_depth;
+    } else {
+      b = random_polygon(rng, centre + Vec2(rng.uniform(-2.5, 2.5), rng.uniform(-2.5, 2.5)), 1.0, rng.integer(3, 8));
+      depth = rng.uniform(0, 0.05);
+    }
+    if (k % 200 == 7) b[rng.integer(0, static_cast<int>(b.size()) - 1)].y() = NAN;
+    const int na = static_cast<int>(a.size()), nb = static_cast<int>(b.size());
+    const Vec2 ca = centroid_of(a), cb = centroid_of(b);
+    int facing_lanes = -5, facing_scalar = -6;
+    const int lanes = separated_lanes(a.data(), na, ca, b.data(), nb, cb, depth, &facing_lanes);
+    const int scalar = separated_scalar(a.data(), na, ca, b.data(), nb, cb, depth, &facing_scalar);
+    differ += lanes != scalar || facing_lanes != facing_scalar;
+    separated += scalar == 1;
+    not_separated += scalar == 0;
+  }
+  EXPECT_EQ(differ, 0);
+  // Both answers occur (measured: 7836 separated, 2164 not; with the lanes' last vertex left out
+  // of the outside test, 7 pairs differ; with NaN not left out of the facing edge's maximum, 4).
+  EXPECT_GT(separated, 5000);
+  EXPECT_GT(not_separated, 1500);
+  EXPECT_EQ(near_depth, 3333);
+  // More than 8 vertices: not in lanes.
+  const std::vector<Vec2> big = random_polygon(rng, Vec2::Zero(), 1.0, 9),
+                          small = random_polygon(rng, Vec2(3, 0), 1, 4);
+  int facing = -5;
+  EXPECT_EQ(separated_lanes(big.data(), 9, centroid_of(big), small.data(), 4, centroid_of(small), 1e-12, &facing), -1);
+  EXPECT_EQ(facing, -5);
 }
 
 }  // namespace
