@@ -16,7 +16,9 @@
 #include "app/lib/checkpoint.h"
 #include "app/lib/config.h"
 #include "app/lib/output.h"
+#include "app/lib/run_rules.h"
 #include "app/lib/statistics.h"
+#include "sim/lattice.h"
 #include "sim/scene.h"
 
 namespace fragsim {
@@ -96,6 +98,38 @@ TEST(Run, BlowUpIsCaughtWithCheckpoint) {
   for (double v : good.state.x[0]) ASSERT_TRUE(std::isfinite(v));
   EXPECT_GT(good.state.step, 0);
   fs::remove_all(o.out_dir);
+}
+
+// The blow-up guard's every-step test names the first polygon whose position or angle is not a
+// number or infinite, and passes a state of finite values however large (a running sum of them,
+// as it once was, overflowed to infinity for positions near 1e308).
+TEST(Run, NonFiniteStateNamesTheFirstBadPolygon) {
+  LatticeDef lattice;
+  lattice.diameter = 8;
+  const Model model = build_model(build_lattice(lattice), 5.0, 5e9, 1e10, lattice.cell);
+  World world(model, PhysicsDef{}, 1);
+  world.initialize();
+  EXPECT_EQ(non_finite_state(world), "");
+  const int n = model.polygon_count;
+  ASSERT_GT(n, 20);
+  struct Case {
+    int coordinate, polygon;
+    double value;
+    std::string expected;
+  };
+  const std::string bad = " has a non-finite position or angle";
+  for (const Case& c :
+       {Case{0, 17, NAN, "polygon 17" + bad}, Case{1, n - 1, INFINITY, "polygon " + std::to_string(n - 1) + bad},
+        Case{2, 0, -INFINITY, "polygon 0" + bad}, Case{0, 3, 1e308, ""}, Case{2, n - 2, -1e308, ""}}) {
+    State state = world.state();
+    std::vector<double>& a = c.coordinate == 0 ? state.x[0] : c.coordinate == 1 ? state.y[0] : state.phi[0];
+    a[c.polygon] = c.value;
+    if (c.value == 1e308) a[c.polygon + 1] = 1e308;             // and a neighbour: their sum is infinite
+    if (c.polygon == 9) state.x[0][2] = state.y[0][2] = 1e308;  // an earlier polygon's x + y is infinite
+    World w(model, PhysicsDef{}, 1);
+    w.restore(state, world.counters());
+    EXPECT_EQ(non_finite_state(w), c.expected) << c.value << " at polygon " << c.polygon;
+  }
 }
 
 // The time step a user asks for is refused when clearly unstable, with the estimate.

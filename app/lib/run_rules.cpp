@@ -9,13 +9,21 @@ namespace fragsim {
 
 std::string non_finite_state(const World& world) {
   const State& st = world.state();
-  double sum = 0;
-  for (const auto* a : {&st.x[0], &st.y[0], &st.phi[0]})
-    for (double v : *a) sum += v;
-  if (std::isfinite(sum)) return "";
+  // v * 0 is 0 for a finite v and NaN otherwise; summed in four chains (a single running sum is
+  // one add after the other: 1 % of the explosion's run, where this is checked every step).
+  double zero[4] = {0, 0, 0, 0};
+  for (const auto* a : {&st.x[0], &st.y[0], &st.phi[0]}) {
+    const double* v = a->data();
+    const size_t n = a->size();
+    size_t k = 0;
+    for (; k + 4 <= n; k += 4)
+      for (int c = 0; c < 4; ++c) zero[c] += v[k + c] * 0.0;
+    for (; k < n; ++k) zero[0] += v[k] * 0.0;
+  }
+  if (zero[0] + zero[1] + zero[2] + zero[3] == 0) return "";
   int worst = 0;
   for (int k = 0; k < world.model().polygon_count; ++k)
-    if (!std::isfinite(st.x[0][k] + st.y[0][k] + st.phi[0][k])) {
+    if (!std::isfinite(st.x[0][k]) || !std::isfinite(st.y[0][k]) || !std::isfinite(st.phi[0][k])) {
       worst = k;
       break;
     }
