@@ -86,9 +86,7 @@ World::World(Model model, const PhysicsDef& def, int threads)
   for (int b = 0; b < m; ++b)
     beam_direction0_[b] = Vec2(std::cos(model_.beam_angle[b]), std::sin(model_.beam_angle[b]));
   forces_.assign(m, PairForce{});
-  build_incidences();  // of the beams alone until the first pair list
-  first_partner_.assign(n, 0);
-  update_first_partners();
+  first_partner_.assign(n, 0);  // (reset() builds the incidences, of the beams alone until the first pair list)
   // Verlet margin: a tenth of the mean polygon radius.
   double mean_radius = 0;
   for (double r : model_.bounding_radius) mean_radius += r / std::max(1, n);
@@ -131,6 +129,8 @@ void World::reset() {
   state_.beam_intact.assign(model_.beam_count, 1);
   intact_beams_ = model_.beam_count;
   pairs_valid_ = false;
+  build_incidences();  // every beam intact again
+  update_first_partners();
   contact_work_ = broken_energy_ = contact_power_ = 0;
   last_breaks_.clear();
   profile_ = StepProfile{};
@@ -148,6 +148,8 @@ void World::restore(const State& state, const Counters& counters) {
   broken_energy_ = counters.broken_energy;
   pairs_valid_ = false;  // the pair list is a cache: any valid list gives the same forces
   last_breaks_.clear();
+  build_incidences();  // of the state's intact beams
+  update_first_partners();
 }
 
 void World::drive_y(const std::vector<int>& polygons, double speed, double ramp_time) {
@@ -664,7 +666,7 @@ void World::sum_polygon(int k) {
   // One loop over both (one data-dependent loop exit, not two) and without branches: which end
   // is k is data-dependent and mispredicts often, so the force's sign is flipped by its sign bit
   // (x + (-f) == x - f exactly); inactive contacts and broken beams hold zero forces.
-  for (int e = incidence_start_[k]; e < incidence_start_[k + 1]; ++e) {
+  for (int e = incidence_start_[k]; e < incidence_end_[k]; ++e) {
     const Incidence in = incidence_[e];
     const PairForce& f = forces_[in.slot];
     const uint64_t flip = static_cast<uint64_t>(in.is_i) << 63;
@@ -677,14 +679,19 @@ void World::sum_polygon(int k) {
   torque_[k] = torque;
 }
 
-// The incidence CSR over the current pairs (slots [0, beam_slot0_)) and every beam (slot
+// The incidence CSR over the current pairs (slots [0, beam_slot0_)) and the intact beams (slot
 // beam_slot0_ + b): all contacts are entered before any beam, each list in ascending order.
+// A broken beam's slot holds zeros, which add nothing to a sum that starts at +0 (x + 0 == x
+// and x + (-0) == x unless x is -0, and such a sum is never -0), so it is left out: here, and
+// when it breaks (drop_beam_incidences).
 void World::build_incidences() {
   const int n = model_.polygon_count, beams = model_.beam_count;
   const size_t m = static_cast<size_t>(beam_slot0_);
+  auto intact = [this](int b) { return state_.beam_intact[b] != 0; };
   incidence_start_.assign(n + 1, 0);
   for (size_t p = 0; p < m; ++p) ++incidence_start_[pairs_[p].i + 1], ++incidence_start_[pairs_[p].j + 1];
-  for (int b = 0; b < beams; ++b) ++incidence_start_[model_.beam_i[b] + 1], ++incidence_start_[model_.beam_j[b] + 1];
+  for (int b = 0; b < beams; ++b)
+    if (intact(b)) ++incidence_start_[model_.beam_i[b] + 1], ++incidence_start_[model_.beam_j[b] + 1];
   for (int k = 0; k < n; ++k) incidence_start_[k + 1] += incidence_start_[k];
   incidence_.resize(incidence_start_[n]);
   std::vector<int> cursor(incidence_start_.begin(), incidence_start_.end() - 1);
@@ -693,17 +700,33 @@ void World::build_incidences() {
     incidence_[cursor[pairs_[p].j]++] = {static_cast<int>(p), 0};
   }
   for (int b = 0; b < beams; ++b) {
+    if (!intact(b)) continue;
     incidence_[cursor[model_.beam_i[b]]++] = {beam_slot0_ + b, 1};
     incidence_[cursor[model_.beam_j[b]]++] = {beam_slot0_ + b, 0};
+  }
+  incidence_end_.assign(incidence_start_.begin() + 1, incidence_start_.end());
+}
+
+// Beam b broke: its two incidences leave their polygons' lists (the others keep their order).
+void World::drop_beam_incidences(int b) {
+  for (const int k : {model_.beam_i[b], model_.beam_j[b]}) {
+    Incidence* const first = incidence_.data() + incidence_start_[k];
+    Incidence* const last = incidence_.data() + incidence_end_[k];
+    Incidence* const gone =
+        std::find_if(first, last, [slot = beam_slot0_ + b](const Incidence& in) { return in.slot == slot; });
+    if (gone == last) continue;  // not listed (already dropped)
+    std::copy(gone + 1, last, gone);
+    --incidence_end_[k];
   }
 }
 
 // Each polygon's smallest first polygon (i) over its pairs and beams (itself if it has none).
-// Broken beams keep their incidences, so this changes only when the pair list is rebuilt.
+// Beams that break later leave only larger or equal values, and a first partner below the true
+// one only sends the polygon to the late sums: this changes when the incidences are rebuilt.
 void World::update_first_partners() {
   parallel(model_.polygon_count, [&](int k) {
     int first = k;
-    for (int e = incidence_start_[k]; e < incidence_start_[k + 1]; ++e) {
+    for (int e = incidence_start_[k]; e < incidence_end_[k]; ++e) {
       const int slot = incidence_[e].slot;
       first = std::min(first, slot < beam_slot0_ ? pairs_[slot].i : model_.beam_i[slot - beam_slot0_]);
     }
@@ -821,6 +844,7 @@ void World::force_pass() {
 void World::collect_breaks() {
   for (int b = 0; b < model_.beam_count; ++b) {
     if (!beam_broke_[b]) continue;
+    drop_beam_incidences(b);
     broken_energy_ += beam_energy_[b];
     const int i = model_.beam_i[b], j = model_.beam_j[b];
     const double s = beam_strain_[b] / def_.t_eps;

@@ -222,6 +222,7 @@ class World {
   void beam_block(int* next, int z, int* intact, int* broke, int* lanes);
   void sum_polygon(int k);
   void build_incidences();
+  void drop_beam_incidences(int b);
   void update_first_partners();
   void collect_breaks();
   void predict();
@@ -263,6 +264,7 @@ class World {
   // Each polygon's incidences: its contacts in pair order, then its beams in beam order.
   std::vector<int> incidence_start_;  // [polygon_count + 1] CSR into incidence_
   std::vector<Incidence> incidence_;
+  std::vector<int> incidence_end_;  // [polygon_count] end of k's list (broken beams dropped since the CSR was built)
   std::vector<uint8_t> contact_active_;             // [pairs]
   std::vector<double> contact_power_pair_;          // [pairs] erg/s
   std::vector<uint8_t> beam_broke_;                 // [beams] broke at this evaluation

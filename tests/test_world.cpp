@@ -347,8 +347,8 @@ KickedRun run_kicked(const Model& model, const PhysicsDef& def, int threads, int
                      int grain = 8) {
   const auto world = kicked_world(model, def, threads, block, seed, grain);
   for (int s = 0; s < steps; ++s) world->step();
-  return {state_hash(world->state()), world->thread_count(), world->contact_count(), world->intact_beam_count(),
-          world->lane_pair_count(), world->lane_beam_count()};
+  return {state_hash(world->state()), world->thread_count(),    world->contact_count(),
+          world->intact_beam_count(), world->lane_pair_count(), world->lane_beam_count()};
 }
 
 // Performance issue acceptance: the state after N steps is bit-identical with 1 and 2 threads
@@ -400,6 +400,43 @@ TEST(World, LanesStepAsTheScalarCode) {
   EXPECT_EQ(on.hash, off.hash);
   EXPECT_EQ(on.contacts, off.contacts);
   EXPECT_EQ(on.intact_beams, off.intact_beams);
+}
+
+// Broken beams leave the per-polygon sums (World::build_incidences): a world taken back to a
+// state with more intact beams must sum them again. A breaking run saved at step 150, stepped on
+// to 400, restored to step 150 and stepped to 400 again ends in the same state; so does a fresh
+// world restored to step 150, and so with the contacts off (the beams alone, no pair list to
+// rebuild the incidences), and after reset() (every beam intact again).
+TEST(World, RestoreToMoreIntactBeamsStepsAsBefore) {
+  LatticeDef lattice;
+  lattice.diameter = 16;
+  const Model model = build_model(build_lattice(lattice), 5.0, 5e9, 1e10, lattice.cell);
+  for (const bool contacts : {true, false}) {
+    PhysicsDef def;
+    def.contacts_enabled = contacts;
+    const auto world = kicked_world(model, def, 2, 256, 5);
+    const State start = world->state();
+    const World::Counters start_counters = world->counters();
+    for (int s = 0; s < 150; ++s) world->step();
+    const State saved = world->state();
+    const World::Counters counters = world->counters();
+    const int intact_saved = world->intact_beam_count();
+    for (int s = 150; s < 400; ++s) world->step();
+    const uint64_t once = state_hash(world->state());
+    EXPECT_LT(world->intact_beam_count(), intact_saved) << "contacts " << contacts;  // beams broke after the save
+    world->restore(saved, counters);
+    for (int s = 150; s < 400; ++s) world->step();
+    EXPECT_EQ(state_hash(world->state()), once) << "contacts " << contacts;
+    World fresh(model, def, 1);
+    fresh.restore(saved, counters);
+    for (int s = 150; s < 400; ++s) fresh.step();
+    EXPECT_EQ(state_hash(fresh.state()), once) << "contacts " << contacts;
+    // From the start again: reset() and the kicked velocities (the start state), 400 steps.
+    world->reset();
+    world->restore(start, start_counters);
+    for (int s = 0; s < 400; ++s) world->step();
+    EXPECT_EQ(state_hash(world->state()), once) << "contacts " << contacts;
+  }
 }
 
 // The same with the contacts off (beams alone) and with them switched on halfway through (the
