@@ -69,10 +69,11 @@ target_include_directories(fragsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fragsim_sim PUBLIC Eigen3::Eigen Threads::Threads PRIVATE fragsim_lattice hwy::hwy)
 # The lanes must do the scalar code's arithmetic exactly: no fused multiply-add in either
 # (Highway turns on the AVX-512 target, which has it, inside the lane files; a build for a newer
-# baseline than x86-64 would have it in clip.cpp and in world.cpp, which evaluates the beams).
-set_source_files_properties(sim/clip.cpp sim/clip_lanes.cpp sim/world.cpp sim/beam_lanes.cpp sim/gear_lanes.cpp
-                            sim/geometry_lanes.cpp
-                            sim/separation_lanes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# baseline than x86-64 would have it in the scalar counterparts: clip.cpp, contact.cpp, and
+# world.cpp, which evaluates the beams and steps the integrator).
+set_source_files_properties(
+  sim/clip.cpp sim/contact.cpp sim/world.cpp sim/clip_lanes.cpp sim/beam_lanes.cpp sim/gear_lanes.cpp
+  sim/geometry_lanes.cpp sim/separation_lanes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # Every function of the library starts on a 64-byte line: where it lands in a program otherwise
 # depends on what else is linked, and that alone moved the benchmark by up to 1.2x for the same
 # code (fragsim_bench, unaligned against aligned: the contact kernel 115.6 against 97.2 ns a

@@ -13,7 +13,7 @@
 // NaN: Highway's comparisons are ordered, as C++'s <, <=, >, >= are; a NaN position, angle, l0 or
 // direction makes the arctangent's, the wrap's or the ratio's test false, so such a beam goes to
 // the caller.
-// Test: BeamLanes.MatchesTheScalarBeamBitForBit (tests/test_beam_lanes.cpp).
+// Test: BeamLanes.MatchesTheScalarBeamBitForBit (tests/test_lanes.cpp).
 #include "sim/beam_lanes.h"
 
 #include <cmath>

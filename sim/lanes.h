@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The switch of the vector-lane kernels (clip_lanes.h: the pressed bonded neighbours' overlaps;
-// beam_lanes.h: the beams), eight items at once, one in each lane of an AVX-512 vector, chosen at
-// run time through Highway's dynamic dispatch. Each gives the scalar code's results bit for bit.
+// The switch of the vector-lane kernels, chosen at run time through Highway's dynamic dispatch
+// (AVX-512: 8 doubles a vector). Each gives the scalar code's results bit for bit:
+// - clip_lanes.h: the pressed bonded neighbours' overlaps, eight pairs at once;
+// - beam_lanes.h: the beams, eight at once;
+// - gear_lanes.h: the Gear predictor and corrector, eight polygons at once;
+// - geometry_lanes.h: a polygon's world-frame vertices and box, its vertices in the lanes;
+// - separation_lanes.h: the other pairs' early out, each polygon's vertices in the lanes.
 #pragma once
 
 namespace fragsim {

@@ -205,8 +205,8 @@ void World::set_physics(const PhysicsDef& def) {
     }
     state_.dt = def.dt;
   }
-  // The sums add every slot: a switched-off force's slots must hold zeros (x + 0 == x, and a sum
-  // that starts at +0 never reaches -0).
+  // The sums add every slot they list: a switched-off force's slots must hold zeros (x + 0 == x
+  // but for x = -0, and a sum that starts at +0 never reaches -0).
   if (def_.contacts_enabled && !def.contacts_enabled)
     std::fill(forces_.begin(), forces_.begin() + beam_slot0_, PairForce{});
   if (def_.beams_enabled && !def.beams_enabled) std::fill(forces_.begin() + beam_slot0_, forces_.end(), PairForce{});
@@ -340,6 +340,10 @@ void World::evaluate_forces() {
       sin_phi_[k] = std::sin(state_.phi[0][k]);
     });
     profile_.beams += seconds_since(t0);
+  }
+  if (incidences_stale_) {  // beam_intact may have changed through mutable_state()
+    build_incidences();
+    update_first_partners();
   }
   force_pass();
   if (plate_) {
@@ -681,10 +685,11 @@ void World::sum_polygon(int k) {
 
 // The incidence CSR over the current pairs (slots [0, beam_slot0_)) and the intact beams (slot
 // beam_slot0_ + b): all contacts are entered before any beam, each list in ascending order.
-// A broken beam's slot holds zeros, which add nothing to a sum that starts at +0 (x + 0 == x
-// and x + (-0) == x unless x is -0, and such a sum is never -0), so it is left out: here, and
-// when it breaks (drop_beam_incidences).
+// A broken beam's slot holds zeros, which add nothing to a sum that starts at +0 (x + (-0) == x
+// always, x + (+0) == x but for x = -0, and such a sum is never -0), so it is left out: here,
+// and when it breaks (drop_beam_incidences).
 void World::build_incidences() {
+  incidences_stale_ = false;
   const int n = model_.polygon_count, beams = model_.beam_count;
   const size_t m = static_cast<size_t>(beam_slot0_);
   auto intact = [this](int b) { return state_.beam_intact[b] != 0; };

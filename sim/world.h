@@ -130,7 +130,13 @@ class World {
   const std::shared_ptr<const Model>& shared_model() const { return shared_model_; }
   const PhysicsDef& physics() const { return def_; }
   const State& state() const { return state_; }
-  State& mutable_state() { return state_; }
+  // The state, to change in place. A change to beam_intact takes effect at the next step, which
+  // rebuilds the per-polygon sums' lists (the broken beams are left out of them); ask again for
+  // each change rather than keep the reference across steps.
+  State& mutable_state() {
+    incidences_stale_ = true;
+    return state_;
+  }
   void set_physics(const PhysicsDef& def);
 
   Vec2 position(int k) const { return Vec2(state_.x[0][k], state_.y[0][k]); }
@@ -196,8 +202,8 @@ class World {
   // Per-pair (contact) and per-beam results of a force evaluation: the force on j (on i it is
   // the negative) and the torques, indexed by Incidence::is_i: torque[1] on i, torque[0] on j.
   // Written by the parallel phases, summed per polygon in a fixed order by sum_polygon().
-  // Zero for an inactive contact or a broken beam, so that the sum adds every incidence
-  // without a branch.
+  // Zero for an inactive contact or a broken beam, so that the sum adds every contact's
+  // incidence without a branch (a broken beam's incidences are left out: build_incidences).
   struct PairForce {
     double fx = 0, fy = 0;
     double torque[2] = {0, 0};
@@ -264,6 +270,7 @@ class World {
   // Each polygon's incidences: its contacts in pair order, then its beams in beam order.
   std::vector<int> incidence_start_;  // [polygon_count + 1] CSR into incidence_
   std::vector<Incidence> incidence_;
+  bool incidences_stale_ = false;   // mutable_state() was called: rebuild them before the next force pass
   std::vector<int> incidence_end_;  // [polygon_count] end of k's list (broken beams dropped since the CSR was built)
   std::vector<uint8_t> contact_active_;             // [pairs]
   std::vector<double> contact_power_pair_;          // [pairs] erg/s

@@ -35,6 +35,9 @@ add_executable(fragsim_tests
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 target_link_libraries(fragsim_tests PRIVATE fragsim_app GTest::gtest_main ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+# The lane tests compare with scalar code inlined here (beam.h, gear.h): no fused multiply-add
+# in it either (as in the library's lane files and their scalar counterparts, CMakeLists.txt).
+set_source_files_properties(test_lanes.cpp test_clip_lanes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_compile_definitions(fragsim_tests PRIVATE FRAGSIM_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # The CGAL cross-check of the clipper lives in its own executable (CGAL is slow to compile).

@@ -239,7 +239,7 @@ TEST(BeamLanes, BrokenBatchZeroesItsForces) {
   EXPECT_EQ(done[0], 0xff);
   EXPECT_EQ(done[1], 0xff);
   for (int b = kLanes; b < 2 * kLanes; ++b) {
-    EXPECT_EQ(s.strain[b], -123.0);
+    for (const auto* v : {&s.strain, &s.theta_i, &s.theta_j, &s.ratio, &s.energy}) EXPECT_EQ((*v)[b], -123.0);
     for (int c = 0; c < 4; ++c) EXPECT_TRUE(same_bits(s.force[4 * b + c], 0.0));
   }
 }

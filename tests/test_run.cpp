@@ -120,12 +120,14 @@ TEST(Run, NonFiniteStateNamesTheFirstBadPolygon) {
   const std::string bad = " has a non-finite position or angle";
   for (const Case& c :
        {Case{0, 17, NAN, "polygon 17" + bad}, Case{1, n - 1, INFINITY, "polygon " + std::to_string(n - 1) + bad},
-        Case{2, 0, -INFINITY, "polygon 0" + bad}, Case{0, 3, 1e308, ""}, Case{2, n - 2, -1e308, ""}}) {
+        Case{2, 0, -INFINITY, "polygon 0" + bad}, Case{0, 3, 1e308, ""}, Case{2, n - 2, -1e308, ""},
+        Case{1, 9, NAN, "polygon 9" + bad}}) {
     State state = world.state();
     std::vector<double>& a = c.coordinate == 0 ? state.x[0] : c.coordinate == 1 ? state.y[0] : state.phi[0];
     a[c.polygon] = c.value;
     if (c.value == 1e308) a[c.polygon + 1] = 1e308;             // and a neighbour: their sum is infinite
     if (c.polygon == 9) state.x[0][2] = state.y[0][2] = 1e308;  // an earlier polygon's x + y is infinite
+    if (c.polygon == 9) state.phi[0][15] = NAN;                 // and a later bad one: the first is named
     World w(model, PhysicsDef{}, 1);
     w.restore(state, world.counters());
     EXPECT_EQ(non_finite_state(w), c.expected) << c.value << " at polygon " << c.polygon;

@@ -326,15 +326,19 @@ namespace {
 // A world for the determinism tests: the parallel grain lowered so that every phase really runs
 // split over the threads, the force pass's block set, and a violent kick (4e3 cm/s, seeded) so
 // that beams break and polygons collide within a few hundred steps.
+void kick(World* world, uint64_t seed) {
+  Random rng(seed);
+  for (int k = 0; k < world->model().polygon_count; ++k)
+    world->set_velocity(k, Vec2(4e3 * (rng.uniform() - 0.5), 4e3 * (rng.uniform() - 0.5)), 0);
+  world->initialize();
+}
+
 std::unique_ptr<World> kicked_world(const Model& model, const PhysicsDef& def, int threads, int block, uint64_t seed,
                                     int grain = 8) {
   auto world = std::make_unique<World>(model, def, threads);
   world->set_parallel_grain(grain);
   world->set_force_block(block);
-  Random rng(seed);
-  for (int k = 0; k < model.polygon_count; ++k)
-    world->set_velocity(k, Vec2(4e3 * (rng.uniform() - 0.5), 4e3 * (rng.uniform() - 0.5)), 0);
-  world->initialize();
+  kick(world.get(), seed);
   return world;
 }
 
@@ -377,7 +381,8 @@ TEST(World, BitIdenticalAcrossThreadCounts) {
 }
 
 // The vector lanes (AVX-512) clip the bonded neighbours (sim/clip_lanes.h), evaluate the beams
-// (sim/beam_lanes.h) and step the Gear integrator (sim/gear_lanes.h) eight at a time with the
+// (sim/beam_lanes.h), step the Gear integrator (sim/gear_lanes.h), make the geometry
+// (sim/geometry_lanes.h) and test the other pairs' separation (sim/separation_lanes.h) with the
 // scalar code's arithmetic: a breaking run steps bit for bit as with them off.
 TEST(World, LanesStepAsTheScalarCode) {
   if (!lanes_available()) GTEST_SKIP() << "this CPU has no AVX-512: the lanes take no pair";
@@ -405,37 +410,46 @@ TEST(World, LanesStepAsTheScalarCode) {
 // Broken beams leave the per-polygon sums (World::build_incidences): a world taken back to a
 // state with more intact beams must sum them again. A breaking run saved at step 150, stepped on
 // to 400, restored to step 150 and stepped to 400 again ends in the same state; so does a fresh
-// world restored to step 150, and so with the contacts off (the beams alone, no pair list to
-// rebuild the incidences), and after reset() (every beam intact again).
+// world restored to step 150; so does the world after reset() and the same kick (every beam
+// intact again); and a state whose beams are mended through mutable_state() steps as the same
+// state restored into a fresh world. With the contacts on and off (the beams alone: no pair list
+// whose rebuild would rebuild the lists anyway).
 TEST(World, RestoreToMoreIntactBeamsStepsAsBefore) {
   LatticeDef lattice;
   lattice.diameter = 16;
   const Model model = build_model(build_lattice(lattice), 5.0, 5e9, 1e10, lattice.cell);
   for (const bool contacts : {true, false}) {
+    SCOPED_TRACE(contacts ? "contacts on" : "contacts off");
     PhysicsDef def;
     def.contacts_enabled = contacts;
     const auto world = kicked_world(model, def, 2, 256, 5);
-    const State start = world->state();
-    const World::Counters start_counters = world->counters();
     for (int s = 0; s < 150; ++s) world->step();
     const State saved = world->state();
     const World::Counters counters = world->counters();
     const int intact_saved = world->intact_beam_count();
     for (int s = 150; s < 400; ++s) world->step();
     const uint64_t once = state_hash(world->state());
-    EXPECT_LT(world->intact_beam_count(), intact_saved) << "contacts " << contacts;  // beams broke after the save
+    EXPECT_LT(world->intact_beam_count(), intact_saved);  // beams broke after the save
     world->restore(saved, counters);
     for (int s = 150; s < 400; ++s) world->step();
-    EXPECT_EQ(state_hash(world->state()), once) << "contacts " << contacts;
+    EXPECT_EQ(state_hash(world->state()), once);
     World fresh(model, def, 1);
     fresh.restore(saved, counters);
     for (int s = 150; s < 400; ++s) fresh.step();
-    EXPECT_EQ(state_hash(fresh.state()), once) << "contacts " << contacts;
-    // From the start again: reset() and the kicked velocities (the start state), 400 steps.
+    EXPECT_EQ(state_hash(fresh.state()), once);
+    // reset() and the same kick: the run from the start again.
     world->reset();
-    world->restore(start, start_counters);
+    kick(world.get(), 5);
     for (int s = 0; s < 400; ++s) world->step();
-    EXPECT_EQ(state_hash(world->state()), once) << "contacts " << contacts;
+    EXPECT_EQ(state_hash(world->state()), once);
+    // Every beam mended in place, against the same state restored into a fresh world.
+    State mended = world->state();
+    std::fill(mended.beam_intact.begin(), mended.beam_intact.end(), 1);
+    std::fill(world->mutable_state().beam_intact.begin(), world->mutable_state().beam_intact.end(), 1);
+    World other(model, def, 1);
+    other.restore(mended, world->counters());
+    for (int s = 0; s < 100; ++s) world->step(), other.step();
+    EXPECT_EQ(state_hash(world->state()), state_hash(other.state()));
   }
 }
 
