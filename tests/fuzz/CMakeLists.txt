@@ -2,10 +2,12 @@
 # libFuzzer targets (clang only: cmake -DCMAKE_CXX_COMPILER=clang++ -DFRAGSIM_FUZZ=ON).
 # Run: fuzz_clip tests/fuzz/corpus_clip -max_total_time=60 (CI does, with a fresh copy of the corpus).
 set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer -g -O1)
+# With the lanes it compares (contact.cpp calls the separation lanes; clip_lanes.cpp holds the switch).
 add_executable(fuzz_clip fuzz_clip.cpp ${PROJECT_SOURCE_DIR}/sim/clip.cpp ${PROJECT_SOURCE_DIR}/sim/contact.cpp
-  ${PROJECT_SOURCE_DIR}/sim/polygon.cpp)
+  ${PROJECT_SOURCE_DIR}/sim/polygon.cpp ${PROJECT_SOURCE_DIR}/sim/clip_lanes.cpp
+  ${PROJECT_SOURCE_DIR}/sim/separation_lanes.cpp)
 target_include_directories(fuzz_clip PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fuzz_clip PRIVATE Eigen3::Eigen)
+target_link_libraries(fuzz_clip PRIVATE Eigen3::Eigen hwy::hwy)
 add_executable(fuzz_config fuzz_config.cpp ${PROJECT_SOURCE_DIR}/app/lib/config.cpp ${PROJECT_SOURCE_DIR}/app/lib/format.cpp
   ${PROJECT_SOURCE_DIR}/app/lib/assets.cpp)
 target_include_directories(fuzz_config PRIVATE ${PROJECT_SOURCE_DIR} ${TOMLPLUSPLUS_INCLUDE})
