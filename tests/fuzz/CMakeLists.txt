@@ -8,6 +8,11 @@ add_executable(fuzz_clip fuzz_clip.cpp ${PROJECT_SOURCE_DIR}/sim/clip.cpp ${PROJ
   ${PROJECT_SOURCE_DIR}/sim/separation_lanes.cpp)
 target_include_directories(fuzz_clip PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fuzz_clip PRIVATE Eigen3::Eigen hwy::hwy)
+# The beam, Gear and geometry lanes against the scalar code (clip_lanes.cpp holds the switch).
+add_executable(fuzz_lanes fuzz_lanes.cpp ${PROJECT_SOURCE_DIR}/sim/beam_lanes.cpp ${PROJECT_SOURCE_DIR}/sim/gear_lanes.cpp
+  ${PROJECT_SOURCE_DIR}/sim/geometry_lanes.cpp ${PROJECT_SOURCE_DIR}/sim/clip_lanes.cpp)
+target_include_directories(fuzz_lanes PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(fuzz_lanes PRIVATE Eigen3::Eigen hwy::hwy)
 add_executable(fuzz_config fuzz_config.cpp ${PROJECT_SOURCE_DIR}/app/lib/config.cpp ${PROJECT_SOURCE_DIR}/app/lib/format.cpp
   ${PROJECT_SOURCE_DIR}/app/lib/assets.cpp)
 target_include_directories(fuzz_config PRIVATE ${PROJECT_SOURCE_DIR} ${TOMLPLUSPLUS_INCLUDE})
@@ -22,7 +27,9 @@ add_executable(fuzz_cli fuzz_cli.cpp ${cli_dir}/common.cpp ${cli_dir}/run.cpp ${
   ${cli_dir}/check_contacts.cpp ${cli_dir}/keys.cpp ${cli_dir}/scenes.cpp)
 target_include_directories(fuzz_cli PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fuzz_cli PRIVATE fragsim_frames fragsim_crosscheck CLI11::CLI11)
-foreach(t fuzz_clip fuzz_config fuzz_cli)
-  target_compile_options(${t} PRIVATE ${fuzz_flags})
+# The lane comparisons need the scalar code's arithmetic: no fused multiply-add (clang contracts
+# within an expression by default), as the library's lane files and their scalar counterparts.
+foreach(t fuzz_clip fuzz_lanes fuzz_config fuzz_cli)
+  target_compile_options(${t} PRIVATE ${fuzz_flags} -ffp-contract=off)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
