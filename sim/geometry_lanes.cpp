@@ -42,8 +42,11 @@ bool Geometry(const GeometryArrays& g, int64_t begin, int64_t end) {
       const int left = n - done;
       const auto m_lo = hn::FirstN(d, static_cast<size_t>(std::min(2 * left, kLanes)));
       const auto m_hi = hn::FirstN(d, static_cast<size_t>(std::max(0, std::min(2 * left - kLanes, kLanes))));
+      // The second vector's address only where it holds a vertex (past the array's end a pointer
+      // may not even be formed); with an empty mask either address loads nothing.
+      const bool two = 2 * left > kLanes;
       const double* in = g.local[first + done].data();
-      const V lo = hn::MaskedLoad(m_lo, d, in), hi = hn::MaskedLoad(m_hi, d, in + kLanes);
+      const V lo = hn::MaskedLoad(m_lo, d, in), hi = hn::MaskedLoad(m_hi, d, two ? in + kLanes : in);
       const V lx = hn::ConcatEven(d, hi, lo), ly = hn::ConcatOdd(d, hi, lo);
       // centre + rotate(local, c, s) = (cx + (c lx - s ly), cy + (s lx + c ly))
       const V wx = hn::Add(cx, hn::Sub(hn::Mul(vc, lx), hn::Mul(vs, ly)));
@@ -52,7 +55,7 @@ bool Geometry(const GeometryArrays& g, int64_t begin, int64_t end) {
       hn::StoreInterleaved2(wx, wy, d, out);
       double* w = g.world[first + done].data();
       hn::BlendedStore(hn::Load(d, out), m_lo, d, w);
-      hn::BlendedStore(hn::Load(d, out + kLanes), m_hi, d, w + kLanes);
+      hn::BlendedStore(hn::Load(d, out + kLanes), m_hi, d, two ? w + kLanes : w);
       const auto used = hn::FirstN(d, static_cast<size_t>(std::min(left, kLanes)));
       const auto ux = hn::AndNot(hn::IsNaN(wx), used), uy = hn::AndNot(hn::IsNaN(wy), used);
       x0 = hn::Min(x0, hn::IfThenElse(ux, wx, inf));

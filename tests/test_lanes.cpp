@@ -288,7 +288,8 @@ TEST(GearLanes, MatchTheScalarGearBitForBit) {
 // geometry_lanes against geometry_scalar on 2000 random polygons of 3 to 14 vertices (two
 // vectors' worth past 8), turned by any angle, near and far from the origin, a few with a NaN
 // vertex; over a range that starts and ends inside the list, so that the vertices around it must
-// stay untouched.
+// stay untouched. Their centres often lie outside their boxes: a box that took the lanes past a
+// polygon's last vertex (which hold the centre) fails the test.
 TEST(GeometryLanes, MatchesTheScalarGeometry) {
   if (!lanes_available()) GTEST_SKIP() << "this CPU has no AVX-512: the lanes do no polygon";
   TestRandom rng(12);
@@ -300,9 +301,12 @@ TEST(GeometryLanes, MatchesTheScalarGeometry) {
     const double scale = k % 10 == 0 ? 1e4 : 50;
     x[k] = rng.uniform(-scale, scale), y[k] = rng.uniform(-scale, scale), phi[k] = rng.uniform(-40, 40);
     const int m = rng.integer(3, 14);
+    // Round a point off the polygon's origin, so that its centre, where a lane past its last
+    // vertex lands, often lies outside its box (a box that took such a lane would differ).
+    const double ox = rng.uniform(-2, 2), oy = rng.uniform(-2, 2);
     for (int v = 0; v < m; ++v) {
       const double a = 2 * M_PI * v / m;
-      local.push_back(Vec2(rng.uniform(0.3, 1) * std::cos(a), rng.uniform(0.3, 1) * std::sin(a)));
+      local.push_back(Vec2(ox + rng.uniform(0.3, 1) * std::cos(a), oy + rng.uniform(0.3, 1) * std::sin(a)));
     }
     if (k % 97 == 5) local[local.size() - 1 - k % 3].x() = NAN;  // the box leaves it out
     begin.push_back(static_cast<int>(local.size()));

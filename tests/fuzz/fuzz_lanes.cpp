@@ -1,22 +1,24 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: the beam, Gear and geometry vector lanes (beam_lanes.h, gear_lanes.h,
-// geometry_lanes.h) against the scalar code they stand for, bit for bit. The input gives eight
-// beams between sixteen polygons, up to 40 polygons' Gear derivatives, forces and masses, and a
-// few polygons' vertices, angles and centres. Each value is a raw 64-bit pattern (any double:
-// NaN, infinities, subnormals, -0) or a number of either sign from 1e-12 to 1e12, so that the
-// fuzzer reaches both the inputs of a running solid and the extremes. Checked:
+// geometry_lanes.h) against the scalar code they stand for, bit for bit. The input gives one to
+// three batches of eight beams from an offset of 0 to 7 in a longer list (now and then between
+// any two polygons), up to 40 polygons' Gear derivatives, forces and masses, and a few polygons'
+// vertices, angles and centres. Each value is a raw 64-bit pattern (any double: NaN, infinities,
+// subnormals, -0) or a number of either sign in [1e-12, 1e13), so that the fuzzer reaches both
+// the inputs of a running solid and the extremes. Checked:
 // - beams: a lane the kernel takes gives evaluate_beam, breaking_ratio and counted_ratio's
 //   values; it takes an intact beam exactly when the scalar code would go the fast way and the
-//   beam cannot break (the condition BeamLanes.MatchesTheScalarBeamBitForBit tests), and every
-//   broken beam, whose force it zeroes and whose other outputs it leaves;
-// - Gear: the predictor and the corrector over a range that the input sets give gear.h's values,
-//   and leave the elements outside the range as they were;
+//   counted breaking ratio is below 1 (the condition BeamLanes.MatchesTheScalarBeamBitForBit
+//   tests), and every broken beam, whose force it zeroes and whose other outputs it leaves; the
+//   beams outside its batches stay untouched;
+// - Gear: the predictor, then the corrector, each from the same state over a range that the
+//   input sets, give gear.h's values and leave the elements outside the range as they were;
 // - geometry: the world-frame vertices and cos and sin of phi are geometry_scalar's, the boxes
 //   the same numbers (a zero's sign may differ, as geometry_lanes.h says), and nothing of the
 //   polygons outside the range is written.
 // Two NaNs count as equal (which NaN an operation returns, when both operands are NaN, depends on
 // the operand order the compiler chose); everything else must match bit for bit. Where the CPU
-// has no AVX-512 the lanes take nothing and only that is checked.
+// has no AVX-512 the lanes take nothing and only that is checked (the log says which).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -79,7 +81,9 @@ void check(bool ok, const char* what, long index) {
 bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b)); }
 
 void beams(Bytes& in) {
-  constexpr int m = kLanes, n = 2 * kLanes;
+  // Beams [begin, begin + 8 batches) of m go to the kernel; the others must stay untouched.
+  const int batches = 1 + static_cast<int>(in.next(1) % 3), begin = static_cast<int>(in.next(1) % 8);
+  const int m = begin + kLanes * batches + 3, n = 2 * m;
   std::vector<double> x(n), y(n), phi(n), cos_phi(n), sin_phi(n);
   std::vector<int> beam_i(m), beam_j(m);
   std::vector<fragsim::BeamConstants> constants(m);
@@ -94,10 +98,15 @@ void beams(Bytes& in) {
     x[2 * b] = cx, y[2 * b] = cy, x[2 * b + 1] = cx + l * std::cos(psi), y[2 * b + 1] = cy + l * std::sin(psi);
     phi[2 * b] = in.angle(), phi[2 * b + 1] = in.angle();
     beam_i[b] = 2 * b, beam_j[b] = 2 * b + 1;
+    if (in.next(1) % 4 == 0) {  // now and then between any two polygons (shared, either order, or one)
+      beam_i[b] = static_cast<int>(in.next(2) % n);
+      beam_j[b] = static_cast<int>(in.next(2) % n);
+    }
     constants[b] = {in.near(5e9, 4e9), in.near(5e9, 4e9), in.near(5e9, 4e9), in.near(1e-10, 9e-11)};
     length[b] = l0;
     direction0[b] = Vec2(std::cos(psi0), std::sin(psi0));
-    intact[b] = in.next(1) % 8 != 0;
+    const uint64_t flag = in.next(1);
+    intact[b] = static_cast<uint8_t>(flag % 8 == 0 ? 0 : flag);  // any non-zero byte is intact
   }
   for (int k = 0; k < n; ++k) cos_phi[k] = std::cos(phi[k]), sin_phi[k] = std::sin(phi[k]);
   const double t_eps = in.near(0.03, 0.029), t_theta = in.near(0.07, 0.06);
@@ -113,21 +122,29 @@ void beams(Bytes& in) {
   a.t_eps = t_eps, a.t_theta = t_theta, a.stretch_mode = stretch_mode;
   a.strain = strain.data(), a.theta_i = theta_i.data(), a.theta_j = theta_j.data(), a.ratio = ratio.data();
   a.energy = energy.data(), a.force = force.data();
-  uint8_t done = 0;
-  const int64_t evaluated = fragsim::evaluate_beams_lanes(a, 0, 1, &done);
+  std::vector<uint8_t> done(batches, 0);
+  const int64_t evaluated = fragsim::evaluate_beams_lanes(a, begin, batches, done.data());
+  auto untouched = [&](int b) {
+    return strain[b] == kSentinel && theta_i[b] == kSentinel && theta_j[b] == kSentinel && ratio[b] == kSentinel &&
+           energy[b] == kSentinel;
+  };
+  for (int b = 0; b < m; ++b) {
+    if (b >= begin && b < begin + kLanes * batches && fragsim::lanes_available()) continue;
+    check(untouched(b) && force[4 * b] == kSentinel && force[4 * b + 1] == kSentinel && force[4 * b + 2] == kSentinel &&
+              force[4 * b + 3] == kSentinel,
+          "a beam outside the batches written", b);
+  }
   if (!fragsim::lanes_available()) {
     check(evaluated == -1, "the lanes took beams without AVX-512", -1);
     return;
   }
   int taken_intact = 0;
-  for (int b = 0; b < m; ++b) {
-    const bool lane = done >> b & 1;
-    const bool untouched = strain[b] == kSentinel && theta_i[b] == kSentinel && theta_j[b] == kSentinel &&
-                           ratio[b] == kSentinel && energy[b] == kSentinel;
+  for (int b = begin; b < begin + kLanes * batches; ++b) {
+    const bool lane = done[(b - begin) / kLanes] >> ((b - begin) % kLanes) & 1;
     if (!intact[b]) {
       check(lane, "a broken beam not done", b);
       for (int c = 0; c < 4; ++c) check(same(force[4 * b + c], 0.0), "a broken beam's force is not +0", b);
-      check(untouched, "a broken beam's outputs written", b);
+      check(untouched(b), "a broken beam's outputs written", b);
       continue;
     }
     const int i = beam_i[b], j = beam_j[b];
@@ -144,7 +161,7 @@ void beams(Bytes& in) {
     check(lane == fast, lane ? "the lanes took a beam the scalar code would not take fast" : "a fast beam not taken",
           b);
     if (!lane) {
-      check(untouched, "a beam not taken has outputs written", b);
+      check(untouched(b), "a beam not taken has outputs written", b);
       continue;
     }
     ++taken_intact;
@@ -172,19 +189,29 @@ void gear(Bytes& in) {
   const double half_dt2 = in.value();
   const double c0 = in.next(1) % 2 ? fragsim::kGearCorrector[0] : fragsim::kGearCorrectorVelocityDependent0;
   fragsim::GearArrays lanes = r, scalar = r;
+  // Each against the scalar code from the same state: the predictor first (the corrector after
+  // it could round a predictor's difference away), then the corrector.
+  auto compare = [&](const char* what) {
+    for (int k = 0; k < 6; ++k)
+      for (size_t e = 0; e < n; ++e) {
+        check(same(lanes[k][e], scalar[k][e]), what, static_cast<long>(6 * e + k));
+        if (e < begin || e >= end)
+          check(std::memcmp(&lanes[k][e], &r[k][e], sizeof(double)) == 0, "Gear: an element outside the range changed",
+                static_cast<long>(6 * e + k));
+      }
+  };
   const bool predicted = fragsim::gear_predict_lanes(lanes, begin, end);
-  const bool corrected = fragsim::gear_correct_lanes(lanes, force.data(), mass.data(), half_dt2, c0, begin, end);
-  check(predicted == fragsim::lanes_available() && corrected == predicted, "Gear lanes ran without AVX-512", -1);
-  if (!predicted) return;
+  check(predicted == fragsim::lanes_available(), "Gear predictor lanes ran without AVX-512", -1);
+  if (!predicted) {
+    compare("Gear predictor lanes wrote without AVX-512");
+    return;
+  }
   fragsim::gear_predict(scalar, begin, end);
+  compare("Gear predictor");
+  check(fragsim::gear_correct_lanes(lanes, force.data(), mass.data(), half_dt2, c0, begin, end),
+        "Gear corrector lanes did not run", -1);
   fragsim::gear_correct(scalar, force.data(), mass.data(), half_dt2, c0, begin, end);
-  for (int k = 0; k < 6; ++k)
-    for (size_t e = 0; e < n; ++e) {
-      check(same(lanes[k][e], scalar[k][e]), "Gear predictor and corrector", static_cast<long>(6 * e + k));
-      if (e < begin || e >= end)
-        check(std::memcmp(&lanes[k][e], &r[k][e], sizeof(double)) == 0, "Gear: an element outside the range changed",
-              static_cast<long>(6 * e + k));
-    }
+  compare("Gear corrector");
 }
 
 void geometry(Bytes& in) {
@@ -195,9 +222,12 @@ void geometry(Bytes& in) {
   for (int k = 0; k < n; ++k) {
     x[k] = in.near(0, 100), y[k] = in.near(0, 100), phi[k] = in.angle();
     const int m = 3 + static_cast<int>(in.next(1) % 18);  // 3 to 20 vertices: up to three vectors
+    // Round a point off the polygon's origin, so that its centre (where the lanes past the
+    // polygon's last vertex land) often lies outside its box.
+    const double ox = in.near(0, 2), oy = in.near(0, 2);
     for (int v = 0; v < m; ++v) {
       const double angle = 2 * M_PI * v / m, radius = in.near(0.6, 0.4);
-      local.push_back(Vec2(radius * std::cos(angle), radius * std::sin(angle)));
+      local.push_back(Vec2(ox + radius * std::cos(angle), oy + radius * std::sin(angle)));
     }
     vertex_begin.push_back(static_cast<int>(local.size()));
   }
@@ -237,6 +267,14 @@ void geometry(Bytes& in) {
 }
 
 }  // namespace
+
+// Says in the log whether the lanes are compared at all (without AVX-512 only their refusal is).
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  std::fprintf(stderr, "fuzz_lanes: %s\n",
+               fragsim::lanes_available() ? "AVX-512: the lanes against the scalar code"
+                                          : "no AVX-512: the lanes take nothing, which is all that is checked");
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   Bytes in{data, size};
